@@ -1,0 +1,75 @@
+# Anisotropic particle remeshing: a header-only CGAL-style package implementing
+# Zhong et al., "Particle-Based Anisotropic Surface Meshing", SIGGRAPH 2013.
+cmake_minimum_required(VERSION 3.16)
+project(Anisotropic_particle_remeshing VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# include(CTest) must come before find_package(CGAL): CGAL declares BUILD_TESTING OFF.
+include(CTest)
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
+
+option(APR_USE_TBB "Use TBB for parallel loops when it is found" ON)
+option(APR_BUILD_EXAMPLES "Build the examples and the anisotropic_remesh program" ON)
+option(APR_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+# ---- the header-only library -------------------------------------------------
+add_library(Anisotropic_particle_remeshing INTERFACE)
+add_library(CGAL::Anisotropic_particle_remeshing ALIAS Anisotropic_particle_remeshing)
+target_include_directories(Anisotropic_particle_remeshing INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(Anisotropic_particle_remeshing INTERFACE cxx_std_17)
+target_link_libraries(Anisotropic_particle_remeshing INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+if(APR_USE_TBB AND TARGET CGAL::TBB_support)
+  target_link_libraries(Anisotropic_particle_remeshing INTERFACE CGAL::TBB_support)
+  message(STATUS "Anisotropic_particle_remeshing: TBB found, parallel loops enabled")
+endif()
+
+# ---- install + find_package support ------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Anisotropic_particle_remeshing EXPORT Anisotropic_particle_remeshingTargets)
+set(APR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Anisotropic_particle_remeshing)
+install(EXPORT Anisotropic_particle_remeshingTargets NAMESPACE CGAL::
+        DESTINATION ${APR_CMAKE_DIR})
+configure_package_config_file(cmake/Anisotropic_particle_remeshingConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Anisotropic_particle_remeshingConfig.cmake
+  INSTALL_DESTINATION ${APR_CMAKE_DIR})
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/Anisotropic_particle_remeshingConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Anisotropic_particle_remeshingConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/Anisotropic_particle_remeshingConfigVersion.cmake
+        DESTINATION ${APR_CMAKE_DIR})
+
+# ---- sub-projects --------------------------------------------------------------
+if(APR_BUILD_EXAMPLES)
+  add_subdirectory(examples/Anisotropic_particle_remeshing)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(test/Anisotropic_particle_remeshing)
+endif()
+if(APR_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Anisotropic_particle_remeshing)
+endif()
+
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DOC_SRC ${CMAKE_CURRENT_SOURCE_DIR})
+  set(DOC_OUT ${CMAKE_CURRENT_BINARY_DIR}/doc)
+  configure_file(doc/Anisotropic_particle_remeshing/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+                    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} COMMENT "Building the documentation")
+endif()

@@ -1,0 +1,71 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_PER_VERTEX_METRIC_FIELD_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_PER_VERTEX_METRIC_FIELD_H
+
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <Eigen/Core>
+#include <Eigen/StdVector>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+/// \cgalModels `MetricField`
+///
+/// A metric given by one tensor per vertex of the input mesh, interpolated
+/// barycentrically inside faces (FORMATS.md, section 1).  This is the model behind
+/// metric files, the curvature metric of Eq. 30 and the density metric of Eq. 3.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+template <typename TriangleMesh>
+class Per_vertex_metric_field
+{
+public:
+  typedef Eigen::Matrix3d Tensor;
+  typedef std::vector<Tensor, Eigen::aligned_allocator<Tensor> > Tensor_vector;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+
+  /// `tensors[i]` is the tensor of the vertex of index `i` (the order of `vertices(tm)`
+  /// for a mesh without garbage, e.g. the order of the input file)
+  Per_vertex_metric_field(const TriangleMesh& tm, Tensor_vector tensors)
+    : m_tm(&tm), m_vimap(CGAL::get_initialized_vertex_index_map(tm)),
+      m_tensors(std::make_shared<const Tensor_vector>(std::move(tensors)))
+  {}
+
+  /// returns the barycentric interpolation of the tensors of the face's vertices
+  template <typename Location, typename Point>
+  Tensor operator()(const Location& loc, const Point&) const
+  {
+    const auto h = halfedge(loc.first, *m_tm);
+    const Tensor& a = tensor(source(h, *m_tm));
+    const Tensor& b = tensor(target(h, *m_tm));
+    const Tensor& c = tensor(target(next(h, *m_tm), *m_tm));
+    return loc.second[0] * a + loc.second[1] * b + loc.second[2] * c;
+  }
+
+  /// the tensor of vertex `v`
+  const Tensor& tensor(vertex_descriptor v) const { return (*m_tensors)[get(m_vimap, v)]; }
+  /// all vertex tensors
+  const Tensor_vector& tensors() const { return *m_tensors; }
+
+private:
+  typedef typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type Vertex_index_map;
+  const TriangleMesh* m_tm;
+  Vertex_index_map m_vimap;
+  std::shared_ptr<const Tensor_vector> m_tensors;
+};
+
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_PER_VERTEX_METRIC_FIELD_H

@@ -1,0 +1,94 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_TANGENT_TENSOR_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_TANGENT_TENSOR_H
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+namespace internal {
+
+// Small closed-form tensor helpers for metrics that live in a tangent plane.
+//
+// A surface metric is a symmetric 3x3 tensor of which only the restriction to the
+// tangent plane (normal n) is used (FORMATS.md, section 1).  Restricted to that
+// plane it is a 2x2 SPD operator, so its square root, inverse and determinant have
+// closed forms (Cayley-Hamilton in 2D); no eigen-decomposition is needed on the hot
+// path of the optimizer.  Eigen has no closed-form 2D square root, hence these.
+
+typedef Eigen::Matrix3d Matrix3;
+typedef Eigen::Vector3d Vector3;
+
+/// P = I - n n^T, the projector onto the plane orthogonal to the unit vector `n`.
+inline Matrix3 tangent_projector(const Vector3& n)
+{
+  return Matrix3::Identity() - n * n.transpose();
+}
+
+/// P M P: the part of `M` acting in the tangent plane (null along `n`).
+inline Matrix3 restrict_to_tangent(const Matrix3& M, const Vector3& n)
+{
+  const Matrix3 P = tangent_projector(n);
+  Matrix3 T = P * M * P;
+  return 0.5 * (T + T.transpose());
+}
+
+/// Product of the two tangent eigenvalues of a tensor `T` that is null along the
+/// normal: the second invariant (sum of the principal 2x2 minors).
+inline double tangent_determinant(const Matrix3& T)
+{
+  return T(0,0)*T(1,1) - T(0,1)*T(1,0)
+       + T(0,0)*T(2,2) - T(0,2)*T(2,0)
+       + T(1,1)*T(2,2) - T(1,2)*T(2,1);
+}
+
+/// Square root Q' = sqrt(T) of a tangent tensor T (Sec. 2.1), null along `n`.
+/// On the plane T^2 - tr(T) T + det(T) P = 0, hence sqrt(T) = (T + s P) / t with
+/// s = sqrt(det T) and t = sqrt(tr T + 2 s).
+inline Matrix3 tangent_sqrt(const Matrix3& T, const Vector3& n)
+{
+  const double s = std::sqrt(std::max(0.0, tangent_determinant(T)));
+  const double t2 = T.trace() + 2.0 * s;
+  if(!(t2 > 0.0))
+    return Matrix3::Zero();
+  return (T + s * tangent_projector(n)) / std::sqrt(t2);
+}
+
+/// Inverse of a tangent tensor T within its plane (the Moore-Penrose pseudo-inverse):
+/// T^+ = (tr(T) P - T) / det(T).
+inline Matrix3 tangent_inverse(const Matrix3& T, const Vector3& n)
+{
+  const double d = tangent_determinant(T);
+  if(!(d > 0.0))
+    return Matrix3::Zero();
+  return (T.trace() * tangent_projector(n) - T) / d;
+}
+
+/// Eigenvalues (lambda_min, lambda_max) of a tangent tensor within its plane.
+inline std::pair<double, double> tangent_eigenvalues(const Matrix3& T)
+{
+  const double tr = T.trace();
+  const double d = tangent_determinant(T);
+  const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - d));
+  return std::make_pair(0.5 * tr - disc, 0.5 * tr + disc);
+}
+
+/// Lifts a 2x2 planar metric (m00, m01, m11) to a 3x3 tensor null along z.
+inline Matrix3 lift_planar_tensor(double m00, double m01, double m11)
+{
+  Matrix3 M = Matrix3::Zero();
+  M(0,0) = m00; M(0,1) = m01; M(1,0) = m01; M(1,1) = m11;
+  return M;
+}
+
+} // namespace internal
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_TANGENT_TENSOR_H
