@@ -1,0 +1,1 @@
+# Benchmark programs: never run by the test suite.

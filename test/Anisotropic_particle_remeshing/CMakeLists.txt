@@ -1,0 +1,27 @@
+# Tests: few executables grouped by theme (compile time matters on 2 cores),
+# GoogleTest cases discovered by CTest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(APR_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Optimizer, metrics, surfaces, input checking.
+add_executable(test_apr_core
+  test_tensor_and_energy.cpp
+  test_optimizer.cpp
+  test_analytic_surfaces.cpp
+  test_input.cpp
+  test_curvature_metric.cpp)
+# Mesh extraction (restricted Voronoi dual) and its guarantees.
+add_executable(test_apr_mesh
+  test_dual.cpp)
+
+foreach(t test_apr_core test_apr_mesh)
+  target_link_libraries(${t} PRIVATE CGAL::Anisotropic_particle_remeshing GTest::gtest_main)
+  target_compile_definitions(${t} PRIVATE APR_TEST_DATA_DIR="${APR_TEST_DATA_DIR}")
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 120)
+endforeach()
+target_precompile_headers(test_apr_core PRIVATE
+  <CGAL/Exact_predicates_inexact_constructions_kernel.h> <CGAL/Surface_mesh.h>
+  <CGAL/AABB_tree.h> <gtest/gtest.h>)
+target_precompile_headers(test_apr_mesh REUSE_FROM test_apr_core)

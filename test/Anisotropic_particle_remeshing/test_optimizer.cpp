@@ -1,0 +1,2 @@
+// placeholder: tests of this theme are added by their owner
+#include <gtest/gtest.h>
