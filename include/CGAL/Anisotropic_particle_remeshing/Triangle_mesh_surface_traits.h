@@ -143,11 +143,12 @@ public:
     return std::make_pair(pp.first, clamp(locate_in_face(pp.first, pp.second)));
   }
 
-  /// the same, with `hint` a point of the surface close to the answer (for example
-  /// the previous position of a moving particle), which speeds the query up.
-  std::pair<Point_3, Location> project(const Point_3& q, const Point_3& hint) const
+  /// the same, with `hint` a location on the surface close to the answer (for
+  /// example the previous location of a moving particle), which speeds the query up.
+  std::pair<Point_3, Location> project(const Point_3& q, const Location& hint) const
   {
-    const auto pp = m_tree->closest_point_and_primitive(q, hint_of(hint));
+    const typename AABB_tree::Point_and_primitive_id h(point(hint), hint.first);
+    const auto pp = m_tree->closest_point_and_primitive(q, h);
     return std::make_pair(pp.first, clamp(locate_in_face(pp.first, pp.second)));
   }
 
@@ -166,12 +167,6 @@ public:
   /// @}
 
 private:
-  typename AABB_tree::Point_and_primitive_id hint_of(const Point_3& hint) const
-  {
-    // the hint is only used as an upper bound of the distance; any primitive will do
-    return typename AABB_tree::Point_and_primitive_id(hint, m_faces.front());
-  }
-
   // barycentric coordinates of a closest point may be slightly negative by round-off
   static Location clamp(Location loc)
   {

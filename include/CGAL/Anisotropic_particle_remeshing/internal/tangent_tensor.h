@@ -6,6 +6,7 @@
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_TANGENT_TENSOR_H
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>

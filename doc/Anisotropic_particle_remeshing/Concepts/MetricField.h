@@ -1,0 +1,72 @@
+/*!
+\ingroup PkgAnisotropicParticleRemeshingConcepts
+\cgalConcept
+
+The concept `MetricField` describes the anisotropy requested by the user: a field of
+symmetric positive semi-definite tensors \f$ \mathbf{M}(\mathbf{x}) \f$ on the input
+surface (Sec. 2.1 of Zhong et al. 2013, Eq. 2: \f$ \mathbf{M} = \mathbf{R}^T \mathbf{S}^2 \mathbf{R} \f$).
+A mesh conforms to the metric when its triangles, mapped by \f$ \mathbf{M}^{1/2} \f$,
+are equilateral with the same area.
+
+A tensor is a 3x3 matrix (`Eigen::Matrix3d`) even for a surface: only its restriction to
+the tangent plane of the surface at the point is used, \f$ \mathbf{P}\mathbf{M}\mathbf{P} \f$
+with \f$ \mathbf{P} = \mathbf{I} - \mathbf{n}\mathbf{n}^T \f$, so the component along the
+normal \f$ \mathbf{n} \f$ is arbitrary; the curvature metric of Eq. 30 is rank 2 with the
+normal as null direction, and a planar domain (a mesh in the plane \f$ z = 0 \f$) uses
+tensors that are null along \f$ z \f$. This restriction must be positive definite:
+the remesher throws `CGAL::Anisotropic_particle_remeshing::Bad_input_error` when an
+evaluated tensor is not finite, not symmetric, or has a tangent eigenvalue below
+\f$ 10^{-12} \f$ times the other one.
+
+The field is evaluated at particle positions given both as a surface location (a face
+and barycentric coordinates, see `CGAL::Anisotropic_particle_remeshing::Surface_location`)
+and as a point; a model may use either. Evaluations are `const` and run concurrently
+when the remesher is parallel, so they must be thread-safe.
+
+\cgalHasModel `CGAL::Anisotropic_particle_remeshing::Uniform_metric_field`
+\cgalHasModel `CGAL::Anisotropic_particle_remeshing::Function_metric_field`
+\cgalHasModel `CGAL::Anisotropic_particle_remeshing::Per_vertex_metric_field`
+
+\sa `AnisotropicRemeshingSurfaceTraits`
+*/
+class MetricField
+{
+public:
+  /// \name Types
+  /// @{
+
+  /// the tensor type, `Eigen::Matrix3d`
+  typedef unspecified_type Tensor;
+
+  /// @}
+
+  /// \name Operations
+  /// @{
+
+  /*!
+  returns the metric tensor at the point `p` of the surface, whose location is `loc`.
+  The result is convertible to `Eigen::Matrix3d`, symmetric, and positive definite in
+  the tangent plane at `p`; returning a `const Tensor&` is allowed.
+
+  \tparam Location `AnisotropicRemeshingSurfaceTraits::Location`
+  \tparam Point_3 `AnisotropicRemeshingSurfaceTraits::Point_3`
+  */
+  template <typename Location, typename Point_3>
+  Tensor operator()(const Location& loc, const Point_3& p) const;
+
+  /*!
+  <b>Optional</b>: returns a root \f$ \mathbf{Q} = \mathbf{S}\mathbf{R} \f$ of the tensor
+  at `p` (so that \f$ \mathbf{Q}^T\mathbf{Q} = \mathbf{M} \f$), for a field designed from
+  a scaling field \f$ \mathbf{S} \f$ and a rotation field \f$ \mathbf{R} \f$ (Sec. 2.1).
+  A root is unique only up to a rotation; a smooth \f$ \mathbf{Q} \f$ may differ from
+  the symmetric root \f$ \mathbf{Q}' = \sqrt{\mathbf{M}} \f$ that is used when this
+  member is absent (Sec. 5.1 compares both).
+
+  \note The current optimizer does not call this member: it always uses
+  \f$ \mathbf{Q}'_{ij} = \sqrt{\mathbf{M}_{ij}} \f$ in the force of Eq. 21.
+  */
+  template <typename Location, typename Point_3>
+  Tensor root(const Location& loc, const Point_3& p) const;
+
+  /// @}
+};

@@ -1,0 +1,256 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_DUAL_MESH_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_DUAL_MESH_H
+
+#include <CGAL/Anisotropic_particle_remeshing/internal/Labelled_refinement.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+namespace internal {
+
+// The dual mesh as an indexed triangle set (vertex i = particle i), with the checks that
+// decide whether it is a valid output (RVD_DUAL_NOTES.md, sections 4 and 5).
+
+struct Dual_mesh
+{
+  std::vector<Vector3> points;     // the particles
+  std::vector<Vector3> normals;    // input normal at each particle
+  std::vector<Matrix3> metrics;    // guarded metric at each particle
+  std::vector<std::array<int, 3> > triangles;
+};
+
+inline std::uint64_t edge_key(int a, int b)
+{
+  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+}
+
+/// Frey-Borouchaki quality G = 2 sqrt(3) S / (p h) of the triangle (a, b, c) measured in
+/// the metric M (Sec. 4.5); lengths and area come from the Gram matrix in M, so no square
+/// root of M is needed.
+inline double metric_quality(const Vector3& a, const Vector3& b, const Vector3& c, const Matrix3& M)
+{
+  const Vector3 e1 = b - a, e2 = c - a, e3 = c - b;
+  const double l1 = e1.dot(M * e1), l2 = e2.dot(M * e2), l3 = e3.dot(M * e3), g = e1.dot(M * e2);
+  const double s = 0.5 * std::sqrt(std::max(0.0, l1 * l2 - g * g));
+  const double r1 = std::sqrt(std::max(0.0, l1)), r2 = std::sqrt(std::max(0.0, l2)), r3 = std::sqrt(std::max(0.0, l3));
+  const double p = 0.5 * (r1 + r2 + r3), h = std::max({r1, r2, r3});
+  return p > 0.0 && h > 0.0 ? 2.0 * std::sqrt(3.0) * s / (p * h) : 0.0;
+}
+
+/// quality of a triangle of `m` in the mean metric of its vertices; negative (-1) when its
+/// normal disagrees with the input normals at its vertices
+inline double signed_quality(const Dual_mesh& m, int a, int b, int c)
+{
+  const Vector3 n = (m.points[b] - m.points[a]).cross(m.points[c] - m.points[a]);
+  if(!(n.dot(m.normals[a] + m.normals[b] + m.normals[c]) > 0.0)) return -1.0;
+  return metric_quality(m.points[a], m.points[b], m.points[c], (m.metrics[a] + m.metrics[b] + m.metrics[c]) / 3.0);
+}
+
+/// a problem of the dual, with the particles (dual vertices) whose regions are to blame
+struct Dual_issue
+{
+  std::string reason;
+  std::vector<int> blame;
+};
+
+/// counts the vertices, boundary loops and Euler characteristic of each connected
+/// component of `m` (components are numbered by their smallest vertex)
+struct Dual_components
+{
+  std::vector<int> component;   // per vertex, -1 if isolated
+  std::vector<long> euler;
+  std::vector<int> loops;
+};
+
+inline Dual_components dual_components(const Dual_mesh& m, const std::vector<std::uint64_t>& directed)
+{
+  const int nv = int(m.points.size());
+  std::vector<int> uf(nv);
+  for(int i = 0; i < nv; ++i) uf[i] = i;
+  std::function<int(int)> find = [&](int x) { while(uf[x] != x) { uf[x] = uf[uf[x]]; x = uf[x]; } return x; };
+  for(const auto& t : m.triangles)
+    for(int k = 1; k < 3; ++k)
+    {
+      const int a = find(t[0]), b = find(t[k]);
+      if(a != b) uf[std::max(a, b)] = std::min(a, b);
+    }
+  Dual_components dc;
+  dc.component.assign(nv, -1);
+  std::vector<int> id(nv, -1), used(nv, 0);
+  for(const auto& t : m.triangles) for(int v : t) used[v] = 1;
+  int nc = 0;
+  for(int v = 0; v < nv; ++v)
+  {
+    if(!used[v]) continue;
+    const int r = find(v);
+    if(id[r] < 0) id[r] = nc++;
+    dc.component[v] = id[r];
+  }
+  dc.euler.assign(nc, 0);
+  dc.loops.assign(nc, 0);
+  for(int v = 0; v < nv; ++v) if(used[v]) ++dc.euler[dc.component[v]];
+  std::vector<long> half(nc, 0);
+  std::vector<int> bnext(nv, -1);
+  for(const auto& t : m.triangles)
+  {
+    const int c = dc.component[t[0]];
+    ++dc.euler[c];
+    for(int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const bool border = !std::binary_search(directed.begin(), directed.end(), edge_key(b, a));
+      half[c] += border ? 2 : 1;
+      if(border) bnext[a] = b;
+    }
+  }
+  for(int c = 0; c < nc; ++c) dc.euler[c] -= half[c] / 2;
+  std::vector<char> seen(nv, 0);
+  for(int v = 0; v < nv; ++v)
+  {
+    if(bnext[v] < 0 || seen[v]) continue;
+    ++dc.loops[dc.component[v]];
+    for(int w = v; w >= 0 && !seen[w]; w = bnext[w]) seen[w] = 1;
+  }
+  return dc;
+}
+
+/// Checks that `m` is a valid output: every particle used, no repeated vertex, no edge
+/// used twice in the same direction (so edges are manifold and orientations consistent),
+/// no duplicate triangle, one fan around every vertex, and the same components, Euler
+/// characteristics and boundary loops as the input (`site_component`: input component of
+/// each particle).  With `surface`, also no degenerate triangle and no triangle whose
+/// normal disagrees with the input normal at the closest point of its centroid.
+/// Returns at most `max_issues` problems (empty: valid).
+template <class ConcurrencyTag, class SurfaceTraits>
+std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology& input,
+                                      const std::vector<int>& site_component,
+                                      const SurfaceTraits* surface, std::size_t max_issues = 16)
+{
+  std::vector<Dual_issue> issues;
+  auto add = [&](std::string r, std::vector<int> b) {
+    if(issues.size() < max_issues) issues.push_back(Dual_issue{std::move(r), std::move(b)}); };
+  const int nv = int(m.points.size());
+  if(m.triangles.empty()) { add("the dual has no triangle", {}); return issues; }
+  // repeated vertices, directed edges, duplicates
+  std::vector<std::uint64_t> directed;
+  std::vector<std::array<int, 3> > sorted;
+  directed.reserve(3 * m.triangles.size());
+  for(const auto& t : m.triangles)
+  {
+    if(t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
+    { add("a dual triangle repeats a vertex", {t[0], t[1], t[2]}); continue; }
+    for(int k = 0; k < 3; ++k) directed.push_back(edge_key(t[k], t[(k + 1) % 3]));
+    std::array<int, 3> s = t;
+    std::sort(s.begin(), s.end());
+    sorted.push_back(s);
+  }
+  std::sort(directed.begin(), directed.end());
+  for(std::size_t i = 1; i < directed.size(); ++i)
+    if(directed[i] == directed[i - 1])
+      add("non-manifold or inconsistently oriented dual edge (" + std::to_string(directed[i] >> 32) + ", "
+          + std::to_string(directed[i] & 0xffffffffu) + ")", {int(directed[i] >> 32), int(directed[i] & 0xffffffffu)});
+  std::sort(sorted.begin(), sorted.end());
+  for(std::size_t i = 1; i < sorted.size(); ++i)
+    if(sorted[i] == sorted[i - 1])
+      add("duplicate dual triangle", {sorted[i][0], sorted[i][1], sorted[i][2]});
+  if(!issues.empty()) return issues;
+  // one fan around each vertex: the link edges (x -> y) of its triangles (v, x, y) are unique
+  // by now, so the link is one path or one cycle iff walking it covers every edge
+  std::vector<int> first(nv + 1, 0);
+  for(const auto& t : m.triangles) for(int v : t) ++first[v + 1];
+  for(int v = 0; v < nv; ++v) first[v + 1] += first[v];
+  std::vector<std::pair<int, int> > link(first[nv]);
+  {
+    std::vector<int> pos(first.begin(), first.end() - 1);
+    for(const auto& t : m.triangles)
+      for(int k = 0; k < 3; ++k) link[pos[t[k]]++] = std::make_pair(t[(k + 1) % 3], t[(k + 2) % 3]);
+  }
+  for(int v = 0; v < nv; ++v)
+  {
+    const int b = first[v], e = first[v + 1];
+    if(b == e) { add("particle " + std::to_string(v) + " has no dual triangle", {v}); continue; }
+    std::sort(link.begin() + b, link.begin() + e);
+    // a link vertex without incoming edge starts the path (at most one may exist)
+    int start = link[b].first, starts = 0;
+    for(int i = b; i < e; ++i)
+    {
+      bool incoming = false;
+      for(int j = b; j < e; ++j) if(link[j].second == link[i].first) { incoming = true; break; }
+      if(!incoming) { start = link[i].first; ++starts; }
+    }
+    int count = 0;
+    for(int x = start; count <= e - b; ++count)
+    {
+      auto it = std::lower_bound(link.begin() + b, link.begin() + e, std::make_pair(x, -1));
+      if(it == link.begin() + e || it->first != x) break;
+      x = it->second;
+      if(x == start) { ++count; break; }
+    }
+    if(starts > 1 || count != e - b)
+      add("the dual is not manifold at particle " + std::to_string(v), {v});
+  }
+  if(!issues.empty()) return issues;
+  // geometry: degenerate and flipped triangles
+  if(surface != nullptr)
+  {
+    std::vector<char> bad(m.triangles.size(), 0);
+    rvd_parallel_for<ConcurrencyTag>(m.triangles.size(), [&](std::size_t i) {
+      const auto& t = m.triangles[i];
+      const Vector3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+      const Vector3 n = (b - a).cross(c - a);
+      const double l2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+      if(!(n.norm() > 1e-12 * l2)) { bad[i] = 1; return; }
+      typedef typename SurfaceTraits::Point_3 P;
+      const Vector3 g = (a + b + c) / 3.0;
+      const auto pl = surface->project(P(g.x(), g.y(), g.z()), P(a.x(), a.y(), a.z()));
+      if(!(n.dot(surface->normal(pl.second)) > 0.0)) bad[i] = 2;
+    });
+    for(std::size_t i = 0; i < bad.size(); ++i)
+      if(bad[i])
+      {
+        const auto& t = m.triangles[i];
+        add(bad[i] == 1 ? "degenerate dual triangle" : "dual triangle flipped against the input normal",
+            {t[0], t[1], t[2]});
+      }
+    if(!issues.empty()) return issues;
+  }
+  // topology, component by component
+  const Dual_components dc = dual_components(m, directed);
+  const std::size_t nic = input.number_of_components();
+  std::vector<int> out_of_in(nic, -1);
+  std::vector<std::vector<int> > members(dc.euler.size());
+  for(int v = 0; v < nv; ++v) members[dc.component[v]].push_back(v);
+  for(std::size_t c = 0; c < dc.euler.size(); ++c)
+  {
+    const int ic = site_component[members[c].front()];
+    for(int v : members[c])
+      if(site_component[v] != ic) { add("a dual component joins two input components", members[c]); return issues; }
+    if(out_of_in[ic] >= 0) { add("input component " + std::to_string(ic) + " gives several dual components", members[c]); continue; }
+    out_of_in[ic] = int(c);
+    if(dc.euler[c] != input.euler[ic] || dc.loops[c] != input.boundary_loops[ic])
+      add("dual component of input component " + std::to_string(ic) + " has Euler characteristic "
+          + std::to_string(dc.euler[c]) + " and " + std::to_string(dc.loops[c]) + " boundary loops, the input "
+          + std::to_string(input.euler[ic]) + " and " + std::to_string(input.boundary_loops[ic]), members[c]);
+  }
+  for(std::size_t ic = 0; ic < nic; ++ic)
+    if(out_of_in[ic] < 0) add("input component " + std::to_string(ic) + " has no dual triangle", {});
+  return issues;
+}
+
+} // namespace internal
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_DUAL_MESH_H

@@ -1,0 +1,145 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_NEIGHBOR_LISTS_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_NEIGHBOR_LISTS_H
+
+#include <CGAL/Anisotropic_particle_remeshing/internal/Fuzzy_ellipsoid.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
+
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/property_map.h>
+
+#include <boost/iterator/counting_iterator.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+namespace internal {
+
+// Verlet-style neighbour lists of the particles (Sec. 4.1, "neighbours within 5 sigma
+// in the embedding space").  The lists are built with a CGAL Kd-tree queried by one
+// ellipsoid per particle (the particle's own metric, so that the Euclidean search
+// region follows the stretch instead of a sphere of radius 5 sigma / sqrt(lambda_min)),
+// with a radius enlarged by a skin; they stay valid, and are reused across
+// iterations, until some particle has moved by more than half the skin in its metric.
+// A pair is kept when either side finds it (the pair metric is the mean of the two).
+class Neighbor_lists
+{
+  typedef CGAL::Simple_cartesian<double>                              SC;
+  typedef SC::Point_3                                                 Tree_point;
+  typedef CGAL::Pointer_property_map<Tree_point>::const_type          Tree_point_map;
+  typedef CGAL::Search_traits_adapter<std::size_t, Tree_point_map, CGAL::Search_traits_3<SC> > Tree_traits;
+  typedef CGAL::Kd_tree<Tree_traits>                                  Tree;
+
+  struct Access
+  {
+    const std::vector<Tree_point>* pts;
+    Eigen::Vector3d operator()(std::size_t i) const
+    { const Tree_point& p = (*pts)[i]; return Eigen::Vector3d(p.x(), p.y(), p.z()); }
+  };
+
+public:
+  // `query_tensor[i]` is the full-rank tensor A_i of the ellipsoid of particle i,
+  // `radius[i]` its radius (metric units).  Builds the symmetric lists in CSR form.
+  template <typename ConcurrencyTag>
+  void build(const std::vector<Eigen::Vector3d>& x,
+             const std::vector<Eigen::Matrix3d>& query_tensor,
+             const std::vector<double>& radius)
+  {
+    const std::size_t n = x.size();
+    m_tree_points.resize(n);
+    for(std::size_t i = 0; i < n; ++i)
+      m_tree_points[i] = Tree_point(x[i][0], x[i][1], x[i][2]);
+    Tree_point_map pm(m_tree_points.data());
+    Tree tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(n),
+              typename Tree::Splitter(), Tree_traits(pm));
+    tree.build();
+
+    std::vector<std::vector<std::uint32_t> > found(n);
+    const Access access{&m_tree_points};
+    parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t i)
+    {
+      std::vector<std::size_t> out;
+      Fuzzy_ellipsoid<Tree_traits, Access> q(x[i], query_tensor[i], radius[i], access);
+      tree.search(std::back_inserter(out), q);
+      std::vector<std::uint32_t>& f = found[i];
+      f.reserve(out.size());
+      for(std::size_t j : out)
+        if(j != i) f.push_back(static_cast<std::uint32_t>(j));
+    }, 64);
+
+    symmetrize(found);
+    m_reference = x;
+    m_candidates_found = 0;
+    for(const auto& f : found) m_candidates_found += f.size();
+    ++m_builds;
+  }
+
+  std::size_t size() const { return m_offsets.empty() ? 0 : m_offsets.size() - 1; }
+  const std::uint32_t* begin(std::size_t i) const { return m_neighbors.data() + m_offsets[i]; }
+  const std::uint32_t* end(std::size_t i) const { return m_neighbors.data() + m_offsets[i + 1]; }
+  std::size_t number_of_entries() const { return m_neighbors.size(); }
+  std::size_t number_of_builds() const { return m_builds; }
+  // positions at the last build, for the skin test
+  const std::vector<Eigen::Vector3d>& reference_positions() const { return m_reference; }
+  void invalidate() { m_reference.clear(); }
+  bool valid() const { return !m_reference.empty(); }
+
+private:
+  // union of "i found j" and "j found i", each list sorted (deterministic order)
+  void symmetrize(const std::vector<std::vector<std::uint32_t> >& found)
+  {
+    const std::size_t n = found.size();
+    std::vector<std::size_t> count(n, 0);
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::uint32_t j : found[i]) { ++count[i]; ++count[j]; }
+    m_offsets.assign(n + 1, 0);
+    for(std::size_t i = 0; i < n; ++i) m_offsets[i + 1] = m_offsets[i] + count[i];
+    m_neighbors.resize(m_offsets[n]);
+    std::vector<std::size_t> fill(m_offsets.begin(), m_offsets.end() - 1);
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::uint32_t j : found[i])
+      {
+        m_neighbors[fill[i]++] = j;
+        m_neighbors[fill[j]++] = static_cast<std::uint32_t>(i);
+      }
+    // sort and remove duplicates in place, then compact
+    std::size_t w = 0;
+    std::vector<std::size_t> new_offsets(n + 1, 0);
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      auto b = m_neighbors.begin() + m_offsets[i], e = m_neighbors.begin() + m_offsets[i + 1];
+      std::sort(b, e);
+      e = std::unique(b, e);
+      new_offsets[i] = w;
+      for(auto it = b; it != e; ++it) m_neighbors[w++] = *it;
+    }
+    new_offsets[n] = w;
+    m_neighbors.resize(w);
+    m_offsets.swap(new_offsets);
+  }
+
+  std::vector<Tree_point> m_tree_points;
+  std::vector<std::size_t> m_offsets;
+  std::vector<std::uint32_t> m_neighbors;
+  std::vector<Eigen::Vector3d> m_reference;
+  std::size_t m_candidates_found = 0;
+  std::size_t m_builds = 0;
+};
+
+} // namespace internal
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_NEIGHBOR_LISTS_H

@@ -1,0 +1,249 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_PARTICLE_SYSTEM_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_PARTICLE_SYSTEM_H
+
+#include <CGAL/Anisotropic_particle_remeshing/errors.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Neighbor_lists.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+namespace internal {
+
+// The particles on the surface with what the energy needs of each: position, face
+// location, unit normal, tangent metric M_i, its root Q_i = sqrt(M_i) (Sec. 2.1) and
+// the inverse root used to map steps back from the embedding.
+template <typename SurfaceTraits>
+struct Particle_state
+{
+  typedef typename SurfaceTraits::Location Location;
+
+  std::vector<Vector3> x;
+  std::vector<Location> location;
+  std::vector<Vector3> normal;
+  std::vector<Matrix3> metric;
+  std::vector<Matrix3> root;
+  std::vector<Matrix3> inverse_root;
+
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n)
+  {
+    x.resize(n); location.resize(n); normal.resize(n);
+    metric.resize(n); root.resize(n); inverse_root.resize(n);
+  }
+};
+
+// Evaluates the energy of Eq. 12/13 and the force of Eq. 21 (or a variant, see
+// force_policies.h) over the neighbour lists, and moves particles on the surface.
+template <typename SurfaceTraits, typename MetricField, typename ForcePolicy, typename ConcurrencyTag>
+class Particle_system
+{
+public:
+  typedef Particle_state<SurfaceTraits>       State;
+  typedef typename SurfaceTraits::Point_3     Point_3;
+  typedef typename SurfaceTraits::Location    Location;
+
+  struct Settings
+  {
+    double sigma = 1.0;              // kernel width
+    double cutoff = 5.0;             // in units of sigma (Sec. 4.1)
+    double metric_variation = 1.25;  // neighbour query radius factor (pair metric != particle metric)
+    double skin = 0.3;               // extra query radius, in units of cutoff * sigma
+  };
+
+  Particle_system(const SurfaceTraits& surface, const MetricField& metric, const Settings& s)
+    : m_surface(surface), m_metric(metric), m_s(s)
+  {
+    const double rc = m_s.cutoff * m_s.sigma;
+    m_cutoff2 = rc * rc;
+    m_inv4s2 = 1.0 / (4.0 * m_s.sigma * m_s.sigma);
+    m_inv_s2 = 1.0 / (m_s.sigma * m_s.sigma);
+    m_energy_shift = std::exp(-m_cutoff2 * m_inv4s2);
+  }
+
+  const Settings& settings() const { return m_s; }
+  const Neighbor_lists& neighbors() const { return m_lists; }
+
+  // fills the metric data of particle i from its location (throws on a bad tensor)
+  void update_metric(State& st, std::size_t i) const
+  {
+    const Point_3 p(st.x[i][0], st.x[i][1], st.x[i][2]);
+    const Vector3& n = m_surface.normal(st.location[i]);
+    const Matrix3 raw = m_metric(st.location[i], p);
+    st.normal[i] = n;
+    st.metric[i] = restrict_to_tangent(raw, n);
+    const std::pair<double, double> ev = tangent_eigenvalues(st.metric[i]);
+    if(!raw.allFinite() || !(ev.first > 1e-12 * ev.second) || !(ev.second > 0.0)
+       || !((raw - raw.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * raw.cwiseAbs().maxCoeff()))
+      throw Bad_input_error(bad_tensor_message(raw, p));
+    st.root[i] = tangent_sqrt(st.metric[i], n);
+    st.inverse_root[i] = tangent_inverse(st.root[i], n);
+  }
+
+  void update_all_metrics(State& st) const
+  {
+    parallel_for_each_index<ConcurrencyTag>(st.size(), [&](std::size_t i) { update_metric(st, i); });
+  }
+
+  // moves every particle of `base` by the step `alpha * d` (embedding coordinates
+  // when the policy says so, Eq. 23), projects it onto the surface (Algorithm 1,
+  // last line) and refreshes its metric; writes the result in `out`.
+  void move(const State& base, const std::vector<Vector3>& d, double alpha, State& out) const
+  {
+    out.resize(base.size());
+    parallel_for_each_index<ConcurrencyTag>(base.size(), [&](std::size_t i)
+    {
+      const Vector3 dz = alpha * d[i];
+      const Vector3 dx = ForcePolicy::embedding_step ? Vector3(base.inverse_root[i] * dz)
+                                                     : Vector3(dz - dz.dot(base.normal[i]) * base.normal[i]);
+      const Vector3 q = base.x[i] + dx;
+      const auto proj = m_surface.project(Point_3(q[0], q[1], q[2]), base.location[i]);
+      out.location[i] = proj.second;
+      const Point_3 p = m_surface.point(proj.second);
+      out.x[i] = Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      update_metric(out, i);
+    });
+  }
+
+  // makes sure the neighbour lists hold every pair within the cut-off for `st`
+  void ensure_neighbors(const State& st)
+  {
+    if(m_lists.valid() && m_lists.size() == st.size() && max_skin_displacement(st) < 0.5 * m_s.skin)
+      return;
+    const std::size_t n = st.size();
+    std::vector<Matrix3> A(n);
+    std::vector<double> r(n, m_s.cutoff * m_s.sigma * (m_s.metric_variation + m_s.skin));
+    for(std::size_t i = 0; i < n; ++i)
+      A[i] = query_tensor(st, i);
+    m_lists.template build<ConcurrencyTag>(st.x, A, r);
+    m_query_tensors.swap(A);
+  }
+
+  // energy (Eq. 13) and its gradient with respect to the step variables (Eq. 22,
+  // projected on the tangent plane by Eq. 27); bitwise independent of the thread count.
+  double evaluate(const State& st, std::vector<Vector3>& gradient)
+  {
+    ensure_neighbors(st);
+    const std::size_t n = st.size();
+    gradient.resize(n);
+    m_particle_energy.resize(n);
+    parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t i)
+    {
+      Vector3 g = Vector3::Zero();
+      double e = 0.0;
+      for(const std::uint32_t* it = m_lists.begin(i); it != m_lists.end(i); ++it)
+        accumulate_pair(st, i, *it, e, g);
+      const Vector3& ni = st.normal[i];
+      gradient[i] = g - g.dot(ni) * ni;   // Eq. 27
+      m_particle_energy[i] = e;
+    });
+    double E = 0.0;
+    for(std::size_t i = 0; i < n; ++i)
+      E += m_particle_energy[i];
+    return E;
+  }
+
+  // the pair terms of particle i with neighbour j: Eq. 12 (shifted to vanish at the
+  // cut-off so that the energy is continuous) and the policy's force, Eq. 21 by default
+  void accumulate_pair(const State& st, std::size_t i, std::size_t j, double& e, Vector3& g) const
+  {
+    const Vector3& ni = st.normal[i];
+    const Vector3& nj = st.normal[j];
+    const double c = ni.dot(nj);
+    if(c <= 0.0)
+      return;  // opposite sides of a thin part (PROTOTYPE_LESSONS, lesson 1)
+    const Vector3 v = st.x[j] - st.x[i];
+    const Vector3 nij = (ni + nj).normalized();
+    // pair metric: the mean of the two particles' tensors (the metric at the midpoint
+    // for a linearly interpolated field), restricted to the mean tangent plane
+    const Matrix3 Mij = restrict_to_tangent(0.5 * (st.metric[i] + st.metric[j]), nij);
+    const double d2 = v.dot(Mij * v);
+    if(d2 >= m_cutoff2)
+      return;
+    const double w = std::exp(-d2 * m_inv4s2);
+    e += w - m_energy_shift;
+    if(ForcePolicy::embedding_step)
+      g += (w * m_inv_s2) * ForcePolicy::direction(tangent_sqrt(Mij, nij), Mij, v);
+    else
+      g += (w * m_inv_s2) * ForcePolicy::direction(Matrix3(), Mij, v);
+  }
+
+  // largest displacement since the last list build, in units of cutoff * sigma,
+  // measured with each particle's query tensor
+  double max_skin_displacement(const State& st) const
+  {
+    const std::vector<Vector3>& ref = m_lists.reference_positions();
+    double m = 0.0;
+    for(std::size_t i = 0; i < st.size(); ++i)
+    {
+      const Vector3 d = st.x[i] - ref[i];
+      m = std::max(m, d.dot(m_query_tensors[i] * d));
+    }
+    return std::sqrt(m) / (m_s.cutoff * m_s.sigma);
+  }
+
+  // the full-rank tensor of the neighbour query of particle i: its metric plus its
+  // smallest tangent eigenvalue along the normal (a ball of the largest tangent
+  // semi-axis in that direction, so that a curved neighbourhood is not cut off)
+  static Matrix3 query_tensor(const State& st, std::size_t i)
+  {
+    const double lmin = tangent_eigenvalues(st.metric[i]).first;
+    return st.metric[i] + lmin * st.normal[i] * st.normal[i].transpose();
+  }
+
+  // a displacement dx of particle i in the optimizer's step coordinates (the inverse
+  // of the map used by move(): embedding coordinates Q_i dx for Eq. 21)
+  static Vector3 step_coordinates(const State& st, std::size_t i, const Vector3& dx)
+  {
+    const Vector3 t = dx - dx.dot(st.normal[i]) * st.normal[i];
+    return ForcePolicy::embedding_step ? Vector3(st.root[i] * t) : t;
+  }
+
+  // largest norm of a step direction in metric units (embedding coordinates)
+  double max_metric_norm(const State& st, const std::vector<Vector3>& d) const
+  {
+    double m = 0.0;
+    for(std::size_t i = 0; i < st.size(); ++i)
+    {
+      const double l2 = ForcePolicy::embedding_step ? d[i].squaredNorm() : d[i].dot(st.metric[i] * d[i]);
+      m = std::max(m, l2);
+    }
+    return std::sqrt(m);
+  }
+
+private:
+  static std::string bad_tensor_message(const Matrix3& M, const Point_3& p)
+  {
+    std::ostringstream os;
+    os.precision(6);
+    os << "the metric at (" << p << ") is not a finite symmetric tensor that is positive definite"
+       << " in the tangent plane: [" << M(0,0) << ' ' << M(0,1) << ' ' << M(0,2) << "; "
+       << M(1,0) << ' ' << M(1,1) << ' ' << M(1,2) << "; " << M(2,0) << ' ' << M(2,1) << ' ' << M(2,2) << ']';
+    return os.str();
+  }
+
+  const SurfaceTraits& m_surface;
+  const MetricField& m_metric;
+  Settings m_s;
+  double m_cutoff2, m_inv4s2, m_inv_s2, m_energy_shift;
+  Neighbor_lists m_lists;
+  std::vector<Matrix3> m_query_tensors;
+  std::vector<double> m_particle_energy;
+};
+
+} // namespace internal
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_PARTICLE_SYSTEM_H

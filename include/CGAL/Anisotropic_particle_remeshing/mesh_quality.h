@@ -1,0 +1,493 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_MESH_QUALITY_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_MESH_QUALITY_H
+
+#include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/number_utils.h>
+#include <CGAL/tags.h>
+
+#include <Eigen/Core>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// Options of `compute_mesh_quality()` and `compute_mesh_quality_6d()`.
+struct Quality_options
+{
+  /// width of the bins of the angle histogram, in degrees (the paper's figures use 1);
+  /// the histogram has `ceil(180 / histogram_bin_width_deg)` bins
+  double histogram_bin_width_deg = 1.0;
+};
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// The triangle quality measures of the paper's Sec. 4.5 (after Frey and Borouchaki 1997),
+/// computed on the triangles mapped to the embedding space.  Per-face vectors are indexed
+/// by the face index (`CGAL::get_initialized_face_index_map()`, i.e. the order of
+/// `faces(tm)` for a mesh without garbage).  A degenerate mapped triangle has G = 0, a
+/// minimal angle of 0 and a mapped area of 0.  Everything is 0 for a mesh without faces.
+struct Mesh_quality
+{
+  /// number of triangles n_t
+  std::size_t number_of_triangles = 0;
+
+  /// per face: G = 2 sqrt(3) S / (p h) (S area, p half-perimeter, h longest edge)
+  std::vector<double> G;
+  /// per face: the minimal angle, in degrees
+  std::vector<double> min_angle_deg;
+  /// per face: the area of the mapped triangle
+  std::vector<double> mapped_area;
+  /// per face: G_area = mapped area / mean mapped area (Eq. 29)
+  std::vector<double> G_area;
+
+  double G_min = 0.;            ///< minimum of G
+  double G_avg = 0.;            ///< mean of G
+  double theta_min_deg = 0.;    ///< smallest minimal angle of all triangles, in degrees
+  double theta_avg_deg = 0.;    ///< mean over the triangles of their minimal angle, in degrees
+  double percent_min_angle_below_30 = 0.; ///< percentage of triangles whose minimal angle is < 30 degrees
+
+  double G_area_min = 0.;       ///< minimum of G_area
+  double G_area_avg = 0.;       ///< mean of G_area (1 unless all areas are 0)
+  double G_area_max = 0.;       ///< maximum of G_area
+  double G_area_std = 0.;       ///< population standard deviation of G_area
+
+  /// width of the histogram bins, in degrees
+  double histogram_bin_width_deg = 1.0;
+  /// histogram of ALL angles (3 per triangle): bin `i` counts the angles in
+  /// `[i w, (i+1) w)`, an angle of exactly 180 degrees goes to the last bin
+  std::vector<std::size_t> angle_histogram;
+};
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// Topological summary of a polygon mesh.  Only `valid` and `isolated_vertices` are
+/// computed for a mesh that is not valid; note that `CGAL::is_valid_polygon_mesh()`
+/// rejects isolated vertices (vertices without incident face).
+struct Topology_summary
+{
+  /// `CGAL::is_valid_polygon_mesh()`
+  bool valid = false;
+  /// valid and without non-manifold vertex (a halfedge data structure cannot hold a
+  /// non-manifold edge)
+  bool manifold = false;
+
+  std::size_t number_of_vertices = 0; ///< vertices
+  std::size_t number_of_edges = 0;    ///< edges
+  std::size_t number_of_faces = 0;    ///< faces
+  std::size_t isolated_vertices = 0;  ///< vertices without incident face
+
+  /// number of face-connected components (`PMP::connected_components()`)
+  std::size_t components = 0;
+  /// number of border cycles (`PMP::extract_boundary_cycles()`)
+  std::size_t boundary_loops = 0;
+  /// chi = V - E + F
+  long euler_characteristic = 0;
+  /// total genus, the sum over the components of g_c = (2 - chi_c - b_c) / 2, which
+  /// equals (2 C - chi - B) / 2; meaningful only for a manifold mesh
+  long genus = 0;
+  /// one (genus, boundary loops) pair per component, sorted
+  std::vector<std::pair<long, std::size_t> > component_signatures;
+};
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// Options of `hausdorff_percent_bbox_diagonal()`.
+struct Hausdorff_options
+{
+  /// seed of the random sampling, so that results are reproducible
+  unsigned int random_seed = 0;
+  /// random points sampled on the faces, and again on the edges, of each mesh, in
+  /// addition to its vertices; 0 means CGAL's default (as many as the mesh has vertices)
+  std::size_t number_of_samples = 0;
+};
+
+namespace internal {
+
+typedef Eigen::Matrix<double, 6, 1> Vector6;
+
+// Reads a per-vertex value from a callable `f(v)` or from a readable property map `get(f, v)`.
+template <typename ValueOfVertex, typename Key>
+auto value_of_vertex(const ValueOfVertex& f, const Key& k)
+{
+  if constexpr(std::is_invocable<const ValueOfVertex&, const Key&>::value)
+    return f(k);
+  else
+    return get(f, k);
+}
+
+template <typename Point>
+Vector3 to_eigen(const Point& p)
+{
+  return Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
+inline double rad_to_deg(double a) { return a * (180.0 / 3.14159265358979323846); }
+
+// Shape measures of one triangle.
+struct Triangle_measures
+{
+  double G = 0.;
+  double area = 0.;
+  std::array<double, 3> angle_deg = {{0., 0., 0.}};
+  double min_angle_deg() const { return *std::min_element(angle_deg.begin(), angle_deg.end()); }
+};
+
+// Measures of the triangle (a, a + u, a + v), given the Gram matrix of its edge vectors
+// (g_uu = u.u, g_uv = u.v, g_vv = v.v) and twice its area |u ^ v| (passed separately as
+// it can be computed without the cancellation of sqrt(g_uu g_vv - g_uv^2)).  Working from
+// the Gram matrix serves the 3D mapped triangles and the 6D triangles alike.
+inline Triangle_measures measure_triangle(double g_uu, double g_uv, double g_vv, double twice_area)
+{
+  Triangle_measures m;
+  const double l_ab = std::sqrt(std::max(0., g_uu));
+  const double l_ac = std::sqrt(std::max(0., g_vv));
+  const double l_bc = std::sqrt(std::max(0., g_uu + g_vv - 2. * g_uv));
+  m.area = 0.5 * twice_area;
+  // angles at a, b, c from atan2(|cross|, dot): accurate for flat and for obtuse angles
+  m.angle_deg[0] = rad_to_deg(std::atan2(twice_area, g_uv));
+  m.angle_deg[1] = rad_to_deg(std::atan2(twice_area, g_uu - g_uv));
+  m.angle_deg[2] = rad_to_deg(std::atan2(twice_area, g_vv - g_uv));
+  const double p = 0.5 * (l_ab + l_ac + l_bc);
+  const double h = (std::max)({l_ab, l_ac, l_bc});
+  if(twice_area > 0. && p * h > 0.)
+    m.G = 2. * std::sqrt(3.) * m.area / (p * h);
+  return m;
+}
+
+// |u ^ v| in R^6 by Lagrange's identity, sum_{i<j} (u_i v_j - u_j v_i)^2.
+inline double twice_area_6d(const Vector6& u, const Vector6& v)
+{
+  double s = 0.;
+  for(int i = 0; i < 6; ++i)
+    for(int j = i + 1; j < 6; ++j)
+    {
+      const double c = u[i] * v[j] - u[j] * v[i];
+      s += c * c;
+    }
+  return std::sqrt(s);
+}
+
+// The triangle (a, b, c) of R^3 mapped by Q'_T = sqrt(M_T) restricted to its plane (Sec. 4.5):
+// this handles full tensors, rank-2 surface metrics (Eq. 30) and planar metrics null along z.
+inline Triangle_measures measure_mapped_triangle(const Vector3& a, const Vector3& b, const Vector3& c,
+                                                 const Matrix3& M_T)
+{
+  const Vector3 u = b - a, v = c - a;
+  const Vector3 n = u.cross(v);
+  const double nn = n.norm();
+  if(!(nn > 0.)) // degenerate in R^3, hence after any linear map: lengths from the quadratic form
+    return measure_triangle(u.dot(M_T * u), u.dot(M_T * v), v.dot(M_T * v), 0.);
+  const Vector3 n_T = n / nn;
+  const Matrix3 Q = tangent_sqrt(restrict_to_tangent(M_T, n_T), n_T);
+  const Vector3 qu = Q * u, qv = Q * v;
+  return measure_triangle(qu.squaredNorm(), qu.dot(qv), qv.squaredNorm(), qu.cross(qv).norm());
+}
+
+inline Triangle_measures measure_triangle_6d(const Vector6& a, const Vector6& b, const Vector6& c)
+{
+  const Vector6 u = b - a, v = c - a;
+  return measure_triangle(u.squaredNorm(), u.dot(v), v.squaredNorm(), twice_area_6d(u, v));
+}
+
+inline void init_quality(Mesh_quality& q, std::size_t nf, const Quality_options& options)
+{
+  CGAL_precondition(options.histogram_bin_width_deg > 0.);
+  q = Mesh_quality();
+  q.number_of_triangles = nf;
+  q.G.assign(nf, 0.);
+  q.min_angle_deg.assign(nf, 0.);
+  q.mapped_area.assign(nf, 0.);
+  q.histogram_bin_width_deg = options.histogram_bin_width_deg;
+  q.angle_histogram.assign(static_cast<std::size_t>(
+    std::ceil(180.0 / options.histogram_bin_width_deg - 1e-9)), 0);
+}
+
+inline void record_triangle(Mesh_quality& q, std::size_t i, const Triangle_measures& m)
+{
+  q.G[i] = m.G;
+  q.min_angle_deg[i] = m.min_angle_deg();
+  q.mapped_area[i] = m.area;
+  const std::size_t nb = q.angle_histogram.size();
+  for(double a : m.angle_deg)
+  {
+    const double b = std::floor(a / q.histogram_bin_width_deg);
+    const std::size_t bin = b <= 0. ? 0 : (std::min)(static_cast<std::size_t>(b), nb - 1);
+    ++q.angle_histogram[bin];
+  }
+}
+
+inline void finish_quality(Mesh_quality& q)
+{
+  const std::size_t n = q.number_of_triangles;
+  if(n == 0)
+    return;
+  const double dn = static_cast<double>(n);
+  q.G_min = *std::min_element(q.G.begin(), q.G.end());
+  q.theta_min_deg = *std::min_element(q.min_angle_deg.begin(), q.min_angle_deg.end());
+  double sum_G = 0., sum_theta = 0., sum_area = 0.;
+  std::size_t below_30 = 0;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    sum_G += q.G[i];
+    sum_theta += q.min_angle_deg[i];
+    sum_area += q.mapped_area[i];
+    if(q.min_angle_deg[i] < 30.)
+      ++below_30;
+  }
+  q.G_avg = sum_G / dn;
+  q.theta_avg_deg = sum_theta / dn;
+  q.percent_min_angle_below_30 = 100. * static_cast<double>(below_30) / dn;
+
+  // Eq. 29: G_area = |T_i| / (sum_j |T_j| / n_t)
+  const double mean_area = sum_area / dn;
+  q.G_area.assign(n, 0.);
+  if(!(mean_area > 0.))
+    return;
+  double sum = 0., sum_sq = 0.;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    q.G_area[i] = q.mapped_area[i] / mean_area;
+    sum += q.G_area[i];
+  }
+  q.G_area_avg = sum / dn;
+  for(double g : q.G_area)
+    sum_sq += (g - q.G_area_avg) * (g - q.G_area_avg);
+  q.G_area_std = std::sqrt(sum_sq / dn);
+  q.G_area_min = *std::min_element(q.G_area.begin(), q.G_area.end());
+  q.G_area_max = *std::max_element(q.G_area.begin(), q.G_area.end());
+}
+
+// Runs `measure(v0, v1, v2)` on every face and gathers the statistics.
+template <typename TriangleMesh, typename MeasureFace>
+Mesh_quality mesh_quality_impl(const TriangleMesh& tm, const Quality_options& options,
+                               const MeasureFace& measure)
+{
+  CGAL_precondition(CGAL::is_triangle_mesh(tm));
+  const auto fimap = CGAL::get_initialized_face_index_map(tm);
+  Mesh_quality q;
+  init_quality(q, static_cast<std::size_t>(std::distance(faces(tm).begin(), faces(tm).end())), options);
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    record_triangle(q, static_cast<std::size_t>(get(fimap, f)),
+                    measure(source(h, tm), target(h, tm), target(next(h, tm), tm)));
+  }
+  finish_quality(q);
+  return q;
+}
+
+} // namespace internal
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// computes the quality measures of the paper's Sec. 4.5 on the output mesh `out`: each
+/// triangle is mapped by Q'_T = sqrt(M_T), M_T the mean of its three vertex tensors,
+/// restricted to the triangle's plane (`internal::tangent_sqrt(internal::restrict_to_tangent(M_T, n_T), n_T)`,
+/// n_T the triangle's unit normal), then measured as an isotropic triangle.  The mapped
+/// triangle's edge lengths are the metric lengths sqrt(e^T M_T e), so full tensors,
+/// rank-2 surface metrics (Eq. 30) and planar metrics null along z are all handled.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles, with an
+///         internal vertex point property map
+/// \tparam VertexMetricMap a callable `metric_of_vertex(v)`, or else a readable property
+///         map `get(metric_of_vertex, v)`, taking a `vertex_descriptor` and returning
+///         (something convertible to) the `Eigen::Matrix3d` metric tensor at `v`
+template <typename TriangleMesh, typename VertexMetricMap>
+Mesh_quality compute_mesh_quality(const TriangleMesh& out, VertexMetricMap metric_of_vertex,
+                                  const Quality_options& options = Quality_options())
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  const auto vpm = get(CGAL::vertex_point, out);
+  return internal::mesh_quality_impl(out, options,
+    [&](vertex_descriptor a, vertex_descriptor b, vertex_descriptor c)
+    {
+      const internal::Matrix3 Ma = internal::value_of_vertex(metric_of_vertex, a);
+      const internal::Matrix3 Mb = internal::value_of_vertex(metric_of_vertex, b);
+      const internal::Matrix3 Mc = internal::value_of_vertex(metric_of_vertex, c);
+      return internal::measure_mapped_triangle(internal::to_eigen(get(vpm, a)),
+                                               internal::to_eigen(get(vpm, b)),
+                                               internal::to_eigen(get(vpm, c)),
+                                               (Ma + Mb + Mc) / 3.);
+    });
+}
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// computes the quality measures of Sec. 4.5 for the 6D mode (Sec. 4.4): each triangle is
+/// measured directly in R^6 with the images phi(v) = [x, s n] of its vertices (angles and
+/// area from the Gram matrix of its edge vectors).  With s = 0 this equals
+/// `compute_mesh_quality()` with the identity metric.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam VertexPoint6Map a callable `phi_of_vertex(v)`, or else a readable property map
+///         `get(phi_of_vertex, v)`, returning (something convertible to)
+///         `Eigen::Matrix<double, 6, 1>`
+template <typename TriangleMesh, typename VertexPoint6Map>
+Mesh_quality compute_mesh_quality_6d(const TriangleMesh& out, VertexPoint6Map phi_of_vertex,
+                                     const Quality_options& options = Quality_options())
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  return internal::mesh_quality_impl(out, options,
+    [&](vertex_descriptor a, vertex_descriptor b, vertex_descriptor c)
+    {
+      return internal::measure_triangle_6d(internal::value_of_vertex(phi_of_vertex, a),
+                                           internal::value_of_vertex(phi_of_vertex, b),
+                                           internal::value_of_vertex(phi_of_vertex, c));
+    });
+}
+
+namespace internal {
+
+// Per-component element counts, for the per-component genus.
+struct Component_counts
+{
+  long v = 0, e = 0, f = 0;
+  std::size_t b = 0;
+};
+
+template <typename TriangleMesh, typename FaceIndexMap>
+std::size_t face_side_of(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
+                         const TriangleMesh& tm, const FaceIndexMap& fimap,
+                         const std::vector<std::size_t>& fcc)
+{
+  if(is_border(h, tm))
+    h = opposite(h, tm);
+  return fcc[get(fimap, face(h, tm))];
+}
+
+} // namespace internal
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// returns the topology of `tm`: validity, manifoldness (`PMP::non_manifold_vertices()`,
+/// the linear-time version of `PMP::is_non_manifold_vertex()`), connected components,
+/// boundary loops, Euler characteristic and genus.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+template <typename TriangleMesh>
+Topology_summary topology_summary(const TriangleMesh& tm)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor   vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor     face_descriptor;
+
+  Topology_summary t;
+  for(vertex_descriptor v : vertices(tm))
+    if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge())
+      ++t.isolated_vertices;
+  t.valid = CGAL::is_valid_polygon_mesh(tm);
+  if(!t.valid) // the traversals below may not terminate on an invalid structure
+    return t;
+  std::vector<halfedge_descriptor> nm; // one halfedge per umbrella of a non-manifold vertex
+  PMP::non_manifold_vertices(tm, std::back_inserter(nm));
+  t.manifold = nm.empty();
+
+  const auto fimap = CGAL::get_initialized_face_index_map(tm);
+  std::vector<std::size_t> fcc(static_cast<std::size_t>(std::distance(faces(tm).begin(), faces(tm).end())));
+  t.components = PMP::connected_components(tm, boost::make_iterator_property_map(fcc.begin(), fimap),
+                                           CGAL::parameters::face_index_map(fimap));
+  std::vector<internal::Component_counts> cc(t.components);
+
+  for(face_descriptor f : faces(tm)) { ++cc[fcc[get(fimap, f)]].f; ++t.number_of_faces; }
+  for(auto e : edges(tm)) { ++cc[internal::face_side_of(halfedge(e, tm), tm, fimap, fcc)].e; ++t.number_of_edges; }
+  for(vertex_descriptor v : vertices(tm)) // a valid mesh has no isolated vertex
+  {
+    ++cc[internal::face_side_of(halfedge(v, tm), tm, fimap, fcc)].v;
+    ++t.number_of_vertices;
+  }
+  std::vector<halfedge_descriptor> cycles;
+  PMP::extract_boundary_cycles(tm, std::back_inserter(cycles));
+  for(halfedge_descriptor h : cycles)
+    ++cc[internal::face_side_of(h, tm, fimap, fcc)].b;
+  t.boundary_loops = cycles.size();
+
+  t.euler_characteristic = static_cast<long>(t.number_of_vertices) - static_cast<long>(t.number_of_edges)
+                         + static_cast<long>(t.number_of_faces);
+  for(const internal::Component_counts& c : cc)
+  {
+    const long g = (2 - (c.v - c.e + c.f) - static_cast<long>(c.b)) / 2;
+    t.genus += g;
+    t.component_signatures.emplace_back(g, c.b);
+  }
+  std::sort(t.component_signatures.begin(), t.component_signatures.end());
+  return t;
+}
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// returns whether two summaries describe the same surface topology: same manifoldness,
+/// number of components, boundary loops, Euler characteristic, genus and multiset of
+/// per-component (genus, boundary loops).
+inline bool same_topology(const Topology_summary& a, const Topology_summary& b)
+{
+  return a.valid == b.valid && a.manifold == b.manifold && a.components == b.components
+      && a.boundary_loops == b.boundary_loops && a.euler_characteristic == b.euler_characteristic
+      && a.genus == b.genus && a.component_signatures == b.component_signatures
+      && a.isolated_vertices == b.isolated_vertices;
+}
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// returns the two-sided Hausdorff distance between `a` (the output) and `b` (the input)
+/// in percent of the length of the diagonal of the bounding box of `b`.
+///
+/// Uses `PMP::approximate_symmetric_Hausdorff_distance()` (random uniform sampling of
+/// vertices, edges and faces, then exact closest points in an AABB tree) with a fixed
+/// seed, so the result is reproducible and a lower bound of the true distance.
+/// `PMP::bounded_error_symmetric_Hausdorff_distance()` was measured too slow to be the
+/// default: on a 40,962-vertex icosphere against an 8,066-vertex UV sphere it took 5 s
+/// with an error bound of 1e-3 of the diagonal (and returned the bound, 0.1 %, not the
+/// 0.017 % distance) and 48 s with 1e-4, against 0.7 s here for the same 0.0173 %.  The
+/// paper's distances are about 1e-3 % (Table 3), far below any affordable bound.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag` (the distance queries run in parallel)
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \pre `a` and `b` are non-empty triangle meshes
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename TriangleMesh>
+double hausdorff_percent_bbox_diagonal(const TriangleMesh& a, const TriangleMesh& b,
+                                       const Hausdorff_options& options = Hausdorff_options())
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const CGAL::Bbox_3 box = PMP::bbox(b);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin())
+                                  + CGAL::square(box.ymax() - box.ymin())
+                                  + CGAL::square(box.zmax() - box.zmin()));
+  if(!(diagonal > 0.))
+    return 0.;
+  const auto np = CGAL::parameters::random_seed(options.random_seed)
+                    .number_of_points_on_faces(options.number_of_samples)
+                    .number_of_points_on_edges(options.number_of_samples);
+  const double d = PMP::approximate_symmetric_Hausdorff_distance<ConcurrencyTag>(a, b, np, np);
+  return 100. * d / diagonal;
+}
+
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_MESH_QUALITY_H
