@@ -1,2 +1,296 @@
-// placeholder: tests of this theme are added by their owner
+// Tests of the particle optimizer (Algorithm 1): initialization density, the regular
+// hexagonal pattern of Fig. 5 under strong uniform stretch, particles kept on the
+// surface, energy decrease, determinism, and errors on bad input.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <CGAL/Anisotropic_particle_remesher.h>
+#include <CGAL/Anisotropic_particle_remeshing/Function_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3>                      Mesh;
+namespace APR = CGAL::Anisotropic_particle_remeshing;
+using APR::internal::Matrix3;
+
+Mesh planar_rectangle(double w, double h, std::size_t nx, std::size_t ny)
+{
+  Mesh m;
+  CGAL::make_grid(nx, ny, m, [&](std::size_t a, std::size_t b)
+                  { return K::Point_3(w * double(a) / double(nx), h * double(b) / double(ny), 0.0); }, true);
+  return m;
+}
+
+// a closed surface: the unit sphere as a subdivided octahedron (projected midpoints)
+Mesh unit_sphere(int level)
+{
+  std::vector<K::Point_3> pts = {{1,0,0},{-1,0,0},{0,1,0},{0,-1,0},{0,0,1},{0,0,-1}};
+  std::vector<std::array<std::size_t,3> > tris = {{0,2,4},{2,1,4},{1,3,4},{3,0,4},{2,0,5},{1,2,5},{3,1,5},{0,3,5}};
+  for(int l = 0; l < level; ++l)
+  {
+    std::map<std::pair<std::size_t,std::size_t>, std::size_t> mid;
+    auto midpoint = [&](std::size_t a, std::size_t b)
+    {
+      auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if(it != mid.end()) return it->second;
+      K::Vector_3 v = (pts[a] - CGAL::ORIGIN) + (pts[b] - CGAL::ORIGIN);
+      v = v / std::sqrt(v.squared_length());
+      pts.push_back(CGAL::ORIGIN + v);
+      return mid[key] = pts.size() - 1;
+    };
+    std::vector<std::array<std::size_t,3> > next;
+    for(const auto& t : tris)
+    {
+      const std::size_t a = midpoint(t[0], t[1]), b = midpoint(t[1], t[2]), c = midpoint(t[2], t[0]);
+      next.push_back({t[0], a, c}); next.push_back({a, t[1], b});
+      next.push_back({c, b, t[2]}); next.push_back({a, b, c});
+    }
+    tris.swap(next);
+  }
+  Mesh m;
+  std::vector<Mesh::Vertex_index> vs;
+  for(const auto& p : pts) vs.push_back(m.add_vertex(p));
+  for(const auto& t : tris) m.add_face(vs[t[0]], vs[t[1]], vs[t[2]]);
+  return m;
+}
+
+Matrix3 planar_metric(double a, double b, double c) { return APR::internal::lift_planar_tensor(a, b, c); }
+
+struct Recording_visitor
+{
+  std::vector<double> energies;
+  std::function<void(const APR::Iteration_info&)> check;
+  int stop_after = -1;
+  bool on_iteration(const APR::Iteration_info& info)
+  {
+    energies.push_back(info.energy);
+    if(check) check(info);
+    return stop_after < 0 || info.iteration < stop_after;
+  }
+};
+
+} // namespace
+
+// Fig. 5 setting: the rectangle [0, 1/S] x [0, 1] with the uniform metric diag(S^2, 1)
+// is the unit square in the embedding.  Away from the boundary the optimized particles
+// form a regular hexagonal pattern: nearest-neighbour distances (in the metric) with a
+// coefficient of variation below 0.05, and at least 85 % of the particles with exactly
+// 6 neighbours within 1.3 times the median nearest-neighbour distance.
+class Stretched_rectangle : public ::testing::TestWithParam<double> {};
+
+TEST_P(Stretched_rectangle, HexagonalPattern)
+{
+  const double S = GetParam();
+  const Mesh m = planar_rectangle(1.0 / S, 1.0, 40, 40);
+  const APR::Uniform_metric_field metric(planar_metric(S * S, 0.0, 1.0));
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(m, metric);
+  r.initialize_particles(1000, CGAL::parameters::random_seed(7));
+  const auto res = r.optimize(CGAL::parameters::number_of_iterations(120));
+  EXPECT_LT(res.energy_final, res.energy_initial);
+
+  std::vector<std::array<double, 2> > y;   // embedding coordinates
+  for(const auto& p : r.particle_points()) y.push_back({{S * p.x(), p.y()}});
+  const std::size_t n = y.size();
+  auto dist = [&](std::size_t i, std::size_t j) { return std::hypot(y[i][0] - y[j][0], y[i][1] - y[j][1]); };
+  std::vector<double> nn(n, std::numeric_limits<double>::max());
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t j = 0; j < n; ++j)
+      if(i != j) nn[i] = std::min(nn[i], dist(i, j));
+  std::vector<double> sorted = nn;
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const double median = sorted[n / 2];
+  double sum = 0, sum2 = 0;
+  std::size_t interior = 0, six = 0;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(std::min({y[i][0], 1.0 - y[i][0], y[i][1], 1.0 - y[i][1]}) <= 0.15) continue;
+    ++interior;
+    sum += nn[i]; sum2 += nn[i] * nn[i];
+    std::size_t k = 0;
+    for(std::size_t j = 0; j < n; ++j)
+      if(j != i && dist(i, j) < 1.3 * median) ++k;
+    if(k == 6) ++six;
+  }
+  ASSERT_GT(interior, 400u);
+  const double mean = sum / double(interior);
+  const double cv = std::sqrt(std::max(0.0, sum2 / double(interior) - mean * mean)) / mean;
+  std::cout << "S = " << S << ": iterations " << res.iterations << ", interior particles " << interior
+            << ", nearest-neighbour CV " << cv << ", six neighbours " << double(six) / double(interior) << std::endl;
+  EXPECT_LT(cv, 0.05) << "S = " << S;
+  EXPECT_GE(double(six) / double(interior), 0.85) << "S = " << S;
+  // the hexagonal spacing of n particles on the unit square is sqrt(2 / (sqrt(3) n))
+  EXPECT_NEAR(median, std::sqrt(2.0 / (std::sqrt(3.0) * 1000.0)), 0.1 * median);
+}
+
+INSTANTIATE_TEST_SUITE_P(Optimizer, Stretched_rectangle, ::testing::Values(1.0, 10.0, 1000.0));
+
+// Initialization with density proportional to sqrt(det M) (Sec. 4.2): on the unit
+// square with the isotropic metric (1 + 3x) I, the expected fraction of particles in
+// the strip [a, b] is the integral of (1 + 3x) over it divided by 2.5.  Stratified
+// sampling keeps every count well within 3 binomial standard deviations.
+TEST(Optimizer, InitializationFollowsMetricDensity)
+{
+  const Mesh m = planar_rectangle(1.0, 1.0, 50, 50);
+  auto metric = APR::make_function_metric_field([](const K::Point_3& p)
+  { const double r = 1.0 + 3.0 * p.x(); return planar_metric(r, 0.0, r); });
+  CGAL::Anisotropic_particle_remesher<Mesh, decltype(metric)> r(m, metric);
+  const std::size_t n = 20000;
+  r.initialize_particles(n, CGAL::parameters::random_seed(11));
+  EXPECT_NEAR(r.embedded_area(), 2.5, 1e-12);
+  const int strips = 5;
+  std::vector<double> count(strips, 0.0);
+  for(const auto& p : r.particle_points())
+    count[std::min(strips - 1, int(p.x() * strips))] += 1.0;
+  double chi2 = 0.0;
+  for(int s = 0; s < strips; ++s)
+  {
+    const double a = double(s) / strips, b = double(s + 1) / strips;
+    const double prob = ((b - a) + 1.5 * (b * b - a * a)) / 2.5;
+    const double expected = prob * double(n);
+    EXPECT_LT(std::abs(count[s] - expected), 3.0 * std::sqrt(expected * (1 - prob))) << "strip " << s;
+    chi2 += (count[s] - expected) * (count[s] - expected) / expected;
+  }
+  EXPECT_LT(chi2, 13.28);   // chi-square with 4 degrees of freedom at p = 0.01
+  // different seeds give different samples, the same seed the same one
+  CGAL::Anisotropic_particle_remesher<Mesh, decltype(metric)> r2(m, metric);
+  r2.initialize_particles(n, CGAL::parameters::random_seed(11));
+  EXPECT_EQ(r.particle_points(), r2.particle_points());
+  r2.initialize_particles(n, CGAL::parameters::random_seed(12));
+  EXPECT_NE(r.particle_points(), r2.particle_points());
+}
+
+// Every particle lies on the input surface after every iteration: the distance to the
+// input triangles, by a brute-force closest-point query independent of the AABB tree,
+// stays below 1e-9 of the bounding-box diagonal; the energy never increases.
+TEST(Optimizer, ParticlesStayOnSurfaceAndEnergyDecreases)
+{
+  const Mesh m = unit_sphere(3);   // 512 triangles
+  std::vector<K::Triangle_3> tris;
+  for(auto f : faces(m))
+  {
+    auto h = halfedge(f, m);
+    tris.emplace_back(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
+  }
+  const double diag = 2.0 * std::sqrt(3.0);
+  const APR::Uniform_metric_field metric;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(m, metric);
+  r.initialize_particles(300, CGAL::parameters::random_seed(5));
+  Recording_visitor v;
+  double worst = 0.0;
+  int checked = 0;
+  v.check = [&](const APR::Iteration_info& info)
+  {
+    for(const auto& x : *info.positions)
+    {
+      const K::Point_3 p(x[0], x[1], x[2]);
+      double best = std::numeric_limits<double>::max();
+      for(const auto& t : tris) best = std::min(best, CGAL::squared_distance(p, t));
+      worst = std::max(worst, std::sqrt(best));
+    }
+    ++checked;
+  };
+  const auto res = r.optimize(APR::parameters::visitor(std::ref(v), CGAL::parameters::number_of_iterations(40)));
+  EXPECT_EQ(checked, res.iterations);
+  EXPECT_GE(res.iterations, 20);
+  EXPECT_LT(worst, 1e-9 * diag);
+  ASSERT_FALSE(v.energies.empty());
+  EXPECT_LE(v.energies.front(), res.energy_initial);
+  for(std::size_t i = 1; i < v.energies.size(); ++i)
+    EXPECT_LE(v.energies[i], v.energies[i - 1]) << "iteration " << i + 1;
+  EXPECT_LT(res.energy_final, 0.8 * res.energy_initial);
+}
+
+// The visitor can stop the run early.
+TEST(Optimizer, VisitorStopsEarly)
+{
+  const Mesh m = unit_sphere(2);
+  const APR::Uniform_metric_field metric;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(m, metric);
+  r.initialize_particles(200);
+  Recording_visitor v;
+  v.stop_after = 5;
+  const auto res = r.optimize(APR::parameters::visitor(std::ref(v), CGAL::parameters::number_of_iterations(50)));
+  EXPECT_EQ(res.iterations, 5);
+  EXPECT_EQ(res.stop_reason, "visitor");
+  EXPECT_EQ(v.energies.size(), 5u);
+}
+
+// Same seed, same result; one thread and two threads agree bitwise, and so do the
+// sequential and parallel instantiations.
+TEST(Optimizer, DeterministicAndThreadIndependent)
+{
+  const Mesh m = unit_sphere(3);
+  auto metric = APR::make_function_metric_field([](const K::Point_3& p)
+  { Matrix3 M = Matrix3::Identity(); M(0, 0) = 1.0 + 4.0 * p.x() * p.x(); return M; });
+  typedef decltype(metric) Metric;
+  auto run = [&](int threads)
+  {
+    CGAL::Anisotropic_particle_remesher<Mesh, Metric, CGAL::Default, CGAL::Parallel_if_available_tag> r(m, metric);
+    r.initialize_particles(2000, CGAL::parameters::random_seed(3));
+    const auto res = r.optimize(APR::parameters::number_of_threads(threads, CGAL::parameters::number_of_iterations(15)));
+    return std::make_pair(r.particle_points(), res.energy_final);
+  };
+  const auto a = run(1), b = run(2), c = run(1);
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_EQ(a.first, c.first);
+  CGAL::Anisotropic_particle_remesher<Mesh, Metric, CGAL::Default, CGAL::Sequential_tag> s(m, metric);
+  s.initialize_particles(2000, CGAL::parameters::random_seed(3));
+  const auto res = s.optimize(CGAL::parameters::number_of_iterations(15));
+  EXPECT_EQ(s.particle_points(), a.first);
+  EXPECT_EQ(res.energy_final, a.second);
+}
+
+// Bad input gives a clear error.
+TEST(Optimizer, BadInputErrors)
+{
+  const Mesh m = planar_rectangle(1.0, 1.0, 4, 4);
+  auto expect_error = [](auto&& f, const std::string& phrase)
+  {
+    try { f(); ADD_FAILURE() << "no error, expected: " << phrase; }
+    catch(const APR::Bad_input_error& e)
+    { EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what(); }
+  };
+  const APR::Uniform_metric_field good(planar_metric(1.0, 0.0, 1.0));
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(m, good);
+  expect_error([&] { r.initialize_particles(2); }, "number of vertices");
+  expect_error([&] { r.initialize_particles(APR::maximal_number_of_particles + 1); }, "number of vertices");
+  expect_error([&] { r.initialize_particles(10, APR::parameters::kernel_width_factor(-1.0)); }, "kernel width");
+
+  const APR::Uniform_metric_field zero(Matrix3::Zero());
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> rz(m, zero);
+  expect_error([&] { rz.initialize_particles(10); }, "not positive definite");
+
+  const APR::Uniform_metric_field negative(planar_metric(1.0, 0.0, -1.0));
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> rn(m, negative);
+  expect_error([&] { rn.initialize_particles(10); }, "not positive definite");
+
+  auto nan_metric = APR::make_function_metric_field([](const K::Point_3& p)
+  { return planar_metric(p.x() > 0.5 ? std::numeric_limits<double>::quiet_NaN() : 1.0, 0.0, 1.0); });
+  CGAL::Anisotropic_particle_remesher<Mesh, decltype(nan_metric)> rnan(m, nan_metric);
+  expect_error([&] { rnan.initialize_particles(10); }, "not finite");
+
+  auto skew = APR::make_function_metric_field([](const K::Point_3&)
+  { Matrix3 M = planar_metric(1.0, 0.0, 1.0); M(0, 1) = 0.5; return M; });
+  CGAL::Anisotropic_particle_remesher<Mesh, decltype(skew)> rs(m, skew);
+  expect_error([&] { rs.initialize_particles(10); }, "symmetric");
+
+  const Mesh empty;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> re(empty, good);
+  expect_error([&] { re.initialize_particles(10); }, "no faces");
+}

@@ -8,6 +8,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/errors.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/tensor_checks.h>
 
 #include <algorithm>
 #include <cmath>
@@ -38,7 +39,9 @@ std::vector<double> embedded_face_areas(const SurfaceTraits& surface, const Metr
     {
       Location loc(surface.face(i), {{0.0, 0.0, 0.0}});
       loc.second[k] = 1.0;
-      M += metric(loc, surface.face_points(i)[k]);
+      const Matrix3 Mk = metric(loc, surface.face_points(i)[k]);
+      check_tensor(Mk, n, surface.face_points(i)[k]);
+      M += Mk;
     }
     const double det = tangent_determinant(restrict_to_tangent(M / 3.0, n));
     w[i] = surface.face_area(i) * std::sqrt(std::max(0.0, det));

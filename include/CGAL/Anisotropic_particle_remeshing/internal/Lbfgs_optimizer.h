@@ -32,6 +32,8 @@ struct Iteration_info
   int evaluations = 0;            ///< energy evaluations in this iteration
   bool restarted = false;         ///< whether the L-BFGS memory was reset
   double elapsed = 0.0;           ///< seconds since the optimization started
+  /// the particle positions after the iteration (valid during the call only)
+  const std::vector<Eigen::Vector3d>* positions = nullptr;
 };
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
@@ -216,6 +218,7 @@ Optimization_result lbfgs_optimize(System& sys, State& st, const Lbfgs_settings&
     info.max_displacement = std::sqrt(max_move2) / sigma;
     info.step = alpha;
     info.elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    info.positions = &st.x;
     res.iterations = k;
     if(!visitor.on_iteration(info)) { res.stop_reason = "visitor"; break; }
     if(max_norm(g) * sigma <= s.gradient_tolerance * g_scale) { res.stop_reason = "gradient"; res.converged = true; break; }

@@ -9,6 +9,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/internal/Neighbor_lists.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/tensor_checks.h>
 
 #include <Eigen/Core>
 
@@ -81,12 +82,9 @@ public:
     const Point_3 p(st.x[i][0], st.x[i][1], st.x[i][2]);
     const Vector3& n = m_surface.normal(st.location[i]);
     const Matrix3 raw = m_metric(st.location[i], p);
+    check_tensor(raw, n, p);
     st.normal[i] = n;
     st.metric[i] = restrict_to_tangent(raw, n);
-    const std::pair<double, double> ev = tangent_eigenvalues(st.metric[i]);
-    if(!raw.allFinite() || !(ev.first > 1e-12 * ev.second) || !(ev.second > 0.0)
-       || !((raw - raw.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * raw.cwiseAbs().maxCoeff()))
-      throw Bad_input_error(bad_tensor_message(raw, p));
     st.root[i] = tangent_sqrt(st.metric[i], n);
     st.inverse_root[i] = tangent_inverse(st.root[i], n);
   }
@@ -223,16 +221,6 @@ public:
   }
 
 private:
-  static std::string bad_tensor_message(const Matrix3& M, const Point_3& p)
-  {
-    std::ostringstream os;
-    os.precision(6);
-    os << "the metric at (" << p << ") is not a finite symmetric tensor that is positive definite"
-       << " in the tangent plane: [" << M(0,0) << ' ' << M(0,1) << ' ' << M(0,2) << "; "
-       << M(1,0) << ' ' << M(1,1) << ' ' << M(1,2) << "; " << M(2,0) << ' ' << M(2,1) << ' ' << M(2,2) << ']';
-    return os.str();
-  }
-
   const SurfaceTraits& m_surface;
   const MetricField& m_metric;
   Settings m_s;
