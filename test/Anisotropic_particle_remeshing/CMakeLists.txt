@@ -14,7 +14,8 @@ add_executable(test_apr_core
   test_curvature_metric.cpp)
 # Mesh extraction (restricted Voronoi dual) and its guarantees.
 add_executable(test_apr_mesh
-  test_dual.cpp)
+  test_dual.cpp
+  test_quality.cpp)
 
 foreach(t test_apr_core test_apr_mesh)
   target_link_libraries(${t} PRIVATE CGAL::Anisotropic_particle_remeshing GTest::gtest_main)

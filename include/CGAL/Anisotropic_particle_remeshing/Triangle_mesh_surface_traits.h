@@ -17,6 +17,7 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -144,9 +145,18 @@ public:
   }
 
   /// the same, with `hint` a location on the surface close to the answer (for
-  /// example the previous location of a moving particle), which speeds the query up.
+  /// example the previous location of a moving particle).  The answer is first
+  /// sought by walking from the hint's face across the edges that the point's
+  /// barycentric coordinates point to, and accepted when it is the closest point of
+  /// the face (or edge) it lands on; otherwise the AABB tree answers, with the hint
+  /// as its initial bound.  For the small moves of an optimizer this finds the local
+  /// closest point in a few hundred nanoseconds and never jumps to another sheet of
+  /// the surface that happens to be as close.
   std::pair<Point_3, Location> project(const Point_3& q, const Location& hint) const
   {
+    std::pair<Point_3, Location> result;
+    if(walk(to_eigen(q), face_index(hint.first), result))
+      return result;
     const typename AABB_tree::Point_and_primitive_id h(point(hint), hint.first);
     const auto pp = m_tree->closest_point_and_primitive(q, h);
     return std::make_pair(pp.first, clamp(locate_in_face(pp.first, pp.second)));
@@ -167,6 +177,54 @@ public:
   /// @}
 
 private:
+  // coordinates (u, v) of the projection of q onto the plane of face i, in the frame
+  // (c0; c1 - c0, c2 - c0); the barycentric coordinates are (1 - u - v, u, v)
+  std::array<double, 3> plane_barycentric(const Vector3& q, std::size_t i) const
+  {
+    const Face_frame& F = m_frames[i];
+    const Vector3 d = q - F.origin;
+    const double r1 = F.e1.dot(d), r2 = F.e2.dot(d);
+    const double u = F.g11 * r1 + F.g12 * r2, v = F.g12 * r1 + F.g22 * r2;
+    return {{1.0 - u - v, u, v}};
+  }
+
+  bool walk(const Vector3& q, std::size_t f, std::pair<Point_3, Location>& result) const
+  {
+    std::size_t prev = std::size_t(-1);
+    for(int step = 0; step < 16; ++step)
+    {
+      if(m_frames[f].degenerate) return false;
+      std::array<double, 3> b = plane_barycentric(q, f);
+      const int k = int(std::min_element(b.begin(), b.end()) - b.begin());
+      if(b[k] >= 0.0)
+        return finish(f, b, result);
+      const int e = (k + 1) % 3;                  // the edge opposite corner k
+      const std::size_t g = m_neighbors[f][e];
+      if(g == std::size_t(-1)) return false;      // border: let the tree clamp
+      if(g == prev)
+      {
+        // q is beyond both faces of edge e: its closest point is on the edge
+        const int a = e, c = (e + 1) % 3;
+        const Vector3 pa = to_eigen(m_corners[f][a]), pc = to_eigen(m_corners[f][c]);
+        const double t = (q - pa).dot(pc - pa) / (pc - pa).squaredNorm();
+        if(!(t >= 0.0 && t <= 1.0)) return false;
+        b = {{0.0, 0.0, 0.0}};
+        b[a] = 1.0 - t; b[c] = t;
+        return finish(f, b, result);
+      }
+      prev = f;
+      f = g;
+    }
+    return false;
+  }
+
+  bool finish(std::size_t f, const std::array<double, 3>& b, std::pair<Point_3, Location>& result) const
+  {
+    result.second = Location(m_faces[f], b);
+    result.first = point(result.second);
+    return true;
+  }
+
   // barycentric coordinates of a closest point may be slightly negative by round-off
   static Location clamp(Location loc)
   {
@@ -186,6 +244,8 @@ private:
     m_normals.resize(nf);
     m_corners.resize(nf);
     m_face_vertices.resize(nf);
+    m_frames.resize(nf);
+    m_neighbors.resize(nf);
     m_total_area = 0.0;
     CGAL::Bbox_3 bb;
     for(face_descriptor f : faces(tm))
@@ -205,6 +265,18 @@ private:
       m_areas[i] = 0.5 * len;
       m_normals[i] = len > 0.0 ? Vector3(cr / len) : Vector3(Vector3::Zero());
       m_total_area += m_areas[i];
+      Face_frame& F = m_frames[i];
+      F.origin = a; F.e1 = b - a; F.e2 = c - a;
+      const double a11 = F.e1.dot(F.e1), a12 = F.e1.dot(F.e2), a22 = F.e2.dot(F.e2);
+      const double det = a11 * a22 - a12 * a12;
+      F.degenerate = !(det > 1e-300) || !(len > 0.0);
+      if(!F.degenerate) { F.g11 = a22 / det; F.g12 = -a12 / det; F.g22 = a11 / det; }
+      auto hh = h;
+      for(int k = 0; k < 3; ++k, hh = next(hh, tm))
+      {
+        const auto o = opposite(hh, tm);
+        m_neighbors[i][k] = is_border(o, tm) ? std::size_t(-1) : std::size_t(get(m_fimap, CGAL::face(o, tm)));
+      }
     }
     m_bbox_diagonal = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin())
                                 + CGAL::square(bb.zmax() - bb.zmin()));
@@ -234,6 +306,14 @@ private:
   std::vector<std::array<Point_3, 3> > m_corners;
   std::vector<Vector3> m_normals;
   std::vector<double> m_areas;
+  struct Face_frame
+  {
+    Vector3 origin, e1, e2;
+    double g11 = 0, g12 = 0, g22 = 0;   // inverse Gram matrix of (e1, e2)
+    bool degenerate = true;
+  };
+  std::vector<Face_frame> m_frames;
+  std::vector<std::array<std::size_t, 3> > m_neighbors;   // across edges (c0c1, c1c2, c2c0)
   double m_total_area = 0.0;
   double m_bbox_diagonal = 0.0;
   std::shared_ptr<AABB_tree> m_tree;

@@ -228,6 +228,7 @@ inline void init_quality(Mesh_quality& q, std::size_t nf, const Quality_options&
 
 inline void record_triangle(Mesh_quality& q, std::size_t i, const Triangle_measures& m)
 {
+  CGAL_precondition(i < q.number_of_triangles); // face indices are 0 .. n_t - 1 (no garbage)
   q.G[i] = m.G;
   q.min_angle_deg[i] = m.min_angle_deg();
   q.mapped_area[i] = m.area;
@@ -312,7 +313,8 @@ Mesh_quality mesh_quality_impl(const TriangleMesh& tm, const Quality_options& op
 /// rank-2 surface metrics (Eq. 30) and planar metrics null along z are all handled.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles, with an
-///         internal vertex point property map
+///         internal vertex point property map and face indices 0 .. n_t - 1 (for a
+///         `Surface_mesh`: no garbage)
 /// \tparam VertexMetricMap a callable `metric_of_vertex(v)`, or else a readable property
 ///         map `get(metric_of_vertex, v)`, taking a `vertex_descriptor` and returning
 ///         (something convertible to) the `Eigen::Matrix3d` metric tensor at `v`
@@ -342,7 +344,7 @@ Mesh_quality compute_mesh_quality(const TriangleMesh& out, VertexMetricMap metri
 /// area from the Gram matrix of its edge vectors).  With s = 0 this equals
 /// `compute_mesh_quality()` with the identity metric.
 ///
-/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam TriangleMesh as for `compute_mesh_quality()`
 /// \tparam VertexPoint6Map a callable `phi_of_vertex(v)`, or else a readable property map
 ///         `get(phi_of_vertex, v)`, returning (something convertible to)
 ///         `Eigen::Matrix<double, 6, 1>`
@@ -387,7 +389,8 @@ std::size_t face_side_of(typename boost::graph_traits<TriangleMesh>::halfedge_de
 /// the linear-time version of `PMP::is_non_manifold_vertex()`), connected components,
 /// boundary loops, Euler characteristic and genus.
 ///
-/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` with face
+///         indices 0 .. F - 1 (for a `Surface_mesh`: no garbage)
 template <typename TriangleMesh>
 Topology_summary topology_summary(const TriangleMesh& tm)
 {
@@ -462,8 +465,11 @@ inline bool same_topology(const Topology_summary& a, const Topology_summary& b)
 /// `PMP::bounded_error_symmetric_Hausdorff_distance()` was measured too slow to be the
 /// default: on a 40,962-vertex icosphere against an 8,066-vertex UV sphere it took 5 s
 /// with an error bound of 1e-3 of the diagonal (and returned the bound, 0.1 %, not the
-/// 0.017 % distance) and 48 s with 1e-4, against 0.7 s here for the same 0.0173 %.  The
-/// paper's distances are about 1e-3 % (Table 3), far below any affordable bound.
+/// 0.017 % distance) and 48 s with 1e-4, against 0.7 s here (default sampling, sequential
+/// or parallel alike on two busy cores; 3 s with 200,000 samples) for the same 0.0173 %.
+/// The paper's distances are about 1e-3 % (Table 3), far below any affordable bound.  Samples
+/// are given as counts (CGAL's default: as many as vertices), never as a density per
+/// area unit, whose Monte-Carlo default 2 / (shortest edge)^2 explodes on one tiny edge.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 ///         `CGAL::Parallel_if_available_tag` (the distance queries run in parallel)
