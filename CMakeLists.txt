@@ -33,7 +33,10 @@ target_compile_features(Anisotropic_particle_remeshing INTERFACE cxx_std_17)
 target_link_libraries(Anisotropic_particle_remeshing INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 if(APR_USE_TBB AND TARGET CGAL::TBB_support)
   target_link_libraries(Anisotropic_particle_remeshing INTERFACE CGAL::TBB_support)
+  set(APR_LINKED_WITH_TBB ON)
   message(STATUS "Anisotropic_particle_remeshing: TBB found, parallel loops enabled")
+else()
+  set(APR_LINKED_WITH_TBB OFF)
 endif()
 
 # ---- install + find_package support ------------------------------------------
@@ -69,6 +72,7 @@ find_package(Doxygen QUIET)
 if(DOXYGEN_FOUND)
   set(DOC_SRC ${CMAKE_CURRENT_SOURCE_DIR})
   set(DOC_OUT ${CMAKE_CURRENT_BINARY_DIR}/doc)
+  file(MAKE_DIRECTORY ${DOC_OUT})
   configure_file(doc/Anisotropic_particle_remeshing/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
   add_custom_target(doc COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} COMMENT "Building the documentation")

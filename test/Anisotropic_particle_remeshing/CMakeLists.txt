@@ -26,3 +26,16 @@ target_precompile_headers(test_apr_core PRIVATE
   <CGAL/Exact_predicates_inexact_constructions_kernel.h> <CGAL/Surface_mesh.h>
   <CGAL/AABB_tree.h> <gtest/gtest.h>)
 target_precompile_headers(test_apr_mesh REUSE_FROM test_apr_core)
+
+# The installed package works with find_package() (cmake/install_test.cmake).
+add_test(NAME install_and_find_package
+  COMMAND ${CMAKE_COMMAND}
+          -DAPR_BUILD_DIR=${PROJECT_BINARY_DIR}
+          -DAPR_CONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/find_package
+          -DAPR_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+          -DAPR_CONFIG=$<CONFIG>
+          -DAPR_BUILD_TYPE=$<CONFIG>
+          -DAPR_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+          -DAPR_GENERATOR=${CMAKE_GENERATOR}
+          -P ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
+set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300 LABELS install)

@@ -1,12 +1,13 @@
 /*!
 \ingroup PkgAnisotropicParticleRemeshingConcepts
-\cgalConcept
 
 The concept `AnisotropicRemeshingSurfaceTraits` describes the surface on which the
 particles live: a triangulated surface (or planar domain) whose faces are numbered
 `0 ... number_of_faces()-1`, with the per-face data the energy needs and a
 closest-point projection that keeps particles on the surface (last step of
-Algorithm 1 in Zhong et al. 2013).
+Algorithm 1 in Zhong et al.\ 2013).
+
+\cgalConcept
 
 A point of the surface is given by its `Location`: a face and the barycentric
 coordinates of the point in that face, in the order `source(halfedge(f))`,
@@ -102,7 +103,7 @@ public:
   std::pair<Point_3, Location> project(const Point_3& q, const Point_3& hint) const;
   /// the squared distance from `q` to the surface
   double squared_distance(const Point_3& q) const;
-  /// `v` minus its component along the normal at `loc` (Eq. 27)
+  /// `v` minus its component along the normal at `loc` (Eq.\ 27)
   Vector3 tangent_projection(const Vector3& v, const Location& loc) const;
 
   /// @}

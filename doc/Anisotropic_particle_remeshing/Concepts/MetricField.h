@@ -1,17 +1,18 @@
 /*!
 \ingroup PkgAnisotropicParticleRemeshingConcepts
-\cgalConcept
 
 The concept `MetricField` describes the anisotropy requested by the user: a field of
 symmetric positive semi-definite tensors \f$ \mathbf{M}(\mathbf{x}) \f$ on the input
-surface (Sec. 2.1 of Zhong et al. 2013, Eq. 2: \f$ \mathbf{M} = \mathbf{R}^T \mathbf{S}^2 \mathbf{R} \f$).
+surface (Sec.\ 2.1 of Zhong et al.\ 2013, Eq.\ 2: \f$ \mathbf{M} = \mathbf{R}^T \mathbf{S}^2 \mathbf{R} \f$).
 A mesh conforms to the metric when its triangles, mapped by \f$ \mathbf{M}^{1/2} \f$,
 are equilateral with the same area.
+
+\cgalConcept
 
 A tensor is a 3x3 matrix (`Eigen::Matrix3d`) even for a surface: only its restriction to
 the tangent plane of the surface at the point is used, \f$ \mathbf{P}\mathbf{M}\mathbf{P} \f$
 with \f$ \mathbf{P} = \mathbf{I} - \mathbf{n}\mathbf{n}^T \f$, so the component along the
-normal \f$ \mathbf{n} \f$ is arbitrary; the curvature metric of Eq. 30 is rank 2 with the
+normal \f$ \mathbf{n} \f$ is arbitrary; the curvature metric of Eq.\ 30 is rank 2 with the
 normal as null direction, and a planar domain (a mesh in the plane \f$ z = 0 \f$) uses
 tensors that are null along \f$ z \f$. This restriction must be positive definite:
 the remesher throws `CGAL::Anisotropic_particle_remeshing::Bad_input_error` when an
@@ -57,13 +58,13 @@ public:
   /*!
   <b>Optional</b>: returns a root \f$ \mathbf{Q} = \mathbf{S}\mathbf{R} \f$ of the tensor
   at `p` (so that \f$ \mathbf{Q}^T\mathbf{Q} = \mathbf{M} \f$), for a field designed from
-  a scaling field \f$ \mathbf{S} \f$ and a rotation field \f$ \mathbf{R} \f$ (Sec. 2.1).
+  a scaling field \f$ \mathbf{S} \f$ and a rotation field \f$ \mathbf{R} \f$ (Sec.\ 2.1).
   A root is unique only up to a rotation; a smooth \f$ \mathbf{Q} \f$ may differ from
   the symmetric root \f$ \mathbf{Q}' = \sqrt{\mathbf{M}} \f$ that is used when this
-  member is absent (Sec. 5.1 compares both).
+  member is absent (Sec.\ 5.1 compares both).
 
   \note The current optimizer does not call this member: it always uses
-  \f$ \mathbf{Q}'_{ij} = \sqrt{\mathbf{M}_{ij}} \f$ in the force of Eq. 21.
+  \f$ \mathbf{Q}'_{ij} = \sqrt{\mathbf{M}_{ij}} \f$ in the force of Eq.\ 21.
   */
   template <typename Location, typename Point_3>
   Tensor root(const Location& loc, const Point_3& p) const;
