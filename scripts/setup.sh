@@ -18,7 +18,8 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 readonly ROOT
 readonly PACKAGES=(cmake g++ make libcgal-dev libeigen3-dev libtbb-dev libboost-dev
-                   libboost-program-options-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev)
+                   libboost-program-options-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev
+                   libcairo2-dev pkg-config)
 readonly DOC_PACKAGES=(doxygen)
 
 usage() {

@@ -12,6 +12,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/internal/Initialization.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Lbfgs_optimizer.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Particle_system.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Restricted_voronoi_dual.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Named_function_parameters.h>
@@ -45,6 +46,10 @@ struct Default_visitor
 /// Largest supported number of particles (output vertices): the neighbour lists use
 /// 32-bit indices; the limit keeps far below that and within a few GB of memory.
 constexpr std::size_t maximal_number_of_particles = 20000000;
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+/// What the mesh extraction did (see `Anisotropic_particle_remesher::extract_mesh()`).
+typedef internal::Dual_statistics Extraction_statistics;
 
 } // namespace Anisotropic_particle_remeshing
 
@@ -201,6 +206,50 @@ public:
     });
     m_last_result = res;
     return res;
+  }
+
+  /// computes the restricted anisotropic Voronoi diagram of the particles (Du and
+  /// Wang's definition, Eq. 4) and writes its dual into `out` (Sec. 4.3), one vertex
+  /// per particle in particle order, oriented as the input.  Topology control may
+  /// insert particles and the post-pass may move them: the particles are updated.
+  /// Returns the statistics; `valid` is false (with the reason in `failure`) if no
+  /// mesh with the input's topology could be built, in which case `out` must not be used.
+  /// \tparam OutputMesh a model of `MutableFaceGraph`
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{post_pass} \cgalParamType{bool} \cgalParamDefault{true} \cgalParamNEnd
+  ///   \cgalParamNBegin{topology_repairs} \cgalParamType{int} \cgalParamDefault{20} \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_threads} \cgalParamType{int} \cgalParamDefault{all cores} \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  template <typename OutputMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+  Anisotropic_particle_remeshing::Extraction_statistics
+  extract_mesh(OutputMesh& out, const NamedParameters& np = CGAL::parameters::default_values())
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    namespace APR = Anisotropic_particle_remeshing;
+    CGAL_precondition(m_initialized);
+    APR::internal::Dual_options options;
+    options.post_pass = choose_parameter(get_parameter(np, APR::internal_np::post_pass), true);
+    options.max_topology_repairs = choose_parameter(get_parameter(np, APR::internal_np::topology_repairs),
+                                                    options.max_topology_repairs);
+    std::vector<Point_3> sites = particle_points();
+    std::vector<Location> locations = m_state.location;
+    APR::Extraction_statistics stats;
+    run_in_arena(np, [&]
+    {
+      stats = APR::internal::restricted_voronoi_dual<Surface_traits, MetricField, OutputMesh, ConcurrencyTag>(
+                *m_surface, *m_metric, sites, locations, out, options);
+      State st;
+      st.resize(sites.size());
+      for(std::size_t i = 0; i < sites.size(); ++i)
+      {
+        st.location[i] = locations[i];
+        st.x[i] = Surface_traits::to_eigen(sites[i]);
+      }
+      make_system<APR::Embedding_space_force>().update_all_metrics(st);
+      m_state = std::move(st);
+    });
+    return stats;
   }
   /// @}
 

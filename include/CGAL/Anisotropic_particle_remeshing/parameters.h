@@ -25,6 +25,8 @@ enum displacement_tolerance_t   { displacement_tolerance };
 enum number_of_threads_t        { number_of_threads };
 enum neighbor_skin_t            { neighbor_skin };
 enum initial_points_t           { initial_points };
+enum post_pass_t                { post_pass };
+enum topology_repairs_t         { topology_repairs };
 } // namespace internal_np
 
 namespace parameters {
@@ -59,6 +61,11 @@ CGAL_APR_ADD_NAMED_PARAMETER(number_of_threads_t, number_of_threads)
 CGAL_APR_ADD_NAMED_PARAMETER(neighbor_skin_t, neighbor_skin)
 /// a range of points to start from instead of the random initialization
 CGAL_APR_ADD_NAMED_PARAMETER(initial_points_t, initial_points)
+
+/// whether the mesh extraction runs the metric flips and smoothing post-pass; default true
+CGAL_APR_ADD_NAMED_PARAMETER(post_pass_t, post_pass)
+/// rounds of particle insertion that topology control may use; default 20
+CGAL_APR_ADD_NAMED_PARAMETER(topology_repairs_t, topology_repairs)
 
 #undef CGAL_APR_ADD_NAMED_PARAMETER
 

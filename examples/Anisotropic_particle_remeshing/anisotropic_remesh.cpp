@@ -1,0 +1,216 @@
+// anisotropic_remesh: the package's command-line program (FORMATS.md, sections 2 and 3).
+//
+//   anisotropic_remesh [INPUT] [options]
+//
+// Remeshes a triangulated surface (or planar domain) with the particle method of
+// Zhong et al. 2013 under a Riemannian metric, with a target number of vertices.
+// Without INPUT it remeshes a built-in ellipsoid with semi-axes (10, 1, 1) under its
+// exact curvature metric (Eq. 30).
+//
+// Exit codes: 0 success, 2 bad command line, 3 bad input, 4 no valid mesh produced.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Anisotropic_particle_remesher.h>
+#include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
+#include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/IO/read_input_mesh.h>
+#include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
+#include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
+
+#include "cli/output_files.h"
+#include "cli/program_options.h"
+#include "cli/progress.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+namespace APR = CGAL::Anisotropic_particle_remeshing;
+namespace CLI = APR::cli;
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3>                      Mesh;
+
+namespace {
+
+typedef std::chrono::steady_clock Clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The built-in default: the ellipsoid (10, 1, 1) as a level-6 subdivided icosahedron
+// (40,962 vertices) with its exact curvature metric, the benchmark case of the paper's
+// Table 3 / Fig. 10 family.
+std::vector<APR::Principal_curvatures> make_default_input(Mesh& mesh)
+{
+  return APR::make_ellipsoid(mesh, 10.0, 1.0, 1.0, 6);
+}
+
+bool is_planar(const Mesh& mesh)
+{
+  for(auto v : vertices(mesh))
+    if(mesh.point(v).z() != 0.0) return false;
+  return num_vertices(mesh) > 0;
+}
+
+// Runs the remesher with a concrete metric type and fills the report.
+template <typename Metric>
+int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI::Report& report,
+           Clock::time_point t_start)
+{
+  typedef CGAL::Anisotropic_particle_remesher<Mesh, Metric> Remesher;
+  Clock::time_point t = Clock::now();
+  Remesher remesher(input, metric);
+  remesher.initialize_particles(opt.vertices, APR::parameters::kernel_width_factor(opt.kernel_width_factor,
+                                  CGAL::parameters::random_seed(opt.seed)));
+  report.timing["initialization"] = seconds_since(t);
+  report.kernel_width = remesher.kernel_width();
+  report.embedded_area = remesher.embedded_area();
+
+  t = Clock::now();
+  CLI::Progress_visitor progress(opt.show_progress, opt.iterations, t_start);
+  const auto res = CLI::optimize(remesher, opt, progress);
+  progress.finish();
+  report.timing["optimization"] = seconds_since(t);
+  report.set_optimization(res);
+
+  t = Clock::now();
+  Mesh output;
+  const auto stats = remesher.extract_mesh(output);
+  report.timing["extraction"] = seconds_since(t);
+  report.set_extraction(stats);
+  if(!stats.valid)
+    throw APR::Meshing_failure("the restricted Voronoi dual is not a valid mesh of the input's topology: "
+                               + stats.failure);
+
+  // quality in the metric (Sec. 4.5), with the metric at the output vertices
+  const auto& points = remesher.particle_points();
+  const auto& locations = remesher.particle_locations();
+  auto vertex_metric = [&](Mesh::Vertex_index v) -> Eigen::Matrix3d
+  { return metric(locations[std::size_t(v)], points[std::size_t(v)]); };
+  report.quality = APR::compute_mesh_quality(output, vertex_metric);
+  report.topology_input = APR::topology_summary(input);
+  report.topology_output = APR::topology_summary(output);
+  APR::Hausdorff_options ho;
+  ho.random_seed = opt.seed;
+  report.hausdorff = APR::hausdorff_percent_bbox_diagonal(output, input, ho);
+  if(!APR::same_topology(report.topology_input, report.topology_output))
+    throw APR::Meshing_failure("the output's topology differs from the input's");
+
+  CLI::write_outputs(output, report, opt);
+  report.output_vertices = num_vertices(output);
+  report.output_faces = num_faces(output);
+  return 0;
+}
+
+int run(const CLI::Options& opt)
+{
+  const Clock::time_point t_start = Clock::now();
+  CLI::Report report(opt);
+
+  // input
+  Clock::time_point t = Clock::now();
+  Mesh input;
+  std::vector<APR::Principal_curvatures> exact_curvatures;
+  APR::Input_vertex_origin origin;
+  if(opt.input.empty())
+    exact_curvatures = make_default_input(input);
+  else
+  {
+    std::vector<std::string> warnings;
+    APR::read_input_mesh(opt.input, input, warnings, &origin);
+    for(const std::string& w : warnings) CLI::warn(opt, w);
+  }
+  report.input_vertices = num_vertices(input);
+  report.input_faces = num_faces(input);
+  report.timing["load"] = seconds_since(t);
+  const bool planar = is_planar(input);
+
+  // metric
+  t = Clock::now();
+  const CLI::Metric_spec& spec = opt.metric;
+  int code = 0;
+  auto timed = [&](const auto& metric)
+  {
+    report.timing["metric"] = seconds_since(t);
+    code = remesh(input, metric, opt, report, t_start);
+  };
+  switch(spec.kind)
+  {
+  case CLI::Metric_spec::ISOTROPIC:
+    timed(APR::Uniform_metric_field());
+    break;
+  case CLI::Metric_spec::UNIFORM:
+    timed(APR::Uniform_metric_field(APR::parse_uniform_metric_spec(spec.argument, planar)));
+    break;
+  case CLI::Metric_spec::FILE:
+  {
+    auto tensors = APR::read_metric_file_for_mesh(spec.argument, input,
+                                                  opt.input.empty() ? nullptr : &origin, planar);
+    timed(APR::Per_vertex_metric_field<Mesh>(input, std::move(tensors)));
+    break;
+  }
+  case CLI::Metric_spec::CURVATURE:
+  case CLI::Metric_spec::DENSITY:
+  {
+    APR::Curvature_metric_options co;
+    co.max_stretch = spec.max_stretch;
+    const bool exact = !exact_curvatures.empty();
+    if(exact) { co.smoothing_iterations = 0; co.floor_fraction = 0.0; }
+    if(spec.kind == CLI::Metric_spec::CURVATURE)
+      timed(exact ? APR::make_curvature_metric_field(input, exact_curvatures, co)
+                  : APR::make_curvature_metric_field(input, co));
+    else
+      timed(exact ? APR::make_density_metric_field(input, exact_curvatures, co)
+                  : APR::make_density_metric_field(input, co));
+    break;
+  }
+  case CLI::Metric_spec::SIX_D:
+    throw APR::Bad_input_error("--metric 6d:S: the 6D curvature-adaptive mode is not available in this "
+                               "version of the program");
+  }
+  report.timing["total"] = seconds_since(t_start);
+  CLI::finish(report, opt);
+  return code;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  CLI::Options opt;
+  const int parsed = CLI::parse_command_line(argc, argv, opt);
+  if(parsed >= 0)
+    return parsed;   // --help (0) or a bad command line (2)
+  try
+  {
+    return run(opt);
+  }
+  catch(const APR::Bad_input_error& e)
+  {
+    std::cerr << "anisotropic_remesh: error: " << e.what() << std::endl;
+    return 3;
+  }
+  catch(const APR::Meshing_failure& e)
+  {
+    std::cerr << "anisotropic_remesh: error: " << e.what() << std::endl;
+    return 4;
+  }
+  catch(const CLI::Output_error& e)
+  {
+    std::cerr << "anisotropic_remesh: error: " << e.what() << std::endl;
+    return 3;
+  }
+  catch(const std::bad_alloc&)
+  {
+    std::cerr << "anisotropic_remesh: error: out of memory" << std::endl;
+    return 4;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "anisotropic_remesh: error: " << e.what() << std::endl;
+    return 4;
+  }
+}
