@@ -12,6 +12,7 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <array>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -39,18 +40,29 @@ public:
   /// for a mesh without garbage, e.g. the order of the input file)
   Per_vertex_metric_field(const TriangleMesh& tm, Tensor_vector tensors)
     : m_tm(&tm), m_vimap(CGAL::get_initialized_vertex_index_map(tm)),
+      m_fimap(CGAL::get_initialized_face_index_map(tm)),
       m_tensors(std::make_shared<const Tensor_vector>(std::move(tensors)))
-  {}
+  {
+    // the corners of each face, in the order of the barycentric coordinates, so that
+    // evaluation does not walk the halfedge structure
+    auto corners = std::make_shared<std::vector<std::array<std::size_t, 3> > >(num_faces(tm));
+    for(auto f : faces(tm))
+    {
+      const auto h = halfedge(f, tm);
+      (*corners)[get(m_fimap, f)] = {{ std::size_t(get(m_vimap, source(h, tm))),
+                                       std::size_t(get(m_vimap, target(h, tm))),
+                                       std::size_t(get(m_vimap, target(next(h, tm), tm))) }};
+    }
+    m_corners = corners;
+  }
 
   /// returns the barycentric interpolation of the tensors of the face's vertices
   template <typename Location, typename Point>
   Tensor operator()(const Location& loc, const Point&) const
   {
-    const auto h = halfedge(loc.first, *m_tm);
-    const Tensor& a = tensor(source(h, *m_tm));
-    const Tensor& b = tensor(target(h, *m_tm));
-    const Tensor& c = tensor(target(next(h, *m_tm), *m_tm));
-    return loc.second[0] * a + loc.second[1] * b + loc.second[2] * c;
+    const std::array<std::size_t, 3>& c = (*m_corners)[get(m_fimap, loc.first)];
+    const Tensor_vector& t = *m_tensors;
+    return loc.second[0] * t[c[0]] + loc.second[1] * t[c[1]] + loc.second[2] * t[c[2]];
   }
 
   /// the tensor of vertex `v`
@@ -60,8 +72,11 @@ public:
 
 private:
   typedef typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type Vertex_index_map;
+  typedef typename CGAL::GetInitializedFaceIndexMap<TriangleMesh>::const_type Face_index_map;
   const TriangleMesh* m_tm;
   Vertex_index_map m_vimap;
+  Face_index_map m_fimap;
+  std::shared_ptr<const std::vector<std::array<std::size_t, 3> > > m_corners;
   std::shared_ptr<const Tensor_vector> m_tensors;
 };
 

@@ -80,6 +80,7 @@ public:
     }, 64);
 
     symmetrize(found);
+    index_pairs();
     m_reference = x;
     m_candidates_found = 0;
     for(const auto& f : found) m_candidates_found += f.size();
@@ -90,6 +91,14 @@ public:
   const std::uint32_t* begin(std::size_t i) const { return m_neighbors.data() + m_offsets[i]; }
   const std::uint32_t* end(std::size_t i) const { return m_neighbors.data() + m_offsets[i + 1]; }
   std::size_t number_of_entries() const { return m_neighbors.size(); }
+  // each unordered pair {i, j}, i < j, once
+  std::size_t number_of_pairs() const { return m_pairs.size(); }
+  const std::pair<std::uint32_t, std::uint32_t>& pair(std::size_t p) const { return m_pairs[p]; }
+  // for the k-th entry of the CSR lists: its pair, and whether the entry's owner is the
+  // pair's first particle
+  std::uint32_t entry_pair(std::size_t k) const { return m_entry_pair[k]; }
+  bool entry_is_first(std::size_t k) const { return m_entry_first[k] != 0; }
+  std::size_t offset(std::size_t i) const { return m_offsets[i]; }
   std::size_t number_of_builds() const { return m_builds; }
   // positions at the last build, for the skin test
   const std::vector<Eigen::Vector3d>& reference_positions() const { return m_reference; }
@@ -130,6 +139,35 @@ private:
     m_offsets.swap(new_offsets);
   }
 
+  // numbers the pairs i < j in list order and links every CSR entry to its pair
+  void index_pairs()
+  {
+    const std::size_t n = size();
+    m_pairs.clear();
+    m_entry_pair.assign(m_neighbors.size(), 0);
+    m_entry_first.assign(m_neighbors.size(), 0);
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t k = m_offsets[i]; k < m_offsets[i + 1]; ++k)
+        if(m_neighbors[k] > i)
+        {
+          m_entry_pair[k] = static_cast<std::uint32_t>(m_pairs.size());
+          m_entry_first[k] = 1;
+          m_pairs.emplace_back(static_cast<std::uint32_t>(i), m_neighbors[k]);
+        }
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t k = m_offsets[i]; k < m_offsets[i + 1]; ++k)
+        if(m_neighbors[k] < i)
+        {
+          const std::size_t j = m_neighbors[k];
+          const auto b = m_neighbors.begin() + m_offsets[j], e = m_neighbors.begin() + m_offsets[j + 1];
+          const std::size_t kj = std::size_t(std::lower_bound(b, e, std::uint32_t(i)) - m_neighbors.begin());
+          m_entry_pair[k] = m_entry_pair[kj];
+        }
+  }
+
+  std::vector<std::pair<std::uint32_t, std::uint32_t> > m_pairs;
+  std::vector<std::uint32_t> m_entry_pair;
+  std::vector<std::uint8_t> m_entry_first;
   std::vector<Tree_point> m_tree_points;
   std::vector<std::size_t> m_offsets;
   std::vector<std::uint32_t> m_neighbors;

@@ -117,7 +117,7 @@ public:
   // makes sure the neighbour lists hold every pair within the cut-off for `st`
   void ensure_neighbors(const State& st)
   {
-    if(m_lists.valid() && m_lists.size() == st.size() && max_skin_displacement(st) < 0.5 * m_s.skin)
+    if(m_lists.valid() && m_lists.size() == st.size() && max_skin_displacement(st) < m_s.skin)
       return;
     const std::size_t n = st.size();
     std::vector<Matrix3> A(n);
@@ -129,19 +129,32 @@ public:
   }
 
   // energy (Eq. 13) and its gradient with respect to the step variables (Eq. 22,
-  // projected on the tangent plane by Eq. 27); bitwise independent of the thread count.
+  // projected on the tangent plane by Eq. 27).  Each pair is evaluated once (its
+  // forces on the two particles are opposite), then every particle sums its pairs in
+  // list order: the result is bitwise independent of the thread count.
   double evaluate(const State& st, std::vector<Vector3>& gradient)
   {
     ensure_neighbors(st);
-    const std::size_t n = st.size();
+    const std::size_t n = st.size(), np = m_lists.number_of_pairs();
+    m_pair_energy.resize(np);
+    m_pair_force.resize(np);
+    parallel_for_each_index<ConcurrencyTag>(np, [&](std::size_t p)
+    {
+      const auto& ij = m_lists.pair(p);
+      m_pair_energy[p] = pair_terms(st, ij.first, ij.second, m_pair_force[p]);
+    }, 1024);
     gradient.resize(n);
     m_particle_energy.resize(n);
     parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t i)
     {
       Vector3 g = Vector3::Zero();
       double e = 0.0;
-      for(const std::uint32_t* it = m_lists.begin(i); it != m_lists.end(i); ++it)
-        accumulate_pair(st, i, *it, e, g);
+      for(std::size_t k = m_lists.offset(i); k < m_lists.offset(i + 1); ++k)
+      {
+        const std::uint32_t p = m_lists.entry_pair(k);
+        e += m_pair_energy[p];
+        if(m_lists.entry_is_first(k)) g += m_pair_force[p]; else g -= m_pair_force[p];
+      }
       const Vector3& ni = st.normal[i];
       gradient[i] = g - g.dot(ni) * ni;   // Eq. 27
       m_particle_energy[i] = e;
@@ -152,43 +165,64 @@ public:
     return E;
   }
 
-  // the pair terms of particle i with neighbour j: Eq. 12 (shifted to vanish at the
-  // cut-off so that the energy is continuous) and the policy's force, Eq. 21 by default
+  // the pair terms of particle i with neighbour j (adds to e and g; for tests)
   void accumulate_pair(const State& st, std::size_t i, std::size_t j, double& e, Vector3& g) const
   {
-    const Vector3& ni = st.normal[i];
-    const Vector3& nj = st.normal[j];
-    const double c = ni.dot(nj);
-    if(c <= 0.0)
-      return;  // opposite sides of a thin part (PROTOTYPE_LESSONS, lesson 1)
-    const Vector3 v = st.x[j] - st.x[i];
-    const Vector3 nij = (ni + nj).normalized();
-    // pair metric: the mean of the two particles' tensors (the metric at the midpoint
-    // for a linearly interpolated field), restricted to the mean tangent plane
-    const Matrix3 Mij = restrict_to_tangent(0.5 * (st.metric[i] + st.metric[j]), nij);
-    const double d2 = v.dot(Mij * v);
-    if(d2 >= m_cutoff2)
-      return;
-    const double w = std::exp(-d2 * m_inv4s2);
-    e += w - m_energy_shift;
-    if(ForcePolicy::embedding_step)
-      g += (w * m_inv_s2) * ForcePolicy::direction(tangent_sqrt(Mij, nij), Mij, v);
-    else
-      g += (w * m_inv_s2) * ForcePolicy::direction(Matrix3(), Mij, v);
+    Vector3 f;
+    e += pair_terms(st, i, j, f);
+    g += f;
   }
 
-  // largest displacement since the last list build, in units of cutoff * sigma,
-  // measured with each particle's query tensor
+  // The pair energy of Eq. 12, shifted to vanish at the cut-off so that the energy is
+  // continuous, and in `f` the policy's force on particle i (Eq. 21 by default), times
+  // w / sigma^2 (the doubly counted sum of Eq. 13 makes the factor 1 / sigma^2, not
+  // 1 / (2 sigma^2)).  The pair metric is the mean of the two particles' tensors (the
+  // metric at the midpoint of a linearly interpolated field) restricted to the mean
+  // tangent plane; its root applied to v is (T v + s P v) / t (see tangent_sqrt()).
+  double pair_terms(const State& st, std::size_t i, std::size_t j, Vector3& f) const
+  {
+    f = Vector3::Zero();
+    const Vector3& ni = st.normal[i];
+    const Vector3& nj = st.normal[j];
+    if(ni.dot(nj) <= 0.0)
+      return 0.0;  // opposite sides of a thin part (PROTOTYPE_LESSONS, lesson 1)
+    const Vector3 v = st.x[j] - st.x[i];
+    const Vector3 n = (ni + nj).normalized();
+    const Matrix3 M = 0.5 * (st.metric[i] + st.metric[j]);
+    const Vector3 Mn = M * n;
+    const double nMn = n.dot(Mn);
+    const Matrix3 T = M - n * Mn.transpose() - Mn * n.transpose() + nMn * (n * n.transpose());
+    const Vector3 Tv = T * v;
+    const double d2 = v.dot(Tv);
+    if(d2 >= m_cutoff2)
+      return 0.0;
+    const double w = std::exp(-d2 * m_inv4s2);
+    if(ForcePolicy::embedding_step)
+    {
+      const double s = std::sqrt(std::max(0.0, tangent_determinant(T)));
+      const double t = std::sqrt(T.trace() + 2.0 * s);
+      const Vector3 Qv = (Tv + s * (v - v.dot(n) * n)) / t;
+      f = (w * m_inv_s2) * Qv;
+    }
+    else
+      f = (w * m_inv_s2) * ForcePolicy::direction(Matrix3(), T, v);
+    return w - m_energy_shift;
+  }
+
+  // a bound of how much closer two particles can have come since the last list
+  // build, in units of cutoff * sigma: the sum of the two largest displacements,
+  // each measured with the particle's query tensor
   double max_skin_displacement(const State& st) const
   {
     const std::vector<Vector3>& ref = m_lists.reference_positions();
-    double m = 0.0;
+    double m1 = 0.0, m2 = 0.0;
     for(std::size_t i = 0; i < st.size(); ++i)
     {
       const Vector3 d = st.x[i] - ref[i];
-      m = std::max(m, d.dot(m_query_tensors[i] * d));
+      const double l = d.dot(m_query_tensors[i] * d);
+      if(l > m1) { m2 = m1; m1 = l; } else if(l > m2) m2 = l;
     }
-    return std::sqrt(m) / (m_s.cutoff * m_s.sigma);
+    return (std::sqrt(m1) + std::sqrt(m2)) / (m_s.cutoff * m_s.sigma);
   }
 
   // the full-rank tensor of the neighbour query of particle i: its metric plus its
@@ -228,6 +262,8 @@ private:
   Neighbor_lists m_lists;
   std::vector<Matrix3> m_query_tensors;
   std::vector<double> m_particle_energy;
+  std::vector<double> m_pair_energy;
+  std::vector<Vector3> m_pair_force;
 };
 
 } // namespace internal

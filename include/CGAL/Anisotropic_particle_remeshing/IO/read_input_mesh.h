@@ -1,0 +1,749 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_READ_INPUT_MESH_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_READ_INPUT_MESH_H
+
+#include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
+#include <CGAL/Anisotropic_particle_remeshing/errors.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+/// Largest number of output vertices (particles) accepted by `check_vertex_count()`.
+/// A particle costs about 1 KB during a run (position, location, metric and its square
+/// root, gradient, L-BFGS history, neighbour lists, the output mesh), so the limit
+/// amounts to some 20 GB, the memory of a large workstation, and keeps all indices far
+/// below 2^31; a larger request is almost surely a typing error.  It equals
+/// `maximal_number_of_particles` of the remesher.
+constexpr std::size_t maximal_number_of_vertices = 20000000;
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+/// Checks a requested number of output vertices.
+/// \throws Bad_input_error if `n < 3` or `n > maximal_number_of_vertices`
+inline void check_vertex_count(std::size_t n)
+{
+  if(n < 3 || n > maximal_number_of_vertices)
+    throw Bad_input_error("the number of vertices must be between 3 and "
+                          + std::to_string(maximal_number_of_vertices) + ", got "
+                          + std::to_string(n));
+}
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+/// Where the vertices of a mesh built by `read_input_mesh()` come from in the file.
+/// Repairs merge duplicate points, drop unused ones and duplicate non-manifold vertices,
+/// so the mesh's vertex `i` is the file's vertex `file_vertex[i]`: per-vertex data
+/// given in file order (a metric file) is brought to mesh order by
+/// `to_mesh_vertex_order()`.
+struct Input_vertex_origin
+{
+  /// the number of vertices in the file
+  std::size_t number_of_file_vertices = 0;
+  /// for each mesh vertex, in the order of its vertex index, its index in the file
+  /// (the first one, for points that appear several times in the file)
+  std::vector<std::size_t> file_vertex;
+};
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+/// Reorders per-file-vertex values (`number_of_file_vertices` of them) into mesh
+/// vertex order: `result[i] = per_file_vertex[origin.file_vertex[i]]`.
+template <typename T, typename Allocator>
+std::vector<T, Allocator> to_mesh_vertex_order(const std::vector<T, Allocator>& per_file_vertex,
+                                               const Input_vertex_origin& origin)
+{
+  CGAL_precondition(per_file_vertex.size() == origin.number_of_file_vertices);
+  std::vector<T, Allocator> result;
+  result.reserve(origin.file_vertex.size());
+  for(std::size_t i : origin.file_vertex)
+    result.push_back(per_file_vertex[i]);
+  return result;
+}
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// Reads a mesh file the way user input should be read: any format
+/// `CGAL::IO::read_polygon_soup()` reads, chosen by the extension (`.off`, `.obj`,
+/// `.ply`, `.stl`, `.ts`, any letter case), as a polygon soup that is then checked,
+/// repaired and turned into a valid, manifold, oriented triangle mesh:
+///
+/// 1. coordinates must be finite numbers;
+/// 2. `Polygon_mesh_processing::repair_polygon_soup()` (its steps one by one, to count
+///    them): merge duplicate points, drop repeated consecutive vertices, split pinched
+///    polygons, remove polygons with fewer than 3 vertices and duplicate polygons, drop
+///    points used by no polygon;
+/// 3. `Polygon_mesh_processing::orient_polygon_soup()`: consistent orientation;
+///    non-manifold vertices and edges are split by duplicating vertices (the surface is
+///    cut there); a non-orientable surface (a Moebius strip) is rejected, since making
+///    it orientable would cut it along a seam the user did not ask for;
+/// 4. `Polygon_mesh_processing::polygon_soup_to_polygon_mesh()`, then
+///    `triangulate_face()` on each non-triangular face;
+/// 5. `remove_degenerate_faces()` (zero-area triangles) and `remove_isolated_vertices()`;
+/// 6. final checks: valid, triangle, manifold, at least one face.
+///
+/// The geometry is kept: a removed face is a duplicate or has zero area, points are
+/// never moved, and only the connectivity at non-manifold places changes.  Each repair
+/// that changed something adds a sentence to `warnings` (with its count), and then a
+/// last one with the counts of the file and of the mesh; a clean file adds none.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph` with an
+///         internal vertex point map (e.g. `Surface_mesh`, `Polyhedron_3`)
+/// \param path the mesh file
+/// \param tm receives the mesh (cleared first); a `Surface_mesh` is left without garbage
+/// \param warnings receives one sentence per repair, each starting with `path`
+/// \param origin if not null, receives the file index of each mesh vertex
+/// \throws Bad_input_error naming the file (and the line, for text OFF and OBJ files)
+///         when it is missing, unreadable, of an unknown extension, malformed, has a
+///         non-finite coordinate, has no face, cannot be oriented or triangulated, or
+///         is still not a manifold triangle mesh after the repairs.  Nothing is written.
+template <typename TriangleMesh>
+void read_input_mesh(const std::string& path,
+                     TriangleMesh& tm,
+                     std::vector<std::string>& warnings,
+                     Input_vertex_origin* origin = nullptr);
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// Reads a metric file written for the vertices of the mesh file that `tm` was read
+/// from by `read_input_mesh()` (one line per vertex of the file, in file order), brings
+/// it to mesh vertex order with `origin` (null: the file order is the mesh order) and
+/// validates it with `validate_metric_tensors()`.  A point that appears several times
+/// in the mesh file takes the tensor of its first occurrence.
+/// \throws Bad_input_error naming the metric file and the line of the problem
+template <typename TriangleMesh>
+Metric_tensor_vector read_metric_file_for_mesh(const std::string& path,
+                                               const TriangleMesh& tm,
+                                               const Input_vertex_origin* origin,
+                                               bool planar)
+{
+  const std::size_t n = origin != nullptr ? origin->number_of_file_vertices
+                                          : static_cast<std::size_t>(num_vertices(tm));
+  std::vector<std::size_t> lines;
+  Metric_tensor_vector tensors = read_metric_file(path, n, planar, &lines);
+  if(origin != nullptr)
+  {
+    tensors = to_mesh_vertex_order(tensors, *origin);
+    lines = to_mesh_vertex_order(lines, *origin);
+  }
+  validate_metric_tensors(tm, tensors, path, lines);
+  return tensors;
+}
+
+namespace internal {
+
+inline std::string lower_case_extension(const std::string& path)
+{
+  std::string ext = std::filesystem::path(path).extension().string();
+  if(!ext.empty() && ext[0] == '.')
+    ext.erase(0, 1);
+  for(char& c : ext)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// The name of the format CGAL::IO::read_polygon_soup() reads for `ext`, or "" if none.
+inline std::string mesh_format_name(const std::string& ext)
+{
+  if(ext == "off") return "OFF";
+  if(ext == "obj") return "OBJ";
+  if(ext == "ply") return "PLY";
+  if(ext == "stl") return "STL";
+  if(ext == "ts") return "GOCAD";
+  return "";
+}
+
+// "1 vertex", "2 vertices", "3 faces"
+inline std::string count_of(std::size_t n, const std::string& what)
+{
+  if(n == 1)
+    return "1 " + what;
+  const std::string vertex = "vertex";
+  if(what.size() >= vertex.size() && what.compare(what.size() - vertex.size(), vertex.size(), vertex) == 0)
+    return std::to_string(n) + " " + what.substr(0, what.size() - 2) + "ices";
+  return std::to_string(n) + " " + what + "s";
+}
+
+// Reads the next non-comment token of a text stream (OFF header).
+inline bool next_header_token(std::istream& in, std::string& token)
+{
+  while(in >> token)
+  {
+    if(token[0] != '#')
+      return true;
+    std::string rest;
+    std::getline(in, rest);
+  }
+  return false;
+}
+
+inline bool parse_count(const std::string& token, unsigned long long& n)
+{
+  const std::from_chars_result r = std::from_chars(token.data(), token.data() + token.size(), n);
+  return r.ec == std::errc() && r.ptr == token.data() + token.size();
+}
+
+// CGAL's OFF reader resizes its arrays to the counts of the header before reading, so a
+// corrupt header ("OFF 4000000000 1 0") would allocate gigabytes.  Each vertex takes at
+// least 5 bytes ("0 0 0", or 12 in binary) and each face at least 2, hence this check.
+inline void check_off_header_against_file_size(const std::string& path)
+{
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  std::string header, nv_token, nf_token;
+  if(!next_header_token(in, header) || header.size() < 3
+     || header.compare(header.size() - 3, 3, "OFF") != 0 || header.find('n') != std::string::npos)
+    return; // not an OFF header we understand: CGAL's reader decides
+  unsigned long long nv = 0, nf = 0;
+  if(!next_header_token(in, nv_token) || !parse_count(nv_token, nv)
+     || !next_header_token(in, nf_token) || !parse_count(nf_token, nf))
+    return;
+  std::error_code ec;
+  const double size = static_cast<double>(std::filesystem::file_size(path, ec));
+  if(!ec && 5.0 * static_cast<double>(nv) + 2.0 * static_cast<double>(nf) > size)
+    throw Bad_input_error(path + ": the OFF header announces " + count_of(nv, "vertex") + " and "
+                          + count_of(nf, "face") + ", more than a file of "
+                          + std::to_string(static_cast<unsigned long long>(size))
+                          + " bytes can hold (truncated or corrupt file)");
+}
+
+// CGAL's binary STL reader merges points through a lexicographic map, where a NaN
+// coordinate silently compares equal to other points: check binary STL files first.
+// A text file never looks like a NaN or infinite float (that needs a byte >= 0x80 next
+// to the byte 0x7F or 0xFF), so an ASCII STL file of a matching size is never rejected.
+inline void check_binary_stl_coordinates(const std::string& path)
+{
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  unsigned char header[84];
+  if(ec || size < 84 || !in.read(reinterpret_cast<char*>(header), 84))
+    return;
+  const std::uint32_t n = std::uint32_t(header[80]) | (std::uint32_t(header[81]) << 8)
+                          | (std::uint32_t(header[82]) << 16) | (std::uint32_t(header[83]) << 24);
+  if(size != 84 + 50 * std::uintmax_t(n))
+    return; // not a binary STL file
+  unsigned char facet[50];
+  for(std::uint32_t f = 0; f < n && in.read(reinterpret_cast<char*>(facet), 50); ++f)
+    for(int c = 0; c < 9; ++c)
+    {
+      const unsigned char* b = facet + 12 + 4 * c; // after the normal, little endian
+      const std::uint32_t bits = std::uint32_t(b[0]) | (std::uint32_t(b[1]) << 8)
+                                 | (std::uint32_t(b[2]) << 16) | (std::uint32_t(b[3]) << 24);
+      if((bits & 0x7f800000u) == 0x7f800000u) // exponent all ones: infinite or NaN
+        throw Bad_input_error(path + ": facet " + std::to_string(f) + ", corner "
+                              + std::to_string(c / 3) + ": a coordinate is not a finite number");
+    }
+}
+
+// A text line of a mesh file, split into tokens, with comments removed.
+struct Text_line
+{
+  std::size_t number;
+  std::vector<std::string> tokens;
+};
+
+inline std::vector<Text_line> read_text_lines(const std::string& path)
+{
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  std::vector<Text_line> lines;
+  std::string text;
+  for(std::size_t number = 1; std::getline(in, text); ++number)
+  {
+    const std::size_t hash = text.find('#');
+    if(hash != std::string::npos)
+      text.erase(hash);
+    std::vector<std::string> tokens = split_tokens(text);
+    if(!tokens.empty())
+      lines.push_back(Text_line{number, std::move(tokens)});
+  }
+  return lines;
+}
+
+inline void check_coordinates(const std::string& path, const Text_line& l, std::size_t first,
+                              std::size_t count, std::size_t vertex)
+{
+  if(l.tokens.size() < first + count)
+    throw Bad_input_error(path, l.number, "vertex " + std::to_string(vertex) + " has fewer than "
+                          + std::to_string(count) + " coordinates");
+  double x;
+  for(std::size_t i = first; i < first + count; ++i)
+    if(!parse_finite_number(l.tokens[i], x))
+      throw Bad_input_error(path, l.number, "vertex " + std::to_string(vertex)
+                            + ": value is not a finite number: '" + l.tokens[i] + "'");
+}
+
+// After CGAL's reader failed on a text OFF file: finds the first line that does not
+// follow the format (one vertex or face per line, the usual layout) and throws with its
+// number.  Returns if it finds none.
+inline void diagnose_text_off(const std::string& path)
+{
+  std::vector<Text_line> lines = read_text_lines(path);
+  if(lines.empty())
+    throw Bad_input_error(path + ": the file is empty");
+  std::vector<std::string>& h = lines[0].tokens;
+  if(h[0].size() < 3 || h[0].compare(h[0].size() - 3, 3, "OFF") != 0)
+    throw Bad_input_error(path, lines[0].number, "the file does not start with an OFF header");
+  if(h[0].find('n') != std::string::npos || (h.size() > 1 && h[1] == "BINARY"))
+    return;
+  const std::size_t dimension = h[0].find('4') != std::string::npos ? 4 : 3;
+  std::vector<std::string> counts(h.begin() + 1, h.end());
+  std::size_t next = 1;
+  if(counts.empty() && lines.size() > 1)
+    counts = lines[next++].tokens;
+  unsigned long long nv = 0, nf = 0;
+  if(counts.size() < 3 || !parse_count(counts[0], nv) || !parse_count(counts[1], nf))
+    throw Bad_input_error(path, lines[next - 1].number,
+                          "the OFF header must give the numbers of vertices, faces and edges");
+  for(std::size_t v = 0; v < nv; ++v, ++next)
+  {
+    if(next >= lines.size())
+      throw Bad_input_error(path, lines.back().number, "the file ends after " + std::to_string(v)
+                            + " of the " + std::to_string(nv) + " vertices of its header");
+    check_coordinates(path, lines[next], 0, dimension, v);
+  }
+  for(std::size_t f = 0; f < nf; ++f, ++next)
+  {
+    if(next >= lines.size())
+      throw Bad_input_error(path, lines.back().number, "the file ends after " + std::to_string(f)
+                            + " of the " + std::to_string(nf) + " faces of its header");
+    const std::vector<std::string>& t = lines[next].tokens;
+    unsigned long long k = 0, index = 0;
+    if(!parse_count(t[0], k) || t.size() < k + 1)
+      throw Bad_input_error(path, lines[next].number, "face " + std::to_string(f)
+                            + ": expected the number of its vertices followed by their indices");
+    for(std::size_t i = 1; i <= k; ++i)
+      if(!parse_count(t[i], index) || index >= nv)
+        throw Bad_input_error(path, lines[next].number, "face " + std::to_string(f)
+                              + ": vertex index '" + t[i] + "' is not between 0 and "
+                              + std::to_string(nv - 1));
+  }
+}
+
+// After CGAL's reader failed on an OBJ file: checks the vertex lines ("v x y z") and the
+// face indices ("f i j k", 1-based, or negative to count back) and throws at the first
+// bad line.  Returns if it finds none.
+inline void diagnose_text_obj(const std::string& path)
+{
+  const std::vector<Text_line> lines = read_text_lines(path);
+  std::size_t nv = 0;
+  for(const Text_line& l : lines)
+    if(l.tokens[0] == "v")
+      check_coordinates(path, l, 1, 3, nv++);
+  long long seen = 0;
+  for(const Text_line& l : lines)
+  {
+    if(l.tokens[0] == "v")
+      ++seen;
+    if(l.tokens[0] != "f")
+      continue;
+    for(std::size_t i = 1; i < l.tokens.size(); ++i)
+    {
+      const std::string index_text = l.tokens[i].substr(0, l.tokens[i].find('/'));
+      long long index = 0;
+      const std::from_chars_result r = std::from_chars(index_text.data(),
+                                                       index_text.data() + index_text.size(), index);
+      const bool ok = r.ec == std::errc() && r.ptr == index_text.data() + index_text.size()
+                      && index != 0 && index <= static_cast<long long>(nv) && index >= -seen;
+      if(!ok)
+        throw Bad_input_error(path, l.number, "face vertex '" + l.tokens[i]
+                              + "' does not refer to one of the " + std::to_string(nv)
+                              + " vertices (indices start at 1)");
+    }
+  }
+}
+
+// Reads the soup; throws with the best message available when the reader fails.
+template <typename Point>
+void read_soup(const std::string& path, const std::string& ext, std::vector<Point>& points,
+               std::vector<std::vector<std::size_t> >& polygons)
+{
+  if(ext == "off")
+    check_off_header_against_file_size(path);
+  if(ext == "stl")
+    check_binary_stl_coordinates(path);
+  bool ok = false;
+  std::string reason;
+  try
+  {
+    ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
+  }
+  catch(const std::exception& e)
+  {
+    reason = std::string(" (") + e.what() + ")";
+  }
+  if(ok)
+    return;
+  if(ext == "off")
+    diagnose_text_off(path);
+  if(ext == "obj")
+    diagnose_text_obj(path);
+  throw Bad_input_error(path + ": cannot read the file as " + mesh_format_name(ext)
+                        + ": malformed, truncated or unsupported content" + reason);
+}
+
+template <typename Point>
+void check_soup(const std::string& path, const std::vector<Point>& points,
+                const std::vector<std::vector<std::size_t> >& polygons)
+{
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Point& p = points[i];
+    if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y()))
+       || !std::isfinite(CGAL::to_double(p.z())))
+      throw Bad_input_error(path + ": vertex " + std::to_string(i)
+                            + " has a coordinate that is not a finite number");
+  }
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(std::size_t v : polygons[f])
+      if(v >= points.size())
+        throw Bad_input_error(path + ": face " + std::to_string(f) + " refers to vertex "
+                              + std::to_string(v) + " but the file has "
+                              + count_of(points.size(), "vertex"));
+}
+
+// repair_polygon_soup() returns nothing; its steps (CGAL 5.5.1, repair_polygon_soup.h,
+// Polygon_soup_fixer) are called one by one to tell the user what each changed.
+template <typename Point>
+void repair_soup(const std::string& path, std::vector<Point>& points,
+                 std::vector<std::vector<std::size_t> >& polygons,
+                 std::vector<std::string>& warnings)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Traits;
+  const Traits traits;
+  const std::size_t merged = PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
+  const std::size_t simplified = PMP::internal::simplify_polygons_in_polygon_soup(points, polygons, traits);
+  const std::size_t split = PMP::internal::split_pinched_polygons_in_polygon_soup(points, polygons, traits);
+  const std::size_t invalid = PMP::internal::remove_invalid_polygons_in_polygon_soup(points, polygons);
+  const std::size_t duplicates = PMP::merge_duplicate_polygons_in_polygon_soup(points, polygons);
+  const std::size_t isolated = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
+  if(merged > 0)
+    warnings.push_back(path + ": merged " + count_of(merged, "duplicate vertex")
+                       + " (same coordinates as an earlier vertex)");
+  if(simplified > 0)
+    warnings.push_back(path + ": removed repeated consecutive vertices from "
+                       + count_of(simplified, "polygon"));
+  if(split > 0)
+    warnings.push_back(path + ": split " + count_of(split, "pinched polygon")
+                       + " (visiting a vertex twice)");
+  if(invalid > 0)
+    warnings.push_back(path + ": removed " + count_of(invalid, "degenerate polygon")
+                       + " with fewer than 3 distinct vertices");
+  if(duplicates > 0)
+    warnings.push_back(path + ": removed " + count_of(duplicates, "duplicate polygon"));
+  if(isolated > 0)
+    warnings.push_back(path + ": removed " + count_of(isolated, "vertex") + " used by no face");
+}
+
+// Index of each point of a sorted copy of the file's points, to find the file index
+// of a mesh vertex from its coordinates (repairs never move points).
+template <typename Point>
+class File_vertex_lookup
+{
+public:
+  explicit File_vertex_lookup(const std::vector<Point>& file_points)
+    : m_points(file_points), m_order(file_points.size())
+  {
+    for(std::size_t i = 0; i < m_order.size(); ++i)
+      m_order[i] = i;
+    // stable: among equal points, the first occurrence in the file comes first
+    std::stable_sort(m_order.begin(), m_order.end(),
+                     [&](std::size_t a, std::size_t b) { return m_points[a] < m_points[b]; });
+  }
+
+  std::size_t operator()(const Point& p) const
+  {
+    const auto it = std::lower_bound(m_order.begin(), m_order.end(), p,
+                                     [&](std::size_t a, const Point& q) { return m_points[a] < q; });
+    if(it != m_order.end() && m_points[*it] == p)
+      return *it;
+    // not reached while repairs keep the points; the nearest point keeps this total
+    std::size_t best = 0;
+    for(std::size_t i = 1; i < m_points.size(); ++i)
+      if(CGAL::squared_distance(m_points[i], p) < CGAL::squared_distance(m_points[best], p))
+        best = i;
+    return best;
+  }
+
+private:
+  const std::vector<Point>& m_points;
+  std::vector<std::size_t> m_order;
+};
+
+// Counts what orient_polygon_soup() reports (its visitor is copied: hold a pointer).
+struct Orientation_counts
+{
+  std::set<std::pair<std::size_t, std::size_t> > non_manifold_edges;
+  std::size_t non_manifold_vertices = 0;
+  std::size_t reversed = 0;
+  std::vector<std::size_t> original; // original[i]: the point that point i duplicates
+};
+
+struct Orientation_counter : public CGAL::Polygon_mesh_processing::Default_orientation_visitor
+{
+  Orientation_counts* counts;
+  explicit Orientation_counter(Orientation_counts* c = nullptr) : counts(c) {}
+  void non_manifold_edge(std::size_t i, std::size_t j, std::size_t)
+  {
+    counts->non_manifold_edges.insert(std::make_pair((std::min)(i, j), (std::max)(i, j)));
+  }
+  void non_manifold_vertex(std::size_t, std::size_t) { ++counts->non_manifold_vertices; }
+  void polygon_orientation_reversed(std::size_t) { ++counts->reversed; }
+  void duplicated_vertex(std::size_t old_id, std::size_t new_id)
+  {
+    if(counts->original.size() <= new_id)
+      counts->original.resize(new_id + 1);
+    counts->original[new_id] = counts->original[old_id];
+  }
+};
+
+// After orientation, an edge of exactly two faces that both run along it in the same
+// direction cannot be oriented: the surface is not orientable (a Moebius strip) and
+// orient_polygon_soup() cut it there.  Returns such an edge, in original point ids.
+inline std::vector<std::pair<std::size_t, std::size_t> >
+orientation_conflicts(const std::vector<std::vector<std::size_t> >& polygons,
+                      const std::vector<std::size_t>& original)
+{
+  typedef std::pair<std::pair<std::size_t, std::size_t>, bool> Directed_edge; // (min,max), forward
+  std::vector<Directed_edge> edges;
+  for(const std::vector<std::size_t>& p : polygons)
+    for(std::size_t k = 0; k < p.size(); ++k)
+    {
+      const std::size_t a = original[p[k]], b = original[p[(k + 1) % p.size()]];
+      edges.push_back(Directed_edge(std::make_pair((std::min)(a, b), (std::max)(a, b)), a < b));
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::pair<std::size_t, std::size_t> > conflicts;
+  for(std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i;
+    while(j < edges.size() && edges[j].first == edges[i].first)
+      ++j;
+    if(j - i == 2 && edges[i].second == edges[i + 1].second)
+      conflicts.push_back(edges[i].first);
+    i = j;
+  }
+  return conflicts;
+}
+
+template <typename Point, typename Lookup>
+void orient_soup(const std::string& path, std::vector<Point>& points,
+                 std::vector<std::vector<std::size_t> >& polygons, const Lookup& file_vertex,
+                 std::vector<std::string>& warnings)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  Orientation_counts counts;
+  const std::size_t before = points.size();
+  counts.original.resize(before);
+  for(std::size_t i = 0; i < before; ++i)
+    counts.original[i] = i;
+  PMP::orient_polygon_soup(points, polygons,
+                           CGAL::parameters::visitor(Orientation_counter(&counts)));
+  counts.original.resize(points.size());
+  const std::vector<std::pair<std::size_t, std::size_t> > conflicts
+    = orientation_conflicts(polygons, counts.original);
+  if(!conflicts.empty())
+    throw Bad_input_error(path + ": the surface is not orientable (like a Moebius strip): "
+                          + count_of(conflicts.size(), "edge") + " between faces whose orientations "
+                          "cannot agree, e.g. the edge between file vertices "
+                          + std::to_string(file_vertex(points[conflicts[0].first])) + " and "
+                          + std::to_string(file_vertex(points[conflicts[0].second])));
+  const std::size_t duplicated = points.size() - before;
+  if(counts.reversed > 0)
+    warnings.push_back(path + ": reversed " + count_of(counts.reversed, "polygon")
+                       + " to orient the surface consistently");
+  if(duplicated > 0)
+  {
+    const std::size_t edges = counts.non_manifold_edges.size();
+    warnings.push_back(path + ": the surface is not manifold at "
+                       + count_of(counts.non_manifold_vertices, "vertex")
+                       + (edges > 0 ? " (around " + count_of(edges, "edge")
+                                      + " shared by more than two faces)" : std::string())
+                       + ": " + count_of(duplicated, "vertex")
+                       + " duplicated, the surface is cut apart there");
+  }
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    throw Bad_input_error(path + ": the faces cannot be joined into an oriented manifold "
+                          "surface, even after splitting non-manifold vertices");
+}
+
+template <typename TriangleMesh, typename Lookup>
+void triangulate_polygons(const std::string& path, TriangleMesh& tm, const Lookup& file_vertex,
+                          std::vector<std::string>& warnings)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  std::vector<face_descriptor> polygons;
+  for(face_descriptor f : faces(tm))
+    if(CGAL::halfedges_around_face(halfedge(f, tm), tm).size() != 3)
+      polygons.push_back(f);
+  const std::size_t faces_before = static_cast<std::size_t>(num_faces(tm));
+  for(face_descriptor f : polygons)
+  {
+    std::string corners;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+      corners += (corners.empty() ? "" : " ") + std::to_string(file_vertex(get(CGAL::vertex_point, tm, v)));
+    if(!CGAL::Polygon_mesh_processing::triangulate_face(f, tm))
+      throw Bad_input_error(path + ": the polygon of file vertices " + corners + " cannot be "
+                            "triangulated (its vertices are collinear or it folds onto itself)");
+  }
+  if(!polygons.empty())
+    warnings.push_back(path + ": " + count_of(polygons.size(), "polygon") + " triangulated ("
+                       + count_of(static_cast<std::size_t>(num_faces(tm)) - faces_before, "triangle")
+                       + " added)");
+}
+
+template <typename TriangleMesh>
+std::size_t count_degenerate_faces(const TriangleMesh& tm)
+{
+  std::size_t n = 0;
+  for(auto f : faces(tm))
+    if(CGAL::Polygon_mesh_processing::is_degenerate_triangle_face(f, tm))
+      ++n;
+  return n;
+}
+
+template <typename TriangleMesh>
+void remove_degenerate_triangles(const std::string& path, TriangleMesh& tm,
+                                 std::vector<std::string>& warnings)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const std::size_t degenerate = count_degenerate_faces(tm);
+  if(degenerate > 0)
+  {
+    if(degenerate == static_cast<std::size_t>(num_faces(tm)))
+      throw Bad_input_error(path + ": every face is degenerate (zero area): "
+                            + count_of(degenerate, "face"));
+    const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
+    const bool ok = PMP::remove_degenerate_faces(tm);
+    const std::size_t left = count_degenerate_faces(tm);
+    if(!ok || left > 0)
+      throw Bad_input_error(path + ": " + count_of(degenerate, "degenerate (zero area) face")
+                            + ", of which " + std::to_string(left) + " could not be removed");
+    const std::size_t lost = nv - static_cast<std::size_t>(num_vertices(tm));
+    warnings.push_back(path + ": removed " + count_of(degenerate, "degenerate (zero area) triangle")
+                       + (lost > 0 ? " and " + count_of(lost, "vertex") + " on them" : std::string()));
+  }
+  const std::size_t isolated = PMP::remove_isolated_vertices(tm);
+  if(isolated > 0)
+    warnings.push_back(path + ": removed " + count_of(isolated, "vertex") + " used by no face");
+}
+
+// Surface_mesh marks removed elements; compact it so that vertex indices run from 0.
+template <typename Mesh>
+auto collect_garbage_if_any(Mesh& m, int) -> decltype(m.collect_garbage(), void())
+{
+  m.collect_garbage();
+}
+template <typename Mesh>
+void collect_garbage_if_any(Mesh&, long) {}
+
+template <typename TriangleMesh>
+void check_final_mesh(const std::string& path, const TriangleMesh& tm)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  if(num_faces(tm) == 0)
+    throw Bad_input_error(path + ": no faces left after the repairs");
+  if(!CGAL::is_valid_polygon_mesh(tm) || !CGAL::is_triangle_mesh(tm))
+    throw Bad_input_error(path + ": the repairs did not give a valid triangle mesh");
+  std::vector<halfedge_descriptor> non_manifold; // one halfedge per umbrella of such vertices
+  CGAL::Polygon_mesh_processing::non_manifold_vertices(tm, std::back_inserter(non_manifold));
+  std::set<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> pinched;
+  for(halfedge_descriptor h : non_manifold)
+    pinched.insert(target(h, tm));
+  if(!pinched.empty())
+    throw Bad_input_error(path + ": " + count_of(pinched.size(), "non-manifold vertex")
+                          + " left after the repairs");
+}
+
+} // namespace internal
+
+template <typename TriangleMesh>
+void read_input_mesh(const std::string& path,
+                     TriangleMesh& tm,
+                     std::vector<std::string>& warnings,
+                     Input_vertex_origin* origin)
+{
+  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type Vpm;
+  typedef typename boost::property_traits<Vpm>::value_type Point;
+
+  { // missing, a directory, not readable
+    std::ifstream probe;
+    internal::open_input_file(path, "mesh file", probe);
+  }
+  const std::string ext = internal::lower_case_extension(path);
+  if(internal::mesh_format_name(ext).empty())
+    throw Bad_input_error(path + ": unknown mesh file extension '" + ext
+                          + "' (supported: .off .obj .ply .stl .ts)");
+
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  internal::read_soup(path, ext, points, polygons);
+  internal::check_soup(path, points, polygons);
+  const std::size_t file_vertices = points.size(), file_polygons = polygons.size();
+  const std::vector<Point> file_points = points;
+  const internal::File_vertex_lookup<Point> file_vertex(file_points);
+
+  const std::size_t first_warning = warnings.size();
+  internal::repair_soup(path, points, polygons, warnings);
+  if(polygons.empty())
+    throw Bad_input_error(path + ": no faces (the file has " + internal::count_of(file_vertices, "vertex")
+                          + " and " + internal::count_of(file_polygons, "polygon")
+                          + (file_polygons > 0 ? ", none with 3 distinct vertices)" : ")"));
+  internal::orient_soup(path, points, polygons, file_vertex, warnings);
+
+  CGAL::clear(tm);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tm);
+  internal::triangulate_polygons(path, tm, file_vertex, warnings);
+  internal::remove_degenerate_triangles(path, tm, warnings);
+  internal::collect_garbage_if_any(tm, 0);
+  internal::check_final_mesh(path, tm);
+
+  if(warnings.size() > first_warning)
+    warnings.push_back(path + ": the file has " + internal::count_of(file_vertices, "vertex") + " and "
+                       + internal::count_of(file_polygons, "polygon") + "; the repaired mesh has "
+                       + internal::count_of(static_cast<std::size_t>(num_vertices(tm)), "vertex")
+                       + " and " + internal::count_of(static_cast<std::size_t>(num_faces(tm)), "triangle"));
+  if(origin != nullptr)
+  {
+    const auto vimap = CGAL::get_initialized_vertex_index_map(tm);
+    origin->number_of_file_vertices = file_vertices;
+    origin->file_vertex.assign(static_cast<std::size_t>(num_vertices(tm)), 0);
+    for(auto v : vertices(tm))
+      origin->file_vertex[static_cast<std::size_t>(get(vimap, v))] = file_vertex(get(CGAL::vertex_point, tm, v));
+  }
+}
+
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_READ_INPUT_MESH_H

@@ -1,0 +1,439 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_READ_METRIC_FILE_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_READ_METRIC_FILE_H
+
+#include <CGAL/Anisotropic_particle_remeshing/errors.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/StdVector>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+/// One metric tensor per vertex, in vertex order: the same type as
+/// `Per_vertex_metric_field<TriangleMesh>::%Tensor_vector`.
+typedef std::vector<Eigen::Matrix3d, Eigen::aligned_allocator<Eigen::Matrix3d> > Metric_tensor_vector;
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+/// A tensor is accepted as positive definite in a plane when its smaller eigenvalue
+/// in that plane exceeds this fraction of the larger one (FORMATS.md, section 1).
+constexpr double metric_positivity_tolerance = 1e-12;
+
+namespace internal {
+
+// Splits `line` at spaces, tabs, carriage returns (CRLF files) and `extra` (if not 0).
+inline std::vector<std::string> split_tokens(const std::string& line, char extra = 0)
+{
+  std::vector<std::string> tokens;
+  std::string current;
+  for(char c : line)
+  {
+    if(c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || (extra != 0 && c == extra))
+    {
+      if(!current.empty())
+        tokens.push_back(current);
+      current.clear();
+    }
+    else
+      current += c;
+  }
+  if(!current.empty())
+    tokens.push_back(current);
+  return tokens;
+}
+
+// true for a line that is empty, blank, or whose first non-blank character is '#'
+inline bool is_blank_or_comment(const std::string& line)
+{
+  const std::size_t first = line.find_first_not_of(" \t\r\v\f");
+  return first == std::string::npos || line[first] == '#';
+}
+
+// Parses a whole token as a finite decimal or scientific number.  std::from_chars is
+// locale-independent and rejects hexadecimal, but accepts "nan"/"inf" (rejected below)
+// and not a leading '+' (skipped).  It reports overflow and underflow alike as out of
+// range; strtod then tells them apart: overflow gives HUGE_VAL (rejected), underflow a
+// finite value (kept: 1e-400 is a valid way to write 0).
+inline bool parse_finite_number(const std::string& token, double& value)
+{
+  const char* begin = token.data();
+  const char* end = begin + token.size();
+  if(begin != end && *begin == '+' && end - begin > 1 && begin[1] != '-' && begin[1] != '+')
+    ++begin;
+  double v = 0.0;
+  const std::from_chars_result r = std::from_chars(begin, end, v, std::chars_format::general);
+  if(r.ptr != end)
+    return false;
+  if(r.ec == std::errc::result_out_of_range)
+    v = std::strtod(std::string(begin, end).c_str(), nullptr);
+  else if(r.ec != std::errc())
+    return false;
+  if(!std::isfinite(v))
+    return false;
+  value = v;
+  return true;
+}
+
+// Eigenvalues (min, max) of the symmetric 2x2 matrix [a b; b c].  The direct formula
+// has an absolute error of a few ulps of max(|a|,|b|,|c|), far below the 1e-12 relative
+// tolerance applied to the result, so no stabler variant is needed.
+inline std::pair<double, double> symmetric_2x2_eigenvalues(double a, double b, double c)
+{
+  const double mean = 0.5 * (a + c);
+  const double radius = std::hypot(0.5 * (a - c), b);
+  return std::make_pair(mean - radius, mean + radius);
+}
+
+// true if the eigenvalues (lmin, lmax) of the restriction of a tensor M to a plane
+// describe a positive definite operator within `metric_positivity_tolerance`: lmin must
+// exceed the tolerance times lmax, and lmax the tolerance times the size of M (its
+// Frobenius norm `scale`, within sqrt(3) of its largest eigenvalue), so that a tangent
+// part made of rounding errors only (M = n n^T computed in doubles) is rejected too.
+inline bool is_positive_definite_2(const std::pair<double, double>& l, double scale)
+{
+  return l.second > metric_positivity_tolerance * scale
+         && l.first > metric_positivity_tolerance * l.second;
+}
+
+// Eigenvalues of P M P restricted to the plane orthogonal to the unit vector n
+// (P = I - n n^T): those of the 2x2 matrix B^T M B for an orthonormal basis B of the plane.
+inline std::pair<double, double> tangent_plane_eigenvalues(const Eigen::Matrix3d& M,
+                                                           const Eigen::Vector3d& n)
+{
+  const Eigen::Vector3d t1 = n.unitOrthogonal();
+  const Eigen::Vector3d t2 = n.cross(t1);
+  const Eigen::Matrix3d S = 0.5 * (M + M.transpose());
+  return symmetric_2x2_eigenvalues(t1.dot(S * t1), t1.dot(S * t2), t2.dot(S * t2));
+}
+
+inline std::string format_number(double x)
+{
+  std::ostringstream out;
+  out.precision(6);
+  out << x;
+  return out.str();
+}
+
+inline std::string format_eigenvalues(const std::pair<double, double>& l)
+{
+  return format_number(l.first) + " and " + format_number(l.second);
+}
+
+inline std::string planar_not_definite_message(const std::pair<double, double>& l)
+{
+  return "tensor is not positive definite in the plane (eigenvalues of its 2x2 block: "
+         + format_eigenvalues(l) + "; the smaller must exceed 1e-12 times the larger)";
+}
+
+// m00 m01 m02 m11 m12 m22 (surfaces) or m00 m01 m11 (planar, lifted null along z)
+inline Eigen::Matrix3d tensor_from_values(const double* v, bool planar)
+{
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  if(planar)
+  {
+    M(0,0) = v[0]; M(0,1) = M(1,0) = v[1]; M(1,1) = v[2];
+  }
+  else
+  {
+    M(0,0) = v[0]; M(0,1) = M(1,0) = v[1]; M(0,2) = M(2,0) = v[2];
+    M(1,1) = v[3]; M(1,2) = M(2,1) = v[4]; M(2,2) = v[5];
+  }
+  return M;
+}
+
+inline std::string value_names(bool planar)
+{
+  return planar ? "m00 m01 m11" : "m00 m01 m02 m11 m12 m22";
+}
+
+// Parses the values of one tensor line; throws with `file` and `line` on a bad line.
+inline Eigen::Matrix3d parse_tensor_line(const std::vector<std::string>& tokens, bool planar,
+                                         const std::string& file, std::size_t line)
+{
+  const std::size_t expected = planar ? 3 : 6;
+  if(tokens.size() != expected)
+    throw Bad_input_error(file, line, "the line has " + std::to_string(tokens.size())
+                          + " values, expected " + std::to_string(expected) + " ("
+                          + value_names(planar) + (planar ? ", planar domain)" : ", surface)"));
+  double values[6] = {0, 0, 0, 0, 0, 0};
+  for(std::size_t i = 0; i < expected; ++i)
+    if(!parse_finite_number(tokens[i], values[i]))
+      throw Bad_input_error(file, line, "value is not a finite number: '" + tokens[i]
+                            + "' (value " + std::to_string(i + 1) + " of "
+                            + std::to_string(expected) + ")");
+  const Eigen::Matrix3d M = tensor_from_values(values, planar);
+  if(planar)
+  {
+    const std::pair<double, double> l = symmetric_2x2_eigenvalues(M(0,0), M(0,1), M(1,1));
+    if(!is_positive_definite_2(l, M.norm()))
+      throw Bad_input_error(file, line, planar_not_definite_message(l));
+  }
+  return M;
+}
+
+// Opens `path` for reading or throws naming the file and why (missing, a directory,
+// a device, no permission).
+inline void open_input_file(const std::string& path, const std::string& kind, std::ifstream& in)
+{
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if(!std::filesystem::exists(st))
+    throw Bad_input_error(path + ": cannot open the " + kind + ": no such file");
+  if(std::filesystem::is_directory(st))
+    throw Bad_input_error(path + ": cannot open the " + kind + ": it is a directory");
+  if(!std::filesystem::is_regular_file(st)) // a pipe or a device (/dev/zero) could block
+    throw Bad_input_error(path + ": cannot open the " + kind + ": not a regular file");
+  in.open(path, std::ios::in | std::ios::binary);
+  if(!in)
+    throw Bad_input_error(path + ": cannot open the " + kind + " (" + std::strerror(errno) + ")");
+}
+
+inline void throw_count_mismatch(const std::string& file, std::size_t line,
+                                 std::size_t found, std::size_t expected, bool extra)
+{
+  std::string what = "the file has " + std::to_string(found) + " tensor line"
+                     + (found == 1 ? "" : "s") + " but the mesh has "
+                     + std::to_string(expected) + " vertices (one tensor line per vertex is expected)";
+  what += extra ? "; this is the first extra tensor line" : "; the file ends here";
+  if(line == 0)
+    throw Bad_input_error(file + ": " + what);
+  throw Bad_input_error(file, line, what);
+}
+
+// Counts the tensor lines left in `in` (the rest of a file that has too many).
+inline std::size_t count_remaining_tensor_lines(std::istream& in)
+{
+  std::size_t n = 0;
+  std::string line;
+  while(std::getline(in, line))
+    if(!is_blank_or_comment(line))
+      ++n;
+  return n;
+}
+
+} // namespace internal
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// Reads a per-vertex metric file (FORMATS.md, section 1): one tensor line per vertex,
+/// `m00 m01 m02 m11 m12 m22` for surfaces, `m00 m01 m11` for planar domains (lifted to a
+/// 3x3 tensor null along z); values separated by spaces or tabs, in decimal or
+/// scientific notation; empty lines and lines starting with `#` ignored.
+///
+/// Planar tensors are checked here (positive definite 2x2 block).  Surface tensors only
+/// need to be positive definite in the tangent plane, which needs the vertex normals:
+/// pass the result and `line_numbers` to `validate_metric_tensors()`.
+///
+/// \param path the metric file
+/// \param number_of_vertices the number of vertices of the mesh (for a repaired input,
+///        of the mesh file: see `read_metric_file_for_mesh()`)
+/// \param planar `true` for a planar domain (3 values per line)
+/// \param line_numbers if not null, receives the 1-based line of each tensor
+/// \returns the tensors in vertex order
+/// \throws Bad_input_error naming the file and line: the file cannot be opened, a line
+///         has the wrong number of values, a value is not a finite number (`nan`, `inf`,
+///         `1e999`, `1.0abc`), the number of tensor lines differs from
+///         `number_of_vertices`, or (planar) a tensor is not positive definite.
+inline Metric_tensor_vector read_metric_file(const std::string& path,
+                                             std::size_t number_of_vertices,
+                                             bool planar,
+                                             std::vector<std::size_t>* line_numbers = nullptr)
+{
+  std::ifstream in;
+  internal::open_input_file(path, "metric file", in);
+
+  Metric_tensor_vector tensors;
+  std::vector<std::size_t> lines;
+  std::string text;
+  std::size_t line = 0;
+  while(std::getline(in, text))
+  {
+    ++line;
+    if(line == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) // UTF-8 byte order mark
+      text.erase(0, 3);
+    if(internal::is_blank_or_comment(text))
+      continue;
+    if(tensors.size() == number_of_vertices)
+      internal::throw_count_mismatch(path, line,
+                                     tensors.size() + 1 + internal::count_remaining_tensor_lines(in),
+                                     number_of_vertices, true);
+    tensors.push_back(internal::parse_tensor_line(internal::split_tokens(text), planar, path, line));
+    if(line_numbers != nullptr)
+      lines.push_back(line);
+  }
+  if(in.bad())
+    throw Bad_input_error(path, line, "read error in the metric file");
+  if(tensors.size() != number_of_vertices)
+    internal::throw_count_mismatch(path, line, tensors.size(), number_of_vertices, false);
+  if(line_numbers != nullptr)
+    *line_numbers = std::move(lines);
+  return tensors;
+}
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// Checks that each tensor is positive definite in the tangent plane of its vertex:
+/// the restriction `P M P`, `P = I - n n^T` with `n` the vertex normal
+/// (`Polygon_mesh_processing::compute_vertex_normal()`), must have two eigenvalues in
+/// the plane whose smaller exceeds `metric_positivity_tolerance` times the larger.
+/// For a planar domain (normals along z) this is the 2x2 block.  At a vertex without a
+/// defined normal (all incident faces degenerate) the tensor must instead be positive
+/// semi-definite of rank at least 2.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \param tm the mesh
+/// \param tensors one tensor per vertex, in the order of the vertex index map
+/// \param file the name of the file the tensors come from, for the messages
+/// \param line_numbers the line of each tensor in `file` (as filled by
+///        `read_metric_file()`), or empty if there are no lines to name
+/// \throws Bad_input_error naming the file and the line of the first bad tensor
+template <typename TriangleMesh>
+void validate_metric_tensors(const TriangleMesh& tm,
+                             const Metric_tensor_vector& tensors,
+                             const std::string& file,
+                             const std::vector<std::size_t>& line_numbers);
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// Parses the command line's `uniform:` metric specification, with or without the
+/// `uniform:` prefix: comma-separated finite numbers (spaces around them allowed).
+///
+/// - `planar == false`: 6 values `m00,m01,m02,m11,m12,m22`.  The tensor must be positive
+///   semi-definite of rank at least 2 (eigenvalues l1 <= l2 <= l3 with l3 > 0,
+///   l1 >= -1e-12 l3, l2 > 1e-12 l3).  This is what can be checked without a surface: a
+///   rank-2 tensor is degenerate wherever the tangent plane contains its null
+///   direction (e.g. `1,0,0,1,0,0` on the equator of a sphere); to rule that out on a
+///   given mesh, call `validate_metric_tensors()` with one copy of the tensor per vertex.
+/// - `planar == true`: 3 values `m00,m01,m11` or 6 as above; the 2x2 block (the tensor in
+///   the plane orthogonal to +z) must be positive definite; the result is that block
+///   lifted to a tensor null along z (m02, m12, m22 are not used on a planar domain).
+///
+/// \throws Bad_input_error naming the specification and the problem
+inline Eigen::Matrix3d parse_uniform_metric_spec(const std::string& spec, bool planar);
+
+// ------------------------------------------------------------------------------------
+
+template <typename TriangleMesh>
+void validate_metric_tensors(const TriangleMesh& tm,
+                             const Metric_tensor_vector& tensors,
+                             const std::string& file,
+                             const std::vector<std::size_t>& line_numbers)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
+  if(tensors.size() != nv)
+    throw Bad_input_error(file + ": " + std::to_string(tensors.size()) + " tensors for a mesh of "
+                          + std::to_string(nv) + " vertices");
+  if(!line_numbers.empty() && line_numbers.size() != nv)
+    throw Bad_input_error(file + ": " + std::to_string(line_numbers.size())
+                          + " line numbers for " + std::to_string(nv) + " tensors");
+  const auto vimap = CGAL::get_initialized_vertex_index_map(tm);
+  for(vertex_descriptor v : vertices(tm))
+  {
+    const std::size_t i = static_cast<std::size_t>(get(vimap, v));
+    const Eigen::Matrix3d& M = tensors[i];
+    const auto normal = Polygon_mesh_processing::compute_vertex_normal(v, tm);
+    Eigen::Vector3d n(CGAL::to_double(normal.x()), CGAL::to_double(normal.y()),
+                      CGAL::to_double(normal.z()));
+    std::string what;
+    if(n.allFinite() && n.norm() > 0.5)
+    {
+      n.normalize();
+      const std::pair<double, double> l = internal::tangent_plane_eigenvalues(M, n);
+      if(!M.allFinite() || !internal::is_positive_definite_2(l, M.norm()))
+        what = "tensor of vertex " + std::to_string(i) + " is not positive definite in the "
+               "tangent plane (eigenvalues " + internal::format_eigenvalues(l)
+               + " in the plane orthogonal to the vertex normal (" + internal::format_number(n.x())
+               + ", " + internal::format_number(n.y()) + ", " + internal::format_number(n.z())
+               + "); the smaller must exceed 1e-12 times the larger)";
+    }
+    else
+    {
+      const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+                                  M, Eigen::EigenvaluesOnly).eigenvalues();
+      const double tol = metric_positivity_tolerance * l(2);
+      if(!M.allFinite() || !(l(2) > 0.0 && l(0) >= -tol && l(1) > tol))
+        what = "tensor of vertex " + std::to_string(i) + " (a vertex without a normal) is not "
+               "positive semi-definite of rank at least 2";
+    }
+    if(what.empty())
+      continue;
+    if(line_numbers.empty() || line_numbers[i] == 0)
+      throw Bad_input_error(file + ": " + what);
+    throw Bad_input_error(file, line_numbers[i], what);
+  }
+}
+
+inline Eigen::Matrix3d parse_uniform_metric_spec(const std::string& spec, bool planar)
+{
+  const std::string prefix = "uniform:";
+  const std::string body = spec.compare(0, prefix.size(), prefix) == 0 ? spec.substr(prefix.size())
+                                                                       : spec;
+  const std::string where = "metric specification '" + spec + "': ";
+  // split at commas; an empty field (",,") is a missing value
+  std::vector<std::string> fields(1);
+  for(char c : body)
+  {
+    if(c == ',')
+      fields.emplace_back();
+    else if(c != ' ' && c != '\t')
+      fields.back() += c;
+  }
+  const bool count_ok = planar ? (fields.size() == 3 || fields.size() == 6) : fields.size() == 6;
+  if(!count_ok)
+    throw Bad_input_error(where + "expected " + (planar ? "3 comma-separated values m00,m01,m11 "
+                                                         "(or 6: m00,m01,m02,m11,m12,m22)"
+                                                       : "6 comma-separated values m00,m01,m02,m11,m12,m22")
+                          + ", got " + std::to_string(fields.size()));
+  double values[6] = {0, 0, 0, 0, 0, 0};
+  for(std::size_t i = 0; i < fields.size(); ++i)
+    if(!internal::parse_finite_number(fields[i], values[i]))
+      throw Bad_input_error(where + "value is not a finite number: '" + fields[i] + "' (value "
+                            + std::to_string(i + 1) + " of " + std::to_string(fields.size()) + ")");
+  const Eigen::Matrix3d M = internal::tensor_from_values(values, fields.size() == 3);
+  if(planar)
+  {
+    Eigen::Matrix3d block = M; // the part acting in the plane, null along z
+    block.row(2).setZero();
+    block.col(2).setZero();
+    const std::pair<double, double> l = internal::symmetric_2x2_eigenvalues(M(0,0), M(0,1), M(1,1));
+    if(!internal::is_positive_definite_2(l, block.norm()))
+      throw Bad_input_error(where + internal::planar_not_definite_message(l));
+    return block;
+  }
+  const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+                              M, Eigen::EigenvaluesOnly).eigenvalues();
+  const double tol = metric_positivity_tolerance * l(2);
+  if(!(l(2) > 0.0 && l(0) >= -tol && l(1) > tol))
+    throw Bad_input_error(where + "the tensor must be positive semi-definite of rank at least 2 "
+                          "(eigenvalues " + internal::format_number(l(0)) + ", "
+                          + internal::format_number(l(1)) + ", " + internal::format_number(l(2)) + ")");
+  return M;
+}
+
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_READ_METRIC_FILE_H
