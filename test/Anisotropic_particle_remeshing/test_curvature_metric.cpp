@@ -159,7 +159,8 @@ Matrix3 random_tangent_tensor(const Vector3& n, CGAL::Random& rng)
 
 // A sphere of radius 2: |k| = 0.5.  Level 4 (edge h ~ 0.13, 2-ring radius ~ 2h): a
 // quadric fitted to z = rho^2/(2R) + rho^4/(8R^3) + ... is biased by O((2h/R)^2 / 8)
-// ~ 0.2 %; the Loop-subdivided triangles are uneven, so allow 1 %.
+// ~ 0.2 %; the Loop-subdivided triangles are uneven and some 2-rings lopsided (measured
+// worst 0.7 %), so allow 1.5 %.
 TEST(CurvatureMetric, SphereCurvatureAndFrame)
 {
   const Mesh m = icosphere(4, 2.0);
@@ -180,7 +181,7 @@ TEST(CurvatureMetric, SphereCurvatureAndFrame)
     EXPECT_GT(ci.normal.dot(to_eigen(m.point(v)).normalized()), 0.999); // outward
   }
   RecordProperty("worst_relative_error", std::to_string(worst / 0.5));
-  EXPECT_LT(worst / 0.5, 0.01);
+  EXPECT_LT(worst / 0.5, 0.015);
 }
 
 // Cylinder r = 0.5: k_min = 0 along the axis, k_max = 1/r = 2 along the circles.  The
@@ -218,11 +219,12 @@ TEST(CurvatureMetric, CylinderCurvatureAndDirections)
 }
 
 // Torus R = 3, r = 1: k = 1/r along the tube, cos(v)/(R + r cos(v)) along the circles
-// (negative Gaussian curvature inside).  120 x 40 grid: h ~ 0.16 across the tube, so the
-// quartic bias is ~(2h/r)^2/8 ~ 1.3 %; allow 3 % of 1/r.
+// (negative Gaussian curvature inside).  180 x 60 grid: h ~ 0.1 across the tube, so the
+// quartic bias is ~(2h/r)^2/8 ~ 0.6 % (measured 2.9 % with a 120 x 40 grid, ~1.3 % here,
+// as h^2); allow 3 % of 1/r.
 TEST(CurvatureMetric, TorusCurvatures)
 {
-  const int nu = 120, nv = 40;
+  const int nu = 180, nv = 60;
   const double R = 3, r = 1;
   const Mesh m = torus(nu, nv, R, r);
   const std::vector<APR::Principal_curvatures> c = APR::estimate_principal_curvatures(m);
@@ -245,8 +247,8 @@ TEST(CurvatureMetric, TorusCurvatures)
 // Spheroid (10, 1, 1), level 5.  Equator: k = 1 (circles) and 0.01 (meridians), the
 // triangles being stretched 10 times along x.  Tips: k = 10 on both, a cap of radius of
 // curvature 0.1 sampled at h ~ 0.033, i.e. only ~3 edges per radius: the quartic bias
-// there is ~(2h/R)^2/8 ~ 5 %.  Tolerances: equator 2 % on k_max and 0.003 absolute on
-// k_min; tips 10 %.
+// there is ~(2h/R)^2/8 ~ 5 % (measured 2.7 %), allow 6 %.  Equator: h/R ~ 0.03 across,
+// measured 0.18 % on k_max and 2e-5 on k_min; allow 1 % and 5e-4 (5 % of k_min).
 TEST(CurvatureMetric, EllipsoidTipsAndEquator)
 {
   const double a = 10, b = 1;
@@ -278,17 +280,18 @@ TEST(CurvatureMetric, EllipsoidTipsAndEquator)
                  std::to_string(worst_eq_min) + " " + std::to_string(worst_eq_dir));
   EXPECT_GT(n_tip, 10u);
   EXPECT_GT(n_eq, 100u);
-  EXPECT_LT(worst_tip, 0.10);
-  EXPECT_LT(worst_eq_max, 0.02);
-  EXPECT_LT(worst_eq_min, 0.003);
-  EXPECT_LT(worst_eq_dir, 0.01); // d_max along the circles, d_min along the axis
+  EXPECT_LT(worst_tip, 0.06);
+  EXPECT_LT(worst_eq_max, 0.01);
+  EXPECT_LT(worst_eq_min, 5e-4);
+  EXPECT_LT(worst_eq_dir, 1e-3); // d_max along the circles, d_min along the axis
 }
 
 // A vertex of valence 3 (a face split at its centre, then projected to the sphere): the
-// ring grows until it has enough points and the fit stays accurate.
+// ring grows to the 3-ring (13 < 16 vertices in the 2-ring) and the fit stays accurate.
+// Level 4 (h ~ 0.065), 3-ring radius ~ 0.2: bias ~0.2^2/8 ~ 0.5 %; allow 2 %.
 TEST(CurvatureMetric, LowValenceVertex)
 {
-  Mesh m = icosphere(3, 1.0);
+  Mesh m = icosphere(4, 1.0);
   const Mesh::Halfedge_index h = m.halfedge(*m.faces().begin());
   const Vector3 centroid = (to_eigen(m.point(m.source(h))) + to_eigen(m.point(m.target(h))) +
                             to_eigen(m.point(m.target(m.next(h))))) / 3.0;
@@ -299,8 +302,8 @@ TEST(CurvatureMetric, LowValenceVertex)
   ASSERT_EQ(m.degree(vc), 3u);
   const std::vector<APR::Principal_curvatures> c = APR::estimate_principal_curvatures(m);
   RecordProperty("k", std::to_string(c[vc.idx()].k_min) + " " + std::to_string(c[vc.idx()].k_max));
-  EXPECT_NEAR(std::abs(c[vc.idx()].k_min), 1.0, 0.03);
-  EXPECT_NEAR(std::abs(c[vc.idx()].k_max), 1.0, 0.03);
+  EXPECT_NEAR(std::abs(c[vc.idx()].k_min), 1.0, 0.02);
+  EXPECT_NEAR(std::abs(c[vc.idx()].k_max), 1.0, 0.02);
 }
 
 // Neighbourhoods that cannot be fitted: a strip of triangles (all points on two parallel
@@ -331,6 +334,48 @@ TEST(CurvatureMetric, DegenerateNeighbourhoodsGiveZeroAndAreCounted)
     const APR::Per_vertex_metric_field<Mesh> f = APR::make_curvature_metric_field(*m, opt);
     for(const Matrix3& T : f.tensors())
       EXPECT_GT(tangent_eigenvalues(T).first, 0.0);
+  }
+}
+
+// A two-row strip (unfittable: its points lie on two lines) ending in a square block:
+// strip vertices whose 4-ring (the first with >= 16 points) misses the block but whose
+// 5- or 6-ring reaches it are fitted on the wider ring; farther ones fail.  Without
+// extra rings the widened ones fail too.  The surface is flat: every fit gives k = 0.
+TEST(CurvatureMetric, DegenerateFitFallsBackToWiderRing)
+{
+  Mesh m;
+  std::vector<Vertex_index> id(40 * 10);
+  auto exists = [](int i, int j) { return j < 2 || i >= 30; };
+  for(int j = 0; j < 10; ++j)
+    for(int i = 0; i < 40; ++i)
+      if(exists(i, j))
+        id[std::size_t(j * 40 + i)] = m.add_vertex(Point_3(0.1 * i, 0.1 * j, 0));
+  for(int j = 0; j + 1 < 10; ++j)
+    for(int i = 0; i + 1 < 40; ++i)
+      if(exists(i, j) && exists(i + 1, j + 1) && exists(i, j + 1) && exists(i + 1, j))
+      {
+        auto v = [&](int a, int b) { return id[std::size_t(b * 40 + a)]; };
+        m.add_face(v(i, j), v(i + 1, j), v(i + 1, j + 1));
+        m.add_face(v(i, j), v(i + 1, j + 1), v(i, j + 1));
+      }
+  APR::Curvature_estimation_statistics wide, narrow;
+  APR::Curvature_metric_options opt;
+  opt.statistics = &wide;
+  const std::vector<APR::Principal_curvatures> c = APR::estimate_principal_curvatures(m, opt);
+  opt.statistics = &narrow;
+  opt.max_extra_rings = 0;
+  APR::estimate_principal_curvatures(m, opt);
+  RecordProperty("widened_failed", std::to_string(wide.number_of_widened_fits) + " " +
+                 std::to_string(wide.number_of_failed_fits));
+  EXPECT_GT(wide.number_of_widened_fits, 0u);
+  EXPECT_GT(wide.number_of_failed_fits, 0u);
+  EXPECT_EQ(narrow.number_of_widened_fits, 0u);
+  EXPECT_EQ(narrow.number_of_failed_fits, wide.number_of_failed_fits + wide.number_of_widened_fits);
+  for(const APR::Principal_curvatures& ci : c)
+  {
+    EXPECT_LT(std::abs(ci.k_max), 1e-9);
+    EXPECT_TRUE(is_orthonormal_frame(ci, 1e-12));
+    EXPECT_GT(ci.normal.z(), 1 - 1e-12);
   }
 }
 
@@ -427,7 +472,7 @@ TEST(CurvatureMetric, SmoothingPsdReducesNoiseKeepsConstant)
   APR::smooth_metric_tensors(plane, smoothed, 1);
   const double e0 = frobenius_variation(plane, noisy), e1 = frobenius_variation(plane, smoothed);
   RecordProperty("e1_over_e0", std::to_string(e1 / e0));
-  EXPECT_LT(e1, 0.25 * e0); // measured ~0.1: averaging over ~7 neighbours
+  EXPECT_LT(e1, 0.25 * e0); // measured 0.18
   APR::smooth_metric_tensors(plane, smoothed, 4);
   EXPECT_LT(frobenius_variation(plane, smoothed), 0.05 * e0);
 
@@ -512,7 +557,7 @@ TEST(CurvatureMetric, DensityMetricDeterminantIsRho)
     worst = std::max(worst, std::abs(std::sqrt(APR::internal::tangent_determinant(f.tensors()[i])) / expected - 1));
     EXPECT_LT((f.tensors()[i] * c[i].normal).norm(), 1e-15 * expected); // null along n
   }
-  RecordProperty("worst", std::to_string(worst));
+  RecordProperty("worst", std::to_string(worst * 1e16) + "e-16");
   EXPECT_LT(worst, 1e-13);
 
   opt.smoothing_iterations = 2;

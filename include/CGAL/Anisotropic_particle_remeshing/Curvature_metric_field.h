@@ -77,19 +77,22 @@ namespace internal {
 
 template <typename TriangleMesh>
 std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>
-vertices_by_index(const TriangleMesh& tm)
+vertices_in_index_order(const TriangleMesh& tm)
 {
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   const auto vimap = CGAL::get_initialized_vertex_index_map(tm);
   std::vector<vertex_descriptor> result(num_vertices(tm));
   for(vertex_descriptor v : vertices(tm))
+  {
+    CGAL_precondition_msg(std::size_t(get(vimap, v)) < result.size(), "a mesh without garbage");
     result[get(vimap, v)] = v;
+  }
   return result;
 }
 
-/// unit vertex normals (PMP), indexed like `vertices_by_index(tm)`; zero where undefined
+/// unit vertex normals (PMP), indexed like `vertices_in_index_order(tm)`; zero where undefined
 template <typename TriangleMesh, typename NamedParameters>
-std::vector<Vector3> unit_vertex_normals(const TriangleMesh& tm, const NamedParameters& np)
+std::vector<Vector3> unit_vertex_normals_in_index_order(const TriangleMesh& tm, const NamedParameters& np)
 {
   typedef typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
   typedef typename GT::Vector_3 Vector_3;
@@ -101,8 +104,8 @@ std::vector<Vector3> unit_vertex_normals(const TriangleMesh& tm, const NamedPara
   std::vector<Vector3> result(kernel_normals.size());
   for(std::size_t i = 0; i < result.size(); ++i)
   {
-    const Vector3 n = to_eigen(kernel_normals[i]);
-    result[i] = (is_finite(n) && n.norm() > 0.5) ? Vector3(n.normalized()) : Vector3(Vector3::Zero());
+    const Vector3 n = kernel_vector_to_eigen(kernel_normals[i]);
+    result[i] = (is_finite_vector(n) && n.norm() > 0.5) ? Vector3(n.normalized()) : Vector3(Vector3::Zero());
   }
   return result;
 }
@@ -144,8 +147,8 @@ void smooth_with_normals(const TriangleMesh& tm,
 {
   if(iterations == 0)
     return;
-  const Vertex_adjacency adj =
-    vertex_adjacency(tm, vertices_by_index(tm), CGAL::get_initialized_vertex_index_map(tm));
+  const Vertex_ring_adjacency adj =
+    vertex_ring_adjacency(tm, vertices_in_index_order(tm), CGAL::get_initialized_vertex_index_map(tm));
   smooth_tangent_tensors<ConcurrencyTag>(tensors, normals, adj, iterations);
 }
 
@@ -216,11 +219,13 @@ void check_concurrency_tag()
 /// curvatures).  The frame of each result is (d_min, d_max, n) with n the unit vertex
 /// normal of `CGAL::Polygon_mesh_processing::compute_vertex_normals()` (outward if `tm`
 /// is outward oriented) and the fitted directions projected to its tangent plane;
-/// `|k_min| <= |k_max|`, signs relative to n.
+/// `|k_min| <= |k_max|`, with the sign convention of the Monge form: positive where
+/// the surface bends towards n (a sphere with outward normals has negative curvatures).
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (same result)
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \param np optional `vertex_point_map` and `geom_traits`, as in PMP
+/// \pre `tm` has no garbage (its vertex indices are 0 to `num_vertices(tm) - 1`)
 /// \return one entry per vertex, in the order of the vertex indices
 ///         (`CGAL::get_initialized_vertex_index_map(tm)`, as `Per_vertex_metric_field`)
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
@@ -242,7 +247,7 @@ estimate_principal_curvatures(const TriangleMesh& tm,
   std::vector<unsigned char> status;
   std::vector<Principal_curvatures> result =
     internal::jet_fitting_principal_curvatures<ConcurrencyTag, GT>(
-      tm, internal::vertices_by_index(tm), internal::unit_vertex_normals(tm, np), vpm,
+      tm, internal::vertices_in_index_order(tm), internal::unit_vertex_normals_in_index_order(tm, np), vpm,
       options.min_neighbourhood_points, options.max_extra_rings, status);
 
   if(options.statistics != nullptr)
@@ -291,7 +296,7 @@ void smooth_metric_tensors(const TriangleMesh& tm,
   CGAL_precondition(tensors.size() == num_vertices(tm));
   if(iterations == 0)
     return;
-  internal::smooth_with_normals<ConcurrencyTag>(tm, tensors, internal::unit_vertex_normals(tm, np),
+  internal::smooth_with_normals<ConcurrencyTag>(tm, tensors, internal::unit_vertex_normals_in_index_order(tm, np),
                                                 iterations);
 }
 

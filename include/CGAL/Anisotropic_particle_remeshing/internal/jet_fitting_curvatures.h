@@ -43,17 +43,17 @@ constexpr std::size_t jet_fitting_minimum_points = 6;
 // and the reported condition number ~1e16 or infinite; regular 2-rings give < 1e3).
 constexpr double jet_fitting_maximum_condition_number = 1e10;
 
-// A fitted normal making more than ~84 degrees with the vertex normal means the PCA
+// A fitted normal making more than 60 degrees with the vertex normal means the PCA
 // plane of the neighbourhood is not its tangent plane (the jet is not a graph there).
-constexpr double jet_fitting_minimum_normal_agreement = 0.1;
+constexpr double jet_fitting_minimum_normal_agreement = 0.5;
 
-inline bool is_finite(const Vector3& v)
+inline bool is_finite_vector(const Vector3& v)
 {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
 template <typename Vector_3>
-Vector3 to_eigen(const Vector_3& v)
+Vector3 kernel_vector_to_eigen(const Vector_3& v)
 {
   return Vector3(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
 }
@@ -126,13 +126,13 @@ bool fit_principal_curvatures(const std::vector<typename GeomTraits::Point_3>& p
   if(has_normal)
     mf.comply_wrt_given_normal(Vector_3(vn[0], vn[1], vn[2]));
 
-  const Vector3 n_fit = to_eigen(mf.normal_direction());
-  const Vector3 d_alg_max = to_eigen(mf.maximal_principal_direction());
-  const Vector3 d_alg_min = to_eigen(mf.minimal_principal_direction());
+  const Vector3 n_fit = kernel_vector_to_eigen(mf.normal_direction());
+  const Vector3 d_alg_max = kernel_vector_to_eigen(mf.maximal_principal_direction());
+  const Vector3 d_alg_min = kernel_vector_to_eigen(mf.minimal_principal_direction());
   double k1 = CGAL::to_double(mf.principal_curvatures(0)); // algebraic max
   double k2 = CGAL::to_double(mf.principal_curvatures(1)); // algebraic min
-  if(!std::isfinite(k1) || !std::isfinite(k2) || !is_finite(n_fit) ||
-     !is_finite(d_alg_max) || !is_finite(d_alg_min))
+  if(!std::isfinite(k1) || !std::isfinite(k2) || !is_finite_vector(n_fit) ||
+     !is_finite_vector(d_alg_max) || !is_finite_vector(d_alg_min))
     return false;
   if(has_normal && !(n_fit.dot(vn) >= jet_fitting_minimum_normal_agreement))
     return false;

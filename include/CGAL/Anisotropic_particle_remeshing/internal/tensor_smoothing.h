@@ -27,7 +27,7 @@ namespace internal {
 
 /// The 1-ring adjacency of a mesh in compressed rows: the neighbours of vertex `i`
 /// are `neighbours[offsets[i], offsets[i+1])`, in the order of `halfedges_around_target`.
-struct Vertex_adjacency
+struct Vertex_ring_adjacency
 {
   std::vector<std::size_t> offsets;
   std::vector<std::size_t> neighbours;
@@ -35,13 +35,13 @@ struct Vertex_adjacency
 
 /// `vertices[i]` is the vertex of index `i` in `vimap`.
 template <typename TriangleMesh, typename VertexIndexMap>
-Vertex_adjacency
-vertex_adjacency(const TriangleMesh& tm,
+Vertex_ring_adjacency
+vertex_ring_adjacency(const TriangleMesh& tm,
                  const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertices,
                  VertexIndexMap vimap)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
-  Vertex_adjacency a;
+  Vertex_ring_adjacency a;
   a.offsets.reserve(vertices.size() + 1);
   a.offsets.push_back(0);
   for(typename GT::vertex_descriptor v : vertices)
@@ -75,7 +75,7 @@ inline Matrix3 transport_tensor(const Matrix3& T, const Vector3& from, const Vec
 inline Matrix3 smoothed_tensor(std::size_t i,
                                const std::vector<Matrix3, Eigen::aligned_allocator<Matrix3> >& T,
                                const std::vector<Vector3>& normals,
-                               const Vertex_adjacency& adj,
+                               const Vertex_ring_adjacency& adj,
                                double lambda)
 {
   const Vector3& ni = normals[i];
@@ -102,7 +102,7 @@ inline Matrix3 smoothed_tensor(std::size_t i,
 template <typename ConcurrencyTag>
 void smooth_tangent_tensors(std::vector<Matrix3, Eigen::aligned_allocator<Matrix3> >& tensors,
                             const std::vector<Vector3>& normals,
-                            const Vertex_adjacency& adj,
+                            const Vertex_ring_adjacency& adj,
                             unsigned int iterations,
                             double lambda = 0.5)
 {
