@@ -175,7 +175,7 @@ public:
   ///   \cgalParamNBegin{lbfgs_history_size} \cgalParamType{int} \cgalParamDefault{7} \cgalParamNEnd
   ///   \cgalParamNBegin{gradient_tolerance} \cgalParamType{double} \cgalParamDefault{1e-7} \cgalParamNEnd
   ///   \cgalParamNBegin{displacement_tolerance} \cgalParamType{double} \cgalParamDefault{1e-5 sigma} \cgalParamNEnd
-  ///   \cgalParamNBegin{neighbor_skin} \cgalParamType{double} \cgalParamDefault{0.3} \cgalParamNEnd
+  ///   \cgalParamNBegin{neighbor_skin} \cgalParamType{double} \cgalParamDefault{0.5} \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_threads} \cgalParamType{int} \cgalParamDefault{all cores} \cgalParamNEnd
   /// \cgalNamedParamsEnd
   template <typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -193,7 +193,7 @@ public:
     s.history = choose_parameter(get_parameter(np, APR::internal_np::lbfgs_history_size), 7);
     s.gradient_tolerance = choose_parameter(get_parameter(np, APR::internal_np::gradient_tolerance), 1e-7);
     s.displacement_tolerance = choose_parameter(get_parameter(np, APR::internal_np::displacement_tolerance), 1e-5);
-    const double skin = choose_parameter(get_parameter(np, APR::internal_np::neighbor_skin), 0.3);
+    const double skin = choose_parameter(get_parameter(np, APR::internal_np::neighbor_skin), 0.5);
 
     APR::Default_visitor default_visitor;
     auto& visitor = choose_parameter(get_parameter_reference(np, APR::internal_np::visitor), default_visitor);
@@ -304,7 +304,7 @@ public:
 private:
   template <typename Force>
   Anisotropic_particle_remeshing::internal::Particle_system<Surface_traits, MetricField, Force, ConcurrencyTag>
-  make_system(double skin = 0.3) const
+  make_system(double skin = 0.5) const
   {
     typedef Anisotropic_particle_remeshing::internal::Particle_system<Surface_traits, MetricField, Force, ConcurrencyTag> System;
     typename System::Settings settings;

@@ -176,7 +176,8 @@ TEST(Optimizer, InitializationFollowsMetricDensity)
 
 // Every particle lies on the input surface after every iteration: the distance to the
 // input triangles, by a brute-force closest-point query independent of the AABB tree,
-// stays below 1e-9 of the bounding-box diagonal; the energy never increases.
+// stays below 1e-9 of the bounding-box diagonal.  The non-monotone line search keeps
+// every energy below the largest of the 5 before it (and of the initial energy).
 TEST(Optimizer, ParticlesStayOnSurfaceAndEnergyDecreases)
 {
   const Mesh m = unit_sphere(3);   // 512 triangles
@@ -209,9 +210,13 @@ TEST(Optimizer, ParticlesStayOnSurfaceAndEnergyDecreases)
   EXPECT_GE(res.iterations, 20);
   EXPECT_LT(worst, 1e-9 * diag);
   ASSERT_FALSE(v.energies.empty());
-  EXPECT_LE(v.energies.front(), res.energy_initial);
-  for(std::size_t i = 1; i < v.energies.size(); ++i)
-    EXPECT_LE(v.energies[i], v.energies[i - 1]) << "iteration " << i + 1;
+  std::vector<double> e = {res.energy_initial};
+  e.insert(e.end(), v.energies.begin(), v.energies.end());
+  for(std::size_t i = 1; i < e.size(); ++i)
+  {
+    const double bound = *std::max_element(e.begin() + (i >= 5 ? i - 5 : 0), e.begin() + i);
+    EXPECT_LT(e[i], bound) << "iteration " << i;
+  }
   EXPECT_LT(res.energy_final, 0.8 * res.energy_initial);
 }
 

@@ -57,7 +57,7 @@ CGAL_APR_ADD_NAMED_PARAMETER(gradient_tolerance_t, gradient_tolerance)
 CGAL_APR_ADD_NAMED_PARAMETER(displacement_tolerance_t, displacement_tolerance)
 /// number of worker threads (parallel builds only); default: all cores
 CGAL_APR_ADD_NAMED_PARAMETER(number_of_threads_t, number_of_threads)
-/// neighbour-list skin, in units of the 5 sigma cut-off; default 0.3
+/// neighbour-list skin, in units of the 5 sigma cut-off; default 0.5
 CGAL_APR_ADD_NAMED_PARAMETER(neighbor_skin_t, neighbor_skin)
 /// a range of points to start from instead of the random initialization
 CGAL_APR_ADD_NAMED_PARAMETER(initial_points_t, initial_points)

@@ -60,7 +60,7 @@ public:
     double sigma = 1.0;              // kernel width
     double cutoff = 5.0;             // in units of sigma (Sec. 4.1)
     double metric_variation = 1.25;  // neighbour query radius factor (pair metric != particle metric)
-    double skin = 0.3;               // extra query radius, in units of cutoff * sigma
+    double skin = 0.5;               // extra query radius, in units of cutoff * sigma
   };
 
   Particle_system(const SurfaceTraits& surface, const MetricField& metric, const Settings& s)
