@@ -69,6 +69,11 @@ void soup_to_mesh(const Triangle_soup& soup, TriangleMesh& mesh)
   typedef typename boost::property_traits<Vertex_point_map>::value_type Point;
 
   CGAL::clear(mesh);
+  // exact sizes up front (e = v + f - chi, chi <= 2), so that the mesh's arrays do not
+  // grow by doubling, which would leave up to half of their memory unused
+  reserve(mesh, static_cast<typename Graph_traits::vertices_size_type>(soup.points.size()),
+          static_cast<typename Graph_traits::edges_size_type>(soup.points.size() + soup.triangles.size() + 2),
+          static_cast<typename Graph_traits::faces_size_type>(soup.triangles.size()));
   Vertex_point_map vpm = get(CGAL::vertex_point, mesh);
   std::vector<vertex_descriptor> vertex_of;
   vertex_of.reserve(soup.points.size());

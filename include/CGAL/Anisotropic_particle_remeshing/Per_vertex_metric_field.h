@@ -13,6 +13,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -45,13 +46,13 @@ public:
   {
     // the corners of each face, in the order of the barycentric coordinates, so that
     // evaluation does not walk the halfedge structure
-    auto corners = std::make_shared<std::vector<std::array<std::size_t, 3> > >(num_faces(tm));
+    auto corners = std::make_shared<std::vector<std::array<std::uint32_t, 3> > >(num_faces(tm));
     for(auto f : faces(tm))
     {
       const auto h = halfedge(f, tm);
-      (*corners)[get(m_fimap, f)] = {{ std::size_t(get(m_vimap, source(h, tm))),
-                                       std::size_t(get(m_vimap, target(h, tm))),
-                                       std::size_t(get(m_vimap, target(next(h, tm), tm))) }};
+      (*corners)[get(m_fimap, f)] = {{ std::uint32_t(get(m_vimap, source(h, tm))),
+                                       std::uint32_t(get(m_vimap, target(h, tm))),
+                                       std::uint32_t(get(m_vimap, target(next(h, tm), tm))) }};
     }
     m_corners = corners;
   }
@@ -60,7 +61,7 @@ public:
   template <typename Location, typename Point>
   Tensor operator()(const Location& loc, const Point&) const
   {
-    const std::array<std::size_t, 3>& c = (*m_corners)[get(m_fimap, loc.first)];
+    const std::array<std::uint32_t, 3>& c = (*m_corners)[get(m_fimap, loc.first)];
     const Tensor_vector& t = *m_tensors;
     return loc.second[0] * t[c[0]] + loc.second[1] * t[c[1]] + loc.second[2] * t[c[2]];
   }
@@ -76,7 +77,7 @@ private:
   const TriangleMesh* m_tm;
   Vertex_index_map m_vimap;
   Face_index_map m_fimap;
-  std::shared_ptr<const std::vector<std::array<std::size_t, 3> > > m_corners;
+  std::shared_ptr<const std::vector<std::array<std::uint32_t, 3> > > m_corners;
   std::shared_ptr<const Tensor_vector> m_tensors;
 };
 

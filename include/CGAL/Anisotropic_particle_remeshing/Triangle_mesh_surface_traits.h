@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <memory>
 #include <utility>
@@ -105,9 +106,17 @@ public:
   /// the unit normal of the `i`-th face (zero for a degenerate face)
   const Vector3& face_normal(std::size_t i) const { return m_normals[i]; }
   /// the three corners of the `i`-th face, in the order of the barycentric coordinates
-  const std::array<Point_3, 3>& face_points(std::size_t i) const { return m_corners[i]; }
+  std::array<Point_3, 3> face_points(std::size_t i) const
+  {
+    const std::array<std::uint32_t, 3>& c = m_corner_index[i];
+    return {{ m_points[c[0]], m_points[c[1]], m_points[c[2]] }};
+  }
   /// the three vertices of the `i`-th face, in the order of the barycentric coordinates
-  const std::array<vertex_descriptor, 3>& face_vertices(std::size_t i) const { return m_face_vertices[i]; }
+  std::array<vertex_descriptor, 3> face_vertices(std::size_t i) const
+  {
+    const std::array<std::uint32_t, 3>& c = m_corner_index[i];
+    return {{ m_vertices[c[0]], m_vertices[c[1]], m_vertices[c[2]] }};
+  }
   /// total area of the surface
   double area() const { return m_total_area; }
   /// length of the bounding box diagonal
@@ -122,7 +131,7 @@ public:
   /// the point at `loc`
   Point_3 point(const Location& loc) const
   {
-    const std::array<Point_3, 3>& c = m_corners[face_index(loc.first)];
+    const std::array<Point_3, 3> c = face_points(face_index(loc.first));
     const double* b = loc.second.data();
     return Point_3(b[0]*c[0].x() + b[1]*c[1].x() + b[2]*c[2].x(),
                    b[0]*c[0].y() + b[1]*c[1].y() + b[2]*c[2].y(),
@@ -133,7 +142,7 @@ public:
   /// `p` onto the plane of `f`)
   Location locate_in_face(const Point_3& p, face_descriptor f) const
   {
-    const std::array<Point_3, 3>& c = m_corners[face_index(f)];
+    const std::array<Point_3, 3> c = face_points(face_index(f));
     return Location(f, CGAL::Polygon_mesh_processing::barycentric_coordinates(c[0], c[1], c[2], p, m_gt));
   }
 
@@ -181,31 +190,34 @@ private:
   // (c0; c1 - c0, c2 - c0); the barycentric coordinates are (1 - u - v, u, v)
   std::array<double, 3> plane_barycentric(const Vector3& q, std::size_t i) const
   {
-    const Face_frame& F = m_frames[i];
-    const Vector3 d = q - F.origin;
-    const double r1 = F.e1.dot(d), r2 = F.e2.dot(d);
-    const double u = F.g11 * r1 + F.g12 * r2, v = F.g12 * r1 + F.g22 * r2;
+    const std::array<std::uint32_t, 3>& c = m_corner_index[i];
+    const Vector3 a = to_eigen(m_points[c[0]]);
+    const Vector3 e1 = to_eigen(m_points[c[1]]) - a, e2 = to_eigen(m_points[c[2]]) - a;
+    const Vector3 d = q - a;
+    const double r1 = e1.dot(d), r2 = e2.dot(d);
+    const std::array<double, 3>& G = m_inverse_gram[i];
+    const double u = G[0] * r1 + G[1] * r2, v = G[1] * r1 + G[2] * r2;
     return {{1.0 - u - v, u, v}};
   }
 
   bool walk(const Vector3& q, std::size_t f, std::pair<Point_3, Location>& result) const
   {
-    std::size_t prev = std::size_t(-1);
+    std::size_t prev = no_face;
     for(int step = 0; step < 16; ++step)
     {
-      if(m_frames[f].degenerate) return false;
+      if(m_normals[f].squaredNorm() == 0.0) return false;   // degenerate face
       std::array<double, 3> b = plane_barycentric(q, f);
       const int k = int(std::min_element(b.begin(), b.end()) - b.begin());
       if(b[k] >= 0.0)
         return finish(f, b, result);
       const int e = (k + 1) % 3;                  // the edge opposite corner k
-      const std::size_t g = m_neighbors[f][e];
-      if(g == std::size_t(-1)) return false;      // border: let the tree clamp
+      const std::uint32_t g = m_neighbors[f][e];
+      if(g == no_face) return false;              // border: let the tree clamp
       if(g == prev)
       {
         // q is beyond both faces of edge e: its closest point is on the edge
         const int a = e, c = (e + 1) % 3;
-        const Vector3 pa = to_eigen(m_corners[f][a]), pc = to_eigen(m_corners[f][c]);
+        const Vector3 pa = to_eigen(m_points[m_corner_index[f][a]]), pc = to_eigen(m_points[m_corner_index[f][c]]);
         const double t = (q - pa).dot(pc - pa) / (pc - pa).squaredNorm();
         if(!(t >= 0.0 && t <= 1.0)) return false;
         b = {{0.0, 0.0, 0.0}};
@@ -238,44 +250,48 @@ private:
   {
     const TriangleMesh& tm = *m_tm;
     m_fimap = CGAL::get_initialized_face_index_map(tm);
-    const std::size_t nf = num_faces(tm);
+    const auto vimap = CGAL::get_initialized_vertex_index_map(tm);
+    const std::size_t nv = num_vertices(tm), nf = num_faces(tm);
+    m_vertices.resize(nv);
+    m_points.resize(nv);
+    CGAL::Bbox_3 bb;
+    for(vertex_descriptor v : vertices(tm))
+    {
+      const std::size_t k = get(vimap, v);
+      m_vertices[k] = v;
+      m_points[k] = get(m_vpm, v);
+      bb += m_points[k].bbox();
+    }
     m_faces.resize(nf);
+    m_corner_index.resize(nf);
     m_areas.resize(nf);
     m_normals.resize(nf);
-    m_corners.resize(nf);
-    m_face_vertices.resize(nf);
-    m_frames.resize(nf);
+    m_inverse_gram.resize(nf);
     m_neighbors.resize(nf);
     m_total_area = 0.0;
-    CGAL::Bbox_3 bb;
     for(face_descriptor f : faces(tm))
     {
       const std::size_t i = get(m_fimap, f);
       m_faces[i] = f;
-      const auto h = halfedge(f, tm);
-      m_face_vertices[i] = {{ source(h, tm), target(h, tm), target(next(h, tm), tm) }};
-      for(int k = 0; k < 3; ++k)
-      {
-        m_corners[i][k] = get(m_vpm, m_face_vertices[i][k]);
-        bb += m_corners[i][k].bbox();
-      }
-      const Vector3 a = to_eigen(m_corners[i][0]), b = to_eigen(m_corners[i][1]), c = to_eigen(m_corners[i][2]);
-      const Vector3 cr = (b - a).cross(c - a);
+      auto h = halfedge(f, tm);
+      m_corner_index[i] = {{ std::uint32_t(get(vimap, source(h, tm))), std::uint32_t(get(vimap, target(h, tm))),
+                             std::uint32_t(get(vimap, target(next(h, tm), tm))) }};
+      const std::array<Point_3, 3> pts = face_points(i);
+      const Vector3 a = to_eigen(pts[0]), e1 = to_eigen(pts[1]) - a, e2 = to_eigen(pts[2]) - a;
+      const Vector3 cr = e1.cross(e2);
       const double len = cr.norm();
       m_areas[i] = 0.5 * len;
-      m_normals[i] = len > 0.0 ? Vector3(cr / len) : Vector3(Vector3::Zero());
       m_total_area += m_areas[i];
-      Face_frame& F = m_frames[i];
-      F.origin = a; F.e1 = b - a; F.e2 = c - a;
-      const double a11 = F.e1.dot(F.e1), a12 = F.e1.dot(F.e2), a22 = F.e2.dot(F.e2);
+      const double a11 = e1.dot(e1), a12 = e1.dot(e2), a22 = e2.dot(e2);
       const double det = a11 * a22 - a12 * a12;
-      F.degenerate = !(det > 1e-300) || !(len > 0.0);
-      if(!F.degenerate) { F.g11 = a22 / det; F.g12 = -a12 / det; F.g22 = a11 / det; }
-      auto hh = h;
-      for(int k = 0; k < 3; ++k, hh = next(hh, tm))
+      const bool degenerate = !(det > 1e-300) || !(len > 0.0);
+      m_normals[i] = degenerate ? Vector3(Vector3::Zero()) : Vector3(cr / len);
+      m_inverse_gram[i] = degenerate ? std::array<double, 3>{{0.0, 0.0, 0.0}}
+                                     : std::array<double, 3>{{a22 / det, -a12 / det, a11 / det}};
+      for(int k = 0; k < 3; ++k, h = next(h, tm))
       {
-        const auto o = opposite(hh, tm);
-        m_neighbors[i][k] = is_border(o, tm) ? std::size_t(-1) : std::size_t(get(m_fimap, CGAL::face(o, tm)));
+        const auto o = opposite(h, tm);
+        m_neighbors[i][k] = is_border(o, tm) ? no_face : std::uint32_t(get(m_fimap, CGAL::face(o, tm)));
       }
     }
     m_bbox_diagonal = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin())
@@ -284,7 +300,9 @@ private:
       return;
     m_tree = std::make_shared<AABB_tree>(faces(tm).first, faces(tm).second, tm, m_vpm);
     m_tree->build();
-    m_tree->accelerate_distance_queries();
+    // the distance accelerator (a Kd-tree of the mesh points) is built by the tree on
+    // the first query without a hint, under its own mutex; the optimizer's queries all
+    // carry a hint and never need it, which saves its memory on large inputs
   }
 
 public:
@@ -301,19 +319,16 @@ private:
   Vertex_point_map m_vpm;
   Geom_traits m_gt;
   Face_index_map m_fimap;
+  static constexpr std::uint32_t no_face = std::uint32_t(-1);
+  // about 84 bytes per face and 28 per vertex (for a Surface_mesh)
   std::vector<face_descriptor> m_faces;
-  std::vector<std::array<vertex_descriptor, 3> > m_face_vertices;
-  std::vector<std::array<Point_3, 3> > m_corners;
+  std::vector<vertex_descriptor> m_vertices;
+  std::vector<Point_3> m_points;                              // by vertex index
+  std::vector<std::array<std::uint32_t, 3> > m_corner_index;  // vertex indices of each face
   std::vector<Vector3> m_normals;
   std::vector<double> m_areas;
-  struct Face_frame
-  {
-    Vector3 origin, e1, e2;
-    double g11 = 0, g12 = 0, g22 = 0;   // inverse Gram matrix of (e1, e2)
-    bool degenerate = true;
-  };
-  std::vector<Face_frame> m_frames;
-  std::vector<std::array<std::size_t, 3> > m_neighbors;   // across edges (c0c1, c1c2, c2c0)
+  std::vector<std::array<double, 3> > m_inverse_gram;         // of the edges (c1 - c0, c2 - c0)
+  std::vector<std::array<std::uint32_t, 3> > m_neighbors;     // across edges (c0c1, c1c2, c2c0)
   double m_total_area = 0.0;
   double m_bbox_diagonal = 0.0;
   std::shared_ptr<AABB_tree> m_tree;

@@ -23,8 +23,9 @@ namespace Anisotropic_particle_remeshing {
 namespace internal {
 
 // The particles on the surface with what the energy needs of each: position, face
-// location, unit normal, tangent metric M_i, its root Q_i = sqrt(M_i) (Sec. 2.1) and
-// the inverse root used to map steps back from the embedding.
+// location, unit normal and tangent metric M_i.  The root Q_i = sqrt(M_i) (Sec. 2.1)
+// and its inverse, which map steps to and from the embedding, have closed forms and
+// are recomputed where needed rather than stored.
 template <typename SurfaceTraits>
 struct Particle_state
 {
@@ -34,15 +35,14 @@ struct Particle_state
   std::vector<Location> location;
   std::vector<Vector3> normal;
   std::vector<Matrix3> metric;
-  std::vector<Matrix3> root;
-  std::vector<Matrix3> inverse_root;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n)
   {
-    x.resize(n); location.resize(n); normal.resize(n);
-    metric.resize(n); root.resize(n); inverse_root.resize(n);
+    x.resize(n); location.resize(n); normal.resize(n); metric.resize(n);
   }
+  Matrix3 root(std::size_t i) const { return tangent_sqrt(metric[i], normal[i]); }
+  Matrix3 inverse_root(std::size_t i) const { return tangent_inverse(root(i), normal[i]); }
 };
 
 // Evaluates the energy of Eq. 12/13 and the force of Eq. 21 (or a variant, see
@@ -85,8 +85,6 @@ public:
     check_tensor(raw, n, p);
     st.normal[i] = n;
     st.metric[i] = restrict_to_tangent(raw, n);
-    st.root[i] = tangent_sqrt(st.metric[i], n);
-    st.inverse_root[i] = tangent_inverse(st.root[i], n);
   }
 
   void update_all_metrics(State& st) const
@@ -103,7 +101,7 @@ public:
     parallel_for_each_index<ConcurrencyTag>(base.size(), [&](std::size_t i)
     {
       const Vector3 dz = alpha * d[i];
-      const Vector3 dx = ForcePolicy::embedding_step ? Vector3(base.inverse_root[i] * dz)
+      const Vector3 dx = ForcePolicy::embedding_step ? Vector3(base.inverse_root(i) * dz)
                                                      : Vector3(dz - dz.dot(base.normal[i]) * base.normal[i]);
       const Vector3 q = base.x[i] + dx;
       const auto proj = m_surface.project(Point_3(q[0], q[1], q[2]), base.location[i]);
@@ -239,7 +237,7 @@ public:
   static Vector3 step_coordinates(const State& st, std::size_t i, const Vector3& dx)
   {
     const Vector3 t = dx - dx.dot(st.normal[i]) * st.normal[i];
-    return ForcePolicy::embedding_step ? Vector3(st.root[i] * t) : t;
+    return ForcePolicy::embedding_step ? Vector3(st.root(i) * t) : t;
   }
 
   // largest norm of a step direction in metric units (embedding coordinates)

@@ -1,0 +1,113 @@
+// Performance of the particle optimizer (issue: core optimizer, item 8).
+//
+//   optimizer_benchmark [--surface cyclide|ellipsoid] [--grid G] [--level L]
+//                       [--vertices N] [--iterations K] [--threads T] [--extract]
+//
+// Builds the input (the Dupin cyclide as a G x G grid with its exact curvature metric,
+// stretch up to about 18 for G = 360; or the ellipsoid (10,1,1) as a level-L
+// icosphere), places N particles and runs K iterations, then prints one
+// machine-readable line:
+//   surface=... input_vertices=... input_faces=... particles=... iterations=...
+//   evaluations=... neighbor_rebuilds=... init_s=... optimize_s=... ms_per_iteration=...
+//   [extract_s=... output_faces=... valid=...] peak_rss_mb=...
+// Timings are wall-clock seconds of this process only; run one case per process so
+// that peak_rss_mb belongs to that case (run_performance.sh does).
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Anisotropic_particle_remesher.h>
+#include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
+#include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
+
+#include <boost/program_options.hpp>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3>                      Mesh;
+namespace APR = CGAL::Anisotropic_particle_remeshing;
+
+static double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
+
+static double peak_rss_mb()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;   // ru_maxrss is in KiB on Linux
+}
+
+int main(int argc, char** argv)
+{
+  namespace po = boost::program_options;
+  std::string surface = "cyclide";
+  std::size_t grid = 360, level = 6, n = 8000;
+  unsigned int iterations = 50;
+  int threads = 0;
+  bool extract = false;
+  po::options_description desc("optimizer_benchmark options");
+  desc.add_options()
+    ("help,h", "help")
+    ("surface", po::value(&surface), "cyclide or ellipsoid")
+    ("grid", po::value(&grid), "cyclide grid size G (G x G vertices)")
+    ("level", po::value(&level), "ellipsoid subdivision level")
+    ("vertices", po::value(&n), "number of particles")
+    ("iterations", po::value(&iterations), "optimizer iterations")
+    ("threads", po::value(&threads), "threads (0: all)")
+    ("extract", po::bool_switch(&extract), "also extract the mesh");
+  po::variables_map vm;
+  try { po::store(po::parse_command_line(argc, argv, desc), vm); po::notify(vm); }
+  catch(const po::error& e) { std::cerr << e.what() << "\n" << desc; return 2; }
+  if(vm.count("help")) { std::cout << desc; return 0; }
+
+  Mesh mesh;
+  std::vector<APR::Principal_curvatures> curvatures;
+  if(surface == "cyclide")
+    curvatures = APR::make_dupin_cyclide(mesh, APR::dupin_cyclide_default_parameters(), grid, grid);
+  else if(surface == "ellipsoid")
+    curvatures = APR::make_ellipsoid(mesh, 10.0, 1.0, 1.0, level);
+  else { std::cerr << "unknown surface " << surface << "\n"; return 2; }
+
+  // the exact curvature metric of Eq. 30 (s1 = sqrt|k_min|, s2 = sqrt|k_max|), no clamp,
+  // no floor, no smoothing: the paper's setting
+  APR::Curvature_metric_options co;
+  co.max_stretch = 0.0;
+  co.floor_fraction = 0.0;
+  co.smoothing_iterations = 0;
+  const auto metric = APR::make_curvature_metric_field(mesh, curvatures, co);
+  std::vector<APR::Principal_curvatures>().swap(curvatures);   // not needed any more
+  typedef std::remove_const_t<decltype(metric)> Metric;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  CGAL::Anisotropic_particle_remesher<Mesh, Metric> remesher(mesh, metric);
+  remesher.initialize_particles(n, APR::parameters::number_of_threads(threads));
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto res = remesher.optimize(APR::parameters::number_of_threads(threads,
+                                       CGAL::parameters::number_of_iterations(iterations)));
+  const auto t2 = std::chrono::steady_clock::now();
+
+  std::printf("surface=%s input_vertices=%zu input_faces=%zu particles=%zu iterations=%d evaluations=%d "
+              "neighbor_rebuilds=%zu init_s=%.4f optimize_s=%.4f ms_per_iteration=%.3f",
+              surface.c_str(), std::size_t(num_vertices(mesh)), std::size_t(num_faces(mesh)), n,
+              res.iterations, res.evaluations, res.neighbor_rebuilds, seconds(t0, t1), seconds(t1, t2),
+              1000.0 * seconds(t1, t2) / std::max(1, res.iterations));
+  if(extract)
+  {
+    Mesh out;
+    const auto t3 = std::chrono::steady_clock::now();
+    const auto stats = remesher.extract_mesh(out, APR::parameters::number_of_threads(threads));
+    const auto t4 = std::chrono::steady_clock::now();
+    std::printf(" extract_s=%.4f output_faces=%zu valid=%d", seconds(t3, t4), std::size_t(num_faces(out)),
+                int(stats.valid));
+  }
+  std::printf(" peak_rss_mb=%.1f\n", peak_rss_mb());
+  return 0;
+}
