@@ -39,3 +39,10 @@ add_test(NAME install_and_find_package
           -DAPR_GENERATOR=${CMAKE_GENERATOR}
           -P ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300 LABELS install)
+
+# The command-line program: exit codes, messages, outputs (test_cli.sh).
+if(TARGET anisotropic_remesh)
+  add_test(NAME anisotropic_remesh_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:anisotropic_remesh>)
+  set_tests_properties(anisotropic_remesh_cli PROPERTIES TIMEOUT 600)
+endif()

@@ -7,7 +7,9 @@
 #include <CGAL/boost/graph/generators.h>
 
 #include <CGAL/Anisotropic_particle_remesher.h>
+#include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
 #include <CGAL/Anisotropic_particle_remeshing/Function_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Planar_domain_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
 
 #include <gtest/gtest.h>
@@ -298,4 +300,36 @@ TEST(Optimizer, BadInputErrors)
   const Mesh empty;
   CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> re(empty, good);
   expect_error([&] { re.initialize_particles(10); }, "no faces");
+}
+
+// A planar domain, non-convex with a hole (the L-shape [0,2]^2 minus (1,2]^2, minus the
+// square hole (1/4,3/4)^2, area 2.75): the particles stay in the domain, none enters the
+// hole or the removed quadrant, and the planar model rejects a mesh with z != 0.
+TEST(Optimizer, PlanarDomainWithHole)
+{
+  Mesh m;
+  APR::make_planar_domain_with_hole(m, 1.0, 16);
+  typedef APR::Planar_domain_traits<Mesh> Planar;
+  const Planar domain(m);
+  EXPECT_NEAR(domain.area(), 2.75, 1e-12);
+  const APR::Uniform_metric_field metric(Planar::tensor(9.0, 0.0, 1.0));
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Planar> r(domain, metric);
+  r.initialize_particles(400, CGAL::parameters::random_seed(2));
+  EXPECT_NEAR(r.embedded_area(), 3.0 * 2.75, 1e-10);
+  r.optimize(CGAL::parameters::number_of_iterations(40));
+  const double eps = 1e-9 * domain.bbox_diagonal();
+  for(const auto& p : r.particle_points())
+  {
+    EXPECT_EQ(p.z(), 0.0);
+    EXPECT_LT(std::sqrt(domain.squared_distance(p)), eps);
+    const bool in_hole = p.x() > 0.25 + eps && p.x() < 0.75 - eps && p.y() > 0.25 + eps && p.y() < 0.75 - eps;
+    const bool in_quadrant = p.x() > 1.0 + eps && p.y() > 1.0 + eps;
+    EXPECT_FALSE(in_hole) << p;
+    EXPECT_FALSE(in_quadrant) << p;
+    EXPECT_GE(p.x(), -eps); EXPECT_LE(p.x(), 2.0 + eps);
+    EXPECT_GE(p.y(), -eps); EXPECT_LE(p.y(), 2.0 + eps);
+  }
+  Mesh bent = m;
+  bent.point(*vertices(bent).begin()) = K::Point_3(0, 0, 0.1);
+  EXPECT_THROW(Planar{bent}, APR::Bad_input_error);
 }
