@@ -185,8 +185,13 @@ public:
     if(ni.dot(nj) <= 0.0)
       return 0.0;  // opposite sides of a thin part (PROTOTYPE_LESSONS, lesson 1)
     const Vector3 v = st.x[j] - st.x[i];
-    const Vector3 n = (ni + nj).normalized();
     const Matrix3 M = 0.5 * (st.metric[i] + st.metric[j]);
+    // cheap rejection of pairs far beyond the cut-off: M differs from its restriction T
+    // below only along the normals, where a chord between neighbours has almost nothing
+    const Vector3 Mv = M * v;
+    if(v.dot(Mv) >= 1.5 * m_cutoff2)
+      return 0.0;
+    const Vector3 n = (ni + nj).normalized();
     const Vector3 Mn = M * n;
     const double nMn = n.dot(Mn);
     const Matrix3 T = M - n * Mn.transpose() - Mn * n.transpose() + nMn * (n * n.transpose());
