@@ -4,7 +4,6 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/generators.h>
 
 #include <CGAL/Anisotropic_particle_remesher.h>
 #include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
@@ -32,42 +31,15 @@ using APR::internal::Matrix3;
 Mesh planar_rectangle(double w, double h, std::size_t nx, std::size_t ny)
 {
   Mesh m;
-  CGAL::make_grid(nx, ny, m, [&](std::size_t a, std::size_t b)
-                  { return K::Point_3(w * double(a) / double(nx), h * double(b) / double(ny), 0.0); }, true);
+  APR::make_planar_rectangle(m, w, h, nx, ny);
   return m;
 }
 
-// a closed surface: the unit sphere as a subdivided octahedron (projected midpoints)
+// a closed surface: the unit sphere as a subdivided icosahedron (20 * 4^level triangles)
 Mesh unit_sphere(int level)
 {
-  std::vector<K::Point_3> pts = {{1,0,0},{-1,0,0},{0,1,0},{0,-1,0},{0,0,1},{0,0,-1}};
-  std::vector<std::array<std::size_t,3> > tris = {{0,2,4},{2,1,4},{1,3,4},{3,0,4},{2,0,5},{1,2,5},{3,1,5},{0,3,5}};
-  for(int l = 0; l < level; ++l)
-  {
-    std::map<std::pair<std::size_t,std::size_t>, std::size_t> mid;
-    auto midpoint = [&](std::size_t a, std::size_t b)
-    {
-      auto key = std::minmax(a, b);
-      auto it = mid.find(key);
-      if(it != mid.end()) return it->second;
-      K::Vector_3 v = (pts[a] - CGAL::ORIGIN) + (pts[b] - CGAL::ORIGIN);
-      v = v / std::sqrt(v.squared_length());
-      pts.push_back(CGAL::ORIGIN + v);
-      return mid[key] = pts.size() - 1;
-    };
-    std::vector<std::array<std::size_t,3> > next;
-    for(const auto& t : tris)
-    {
-      const std::size_t a = midpoint(t[0], t[1]), b = midpoint(t[1], t[2]), c = midpoint(t[2], t[0]);
-      next.push_back({t[0], a, c}); next.push_back({a, t[1], b});
-      next.push_back({c, b, t[2]}); next.push_back({a, b, c});
-    }
-    tris.swap(next);
-  }
   Mesh m;
-  std::vector<Mesh::Vertex_index> vs;
-  for(const auto& p : pts) vs.push_back(m.add_vertex(p));
-  for(const auto& t : tris) m.add_face(vs[t[0]], vs[t[1]], vs[t[2]]);
+  APR::make_icosphere(m, 1.0, std::size_t(level));
   return m;
 }
 
@@ -182,7 +154,7 @@ TEST(Optimizer, InitializationFollowsMetricDensity)
 // every energy below the largest of the 5 before it (and of the initial energy).
 TEST(Optimizer, ParticlesStayOnSurfaceAndEnergyDecreases)
 {
-  const Mesh m = unit_sphere(3);   // 512 triangles
+  const Mesh m = unit_sphere(3);   // 1280 triangles
   std::vector<K::Triangle_3> tris;
   for(auto f : faces(m))
   {

@@ -3,9 +3,9 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/generators.h>
 
 #include <CGAL/Anisotropic_particle_remesher.h>
+#include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
 #include <CGAL/Anisotropic_particle_remeshing/Function_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
 
@@ -29,8 +29,7 @@ using APR::internal::Vector3;
 Mesh planar_rectangle(double w, double h, std::size_t nx, std::size_t ny)
 {
   Mesh m;
-  CGAL::make_grid(nx, ny, m, [&](std::size_t a, std::size_t b)
-                  { return K::Point_3(w * double(a) / double(nx), h * double(b) / double(ny), 0.0); }, true);
+  APR::make_planar_rectangle(m, w, h, nx, ny);
   return m;
 }
 
