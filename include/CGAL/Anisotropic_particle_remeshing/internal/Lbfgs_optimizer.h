@@ -204,6 +204,12 @@ Optimization_result lbfgs_optimize(System& sys, State& st, const Lbfgs_settings&
 
     // curvature pair in step coordinates (embedding coordinates for Eq. 21)
     Pair p;
+    if(int(memory.size()) >= s.history)
+    {
+      // reuse the storage of the oldest pair, which this one replaces
+      p = std::move(memory.front());
+      memory.pop_front();
+    }
     p.s.resize(n); p.y.resize(n);
     double max_move2 = 0.0;
     for(std::size_t i = 0; i < n; ++i)
@@ -218,7 +224,6 @@ Optimization_result lbfgs_optimize(System& sys, State& st, const Lbfgs_settings&
     {
       p.rho = 1.0 / sy;
       memory.push_back(std::move(p));
-      if(int(memory.size()) > s.history) memory.pop_front();
     }
 
     std::swap(st, trial);

@@ -81,6 +81,10 @@ public:
 
     symmetrize(found);
     index_pairs();
+    // the energy only walks the pairs: the CSR neighbour array and the tree points are
+    // not needed any more
+    std::vector<std::uint32_t>().swap(m_neighbors);
+    std::vector<Tree_point>().swap(m_tree_points);
     m_reference = x;
     m_candidates_found = 0;
     for(const auto& f : found) m_candidates_found += f.size();
@@ -88,9 +92,7 @@ public:
   }
 
   std::size_t size() const { return m_offsets.empty() ? 0 : m_offsets.size() - 1; }
-  const std::uint32_t* begin(std::size_t i) const { return m_neighbors.data() + m_offsets[i]; }
-  const std::uint32_t* end(std::size_t i) const { return m_neighbors.data() + m_offsets[i + 1]; }
-  std::size_t number_of_entries() const { return m_neighbors.size(); }
+  std::size_t number_of_entries() const { return m_entry_pair.size(); }
   // each unordered pair {i, j}, i < j, once
   std::size_t number_of_pairs() const { return m_pairs.size(); }
   const std::pair<std::uint32_t, std::uint32_t>& pair(std::size_t p) const { return m_pairs[p]; }

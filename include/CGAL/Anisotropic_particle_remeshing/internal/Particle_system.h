@@ -117,13 +117,16 @@ public:
   {
     if(m_lists.valid() && m_lists.size() == st.size() && max_skin_displacement(st) < m_s.skin)
       return;
+    // the pair terms are recomputed after a rebuild: release them first, which keeps
+    // them from adding to the memory peak of the rebuild
+    std::vector<double>().swap(m_pair_energy);
+    std::vector<Vector3>().swap(m_pair_force);
     const std::size_t n = st.size();
-    std::vector<Matrix3> A(n);
+    m_query_tensors.resize(n);
     std::vector<double> r(n, m_s.cutoff * m_s.sigma * (m_s.metric_variation + m_s.skin));
     for(std::size_t i = 0; i < n; ++i)
-      A[i] = query_tensor(st, i);
-    m_lists.template build<ConcurrencyTag>(st.x, A, r);
-    m_query_tensors.swap(A);
+      m_query_tensors[i] = query_tensor(st, i);
+    m_lists.template build<ConcurrencyTag>(st.x, m_query_tensors, r);
   }
 
   // energy (Eq. 13) and its gradient with respect to the step variables (Eq. 22,
