@@ -1,2 +1,696 @@
-// placeholder: tests of this theme are added by their owner
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of the mesh generation stage (paper Sec. 4.3): the dual of the restricted
+// anisotropic Voronoi diagram, computed on a labelled refinement, with topology control.
+// Sites are made here (coarse grids, farthest-point sampling in the metric) since the
+// optimizer is tested elsewhere.
+
+// Surface_mesh first: Triangle_mesh_surface_traits.h calls CGAL::face() by qualified name
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
+#include <CGAL/Anisotropic_particle_remeshing/Function_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Per_vertex_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Triangle_mesh_surface_traits.h>
+#include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Restricted_voronoi_dual.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/curvature_tensor.h>
+
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace {
+
+namespace APR = CGAL::Anisotropic_particle_remeshing;
+namespace PMP = CGAL::Polygon_mesh_processing;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef APR::Triangle_mesh_surface_traits<Mesh> Traits;
+typedef Traits::Location Location;
+typedef Eigen::Matrix3d Matrix3;
+typedef Eigen::Vector3d Vector3;
+const double kPi = 3.14159265358979323846;
+
+// ------------------------------------------------------------------ test surfaces
+
+Mesh soup_to_mesh(const std::vector<Point>& pts, const std::vector<std::array<std::size_t, 3> >& tris)
+{
+  Mesh m;
+  PMP::polygon_soup_to_polygon_mesh(pts, tris, m);
+  return m;
+}
+
+// a (u, v) grid over [0,1]^2 mapped by f; periodic directions are closed up
+Mesh make_param_grid(int nu, int nv, bool wrap_u, bool wrap_v, const std::function<Point(double, double)>& f)
+{
+  const int pu = wrap_u ? nu : nu + 1, pv = wrap_v ? nv : nv + 1;
+  std::vector<Point> pts;
+  for(int j = 0; j < pv; ++j)
+    for(int i = 0; i < pu; ++i) pts.push_back(f(double(i) / nu, double(j) / nv));
+  auto id = [&](int i, int j) { return std::size_t((j % pv) * pu + (i % pu)); };
+  std::vector<std::array<std::size_t, 3> > tris;
+  for(int j = 0; j < nv; ++j)
+    for(int i = 0; i < nu; ++i)
+    {
+      tris.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
+      tris.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
+    }
+  return soup_to_mesh(pts, tris);
+}
+
+Point torus_point(double R, double r, double u, double v)
+{
+  const double a = 2 * kPi * u, b = 2 * kPi * v;
+  return Point((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b));
+}
+
+Mesh make_torus(int nu, int nv, double R, double r)
+{
+  return make_param_grid(nu, nv, true, true, [&](double u, double v) { return torus_point(R, r, u, v); });
+}
+
+// icosphere of radius 1 (level k: 20 4^k faces), optionally scaled along x
+Mesh make_icosphere(int level, double ax = 1.0)
+{
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Vector3> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                            {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<std::size_t, 3> > f = {
+    {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6},
+    {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10},
+    {8, 6, 7}, {9, 8, 1}};
+  for(auto& q : p) q.normalize();
+  for(int l = 0; l < level; ++l)
+  {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> mid;
+    auto midpoint = [&](std::size_t a, std::size_t b) {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = mid.find(key);
+      if(it != mid.end()) return it->second;
+      p.push_back((p[a] + p[b]).normalized());
+      return mid[key] = p.size() - 1; };
+    std::vector<std::array<std::size_t, 3> > g;
+    for(const auto& tr : f)
+    {
+      const std::size_t a = midpoint(tr[0], tr[1]), b = midpoint(tr[1], tr[2]), c = midpoint(tr[2], tr[0]);
+      g.push_back({{tr[0], a, c}}); g.push_back({{tr[1], b, a}}); g.push_back({{tr[2], c, b}}); g.push_back({{a, b, c}});
+    }
+    f.swap(g);
+  }
+  std::vector<Point> pts;
+  for(const auto& q : p) pts.push_back(Point(ax * q.x(), q.y(), q.z()));
+  Mesh m = soup_to_mesh(pts, f);
+  if(!PMP::is_outward_oriented(m)) PMP::reverse_face_orientations(m);
+  return m;
+}
+
+// ------------------------------------------------------------------ sites
+
+struct Sites
+{
+  std::vector<Point> points;
+  std::vector<Location> locations;
+};
+
+Sites project_sites(const Traits& traits, const std::vector<Point>& pts)
+{
+  Sites s;
+  for(const Point& p : pts)
+  {
+    const auto pl = traits.project(p);
+    s.points.push_back(pl.first);
+    s.locations.push_back(pl.second);
+  }
+  return s;
+}
+
+Vector3 eig(const Point& p) { return Vector3(p.x(), p.y(), p.z()); }
+
+// farthest-point sampling of the mesh vertices in the guarded metric at the candidate
+// vertex (particles facing away are never close): well-spaced sites in the metric
+template <class Metric>
+Sites farthest_point_sites(const Mesh& m, const Traits& traits, const Metric& metric, std::size_t n)
+{
+  std::vector<Vector3> pos, nrm;
+  std::vector<Matrix3> G;
+  for(auto v : vertices(m))
+  {
+    const auto pl = traits.project(m.point(v));
+    pos.push_back(eig(m.point(v)));
+    const Vector3 nv = eig(Point(CGAL::ORIGIN + PMP::compute_vertex_normal(v, m)));
+    nrm.push_back(nv);
+    G.push_back(APR::internal::guarded_metric(Matrix3(metric(pl.second, pl.first)), nv));
+  }
+  std::vector<double> d(pos.size(), std::numeric_limits<double>::infinity());
+  std::vector<Point> chosen;
+  std::size_t next = 0;
+  for(std::size_t k = 0; k < n; ++k)
+  {
+    chosen.push_back(Point(pos[next].x(), pos[next].y(), pos[next].z()));
+    const std::size_t c = next;
+    double best = -1;
+    for(std::size_t i = 0; i < pos.size(); ++i)
+    {
+      if(nrm[i].dot(nrm[c]) > 0)
+      {
+        const Vector3 e = pos[i] - pos[c];
+        d[i] = std::min(d[i], e.dot(G[i] * e));
+      }
+      if(d[i] > best) { best = d[i]; next = i; }
+    }
+  }
+  return project_sites(traits, chosen);
+}
+
+// ------------------------------------------------------------------ checks
+
+struct Topology
+{
+  std::size_t components = 0;
+  std::vector<std::pair<long, int> > per_component;   // (Euler characteristic, boundary loops), sorted
+};
+
+Topology topology(const Mesh& m)
+{
+  Topology t;
+  auto fcc = get(CGAL::dynamic_face_property_t<std::size_t>(), m);
+  t.components = PMP::connected_components(m, fcc);
+  std::vector<long> chi(t.components, 0);
+  std::vector<int> loops(t.components, 0);
+  for(auto f : faces(m)) chi[get(fcc, f)] += 1;
+  for(auto e : edges(m))
+  {
+    auto h = halfedge(e, m);
+    chi[get(fcc, face(is_border(h, m) ? opposite(h, m) : h, m))] -= 1;
+  }
+  for(auto v : vertices(m))
+    if(halfedge(v, m) != Mesh::null_halfedge())
+    {
+      auto h = halfedge(v, m);
+      if(is_border(h, m)) h = opposite(h, m);
+      chi[get(fcc, face(h, m))] += 1;
+    }
+  std::vector<Mesh::Halfedge_index> cycles;
+  PMP::extract_boundary_cycles(m, std::back_inserter(cycles));
+  for(auto h : cycles) ++loops[get(fcc, face(opposite(h, m), m))];
+  for(std::size_t c = 0; c < t.components; ++c) t.per_component.push_back(std::make_pair(chi[c], loops[c]));
+  std::sort(t.per_component.begin(), t.per_component.end());
+  return t;
+}
+
+// everything the output promises, checked independently of the library's own checks
+void expect_valid_dual(const Mesh& in, const Traits& traits, const Mesh& out, std::size_t nsites)
+{
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(out));
+  ASSERT_TRUE(CGAL::is_triangle_mesh(out));
+  EXPECT_EQ(num_vertices(out), nsites);
+  std::vector<Mesh::Halfedge_index> nm;
+  PMP::non_manifold_vertices(out, std::back_inserter(nm));
+  EXPECT_TRUE(nm.empty());
+  for(auto v : vertices(out)) EXPECT_FALSE(out.is_isolated(v));
+  std::set<std::array<int, 3> > seen;
+  std::size_t flipped = 0, degenerate = 0, duplicate = 0;
+  for(auto f : faces(out))
+  {
+    std::array<int, 3> key;
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, out), out)) key[k++] = int(v);
+    std::sort(key.begin(), key.end());
+    if(!seen.insert(key).second) ++duplicate;
+    if(PMP::is_degenerate_triangle_face(f, out)) { ++degenerate; continue; }
+    const auto n = PMP::compute_face_normal(f, out);
+    auto h = halfedge(f, out);
+    const Point a = out.point(source(h, out)), b = out.point(target(h, out)), c = out.point(target(next(h, out), out));
+    const Point g = CGAL::centroid(a, b, c);
+    const auto pl = traits.project(g);
+    const Vector3& ni = traits.normal(pl.second);
+    if(!(n.x() * ni.x() + n.y() * ni.y() + n.z() * ni.z() > 0)) ++flipped;
+  }
+  EXPECT_EQ(duplicate, 0u);
+  EXPECT_EQ(degenerate, 0u);
+  EXPECT_EQ(flipped, 0u);
+  const Topology ti = topology(in), to = topology(out);
+  EXPECT_EQ(to.components, ti.components);
+  EXPECT_EQ(to.per_component, ti.per_component);
+}
+
+template <class Metric>
+APR::internal::Dual_statistics run_dual(const Traits& traits, const Metric& metric, Sites& s, Mesh& out,
+                                        const APR::internal::Dual_options& opt = APR::internal::Dual_options())
+{
+  return APR::internal::restricted_voronoi_dual(traits, metric, s.points, s.locations, out, opt);
+}
+
+void report(const char* name, const APR::internal::Dual_statistics& st, std::size_t nsites)
+{
+  std::cout << "[dual] " << name << ": sites " << nsites << " triangles " << st.triangles << " refined faces "
+            << st.refined_faces << " (min/mean per region " << st.min_faces_per_region << "/" << st.mean_faces_per_region
+            << ") inserted " << st.inserted_particles << " k>=4 " << st.junctions_of_degree_4_or_more << " flips "
+            << st.flips << " moves " << st.smoothing_moves << " t_ref " << st.time_refinement << " t_lab "
+            << st.time_labelling << " t_dual " << st.time_dual << " t_post " << st.time_post
+            << (st.post_pass_reverted ? " (smoothing undone)" : "") << (st.valid ? "" : " FAILED: ") << st.failure << std::endl;
+}
+
+// ------------------------------------------------------------------ tests
+
+TEST(Dual, SphereIsotropic)
+{
+  const Mesh in = make_icosphere(4);            // 5120 faces
+  const Traits traits(in);
+  Mesh coarse = make_icosphere(2);              // 162 sites
+  std::vector<Point> pts(coarse.points().begin(), coarse.points().end());
+  Sites s = project_sites(traits, pts);
+  Mesh out;
+  const auto st = run_dual(traits, APR::Uniform_metric_field(), s, out);
+  report("sphere", st, s.points.size());
+  ASSERT_TRUE(st.valid) << st.failure;
+  EXPECT_EQ(st.inserted_particles, 0u);
+  EXPECT_EQ(s.points.size(), 162u);
+  expect_valid_dual(in, traits, out, s.points.size());
+  // the dual of a well-spaced sampling of a sphere: V - E + F = 2 with F = 2V - 4
+  EXPECT_EQ(num_faces(out), 2 * num_vertices(out) - 4);
+}
+
+TEST(Dual, BruteForceReferenceEqualsFrontPropagation)
+{
+  const Mesh in = make_icosphere(3);            // 1280 faces
+  const Traits traits(in);
+  const APR::Uniform_metric_field metric(Matrix3(Eigen::Vector3d(4.0, 1.0, 0.25).asDiagonal()));
+  Sites s = farthest_point_sites(in, traits, metric, 60);
+  APR::internal::Labelled_refinement<Traits, APR::Uniform_metric_field, CGAL::Sequential_tag> lr(traits, metric);
+  std::string failure;
+  ASSERT_TRUE(lr.build(failure)) << failure;
+  lr.set_sites(s.points, s.locations);
+  const double cell = lr.metric_area() / 60;
+  ASSERT_TRUE(lr.refine_to(cell / 20, 0.6 * std::sqrt(cell), 1000000));
+  ASSERT_TRUE(lr.separate_sites(1000000, failure)) << failure;
+  lr.compute_classification_data();
+  lr.label_all();
+  const int nt = int(lr.number_of_triangles());
+  // the brute-force cells, and their part connected to their site (Yan et al. take that
+  // component; the rest is a disconnected piece that the front propagation gives away)
+  std::vector<int> brute(nt);
+  for(int t = 0; t < nt; ++t) brute[t] = lr.nearest_site_brute_force(t);
+  auto connected_to_site = [&](const std::vector<int>& label) {
+    std::vector<char> reached(nt, 0);
+    for(std::size_t si = 0; si < lr.number_of_sites(); ++si)
+    {
+      const int site = int(si);
+      std::vector<int> stack(1, lr.site_face(site));
+      if(label[stack[0]] != site) continue;
+      reached[stack[0]] = 1;
+      while(!stack.empty())
+      {
+        const int t = stack.back(); stack.pop_back();
+        for(int k = 0; k < 3; ++k)
+        {
+          const int u = lr.neighbor(t, k) / 3;
+          if(lr.neighbor(t, k) >= 0 && !reached[u] && label[u] == site) { reached[u] = 1; stack.push_back(u); }
+        }
+      }
+    }
+    return reached; };
+  const std::vector<char> rooted = connected_to_site(brute);
+  std::size_t differ = 0, pieces = 0;
+  for(int t = 0; t < nt; ++t)
+  {
+    if(!rooted[t]) { ++pieces; continue; }
+    if(lr.label(t) != brute[t]) ++differ;
+  }
+  const std::vector<char> fast_connected = connected_to_site(lr.labels());
+  std::cout << "[dual] brute force: " << nt << " faces, " << differ << " differ where the brute-force cell is "
+            << "connected to its site, " << pieces << " in disconnected pieces" << std::endl;
+  EXPECT_GT(nt, 60 * 10);
+  EXPECT_EQ(differ, 0u);
+  EXPECT_LE(pieces, std::size_t(nt / 200));
+  EXPECT_EQ(std::count(fast_connected.begin(), fast_connected.end(), 1), nt);   // every fast region connected
+}
+
+TEST(Dual, Torus)
+{
+  const Mesh in = make_torus(96, 32, 1.0, 0.35);
+  const Traits traits(in);
+  std::vector<Point> pts;
+  for(int j = 0; j < 9; ++j)
+    for(int i = 0; i < 24; ++i) pts.push_back(torus_point(1.0, 0.35, (i + 0.5 * (j % 2)) / 24.0, j / 9.0));
+  Sites s = project_sites(traits, pts);
+  Mesh out;
+  const auto st = run_dual(traits, APR::Uniform_metric_field(), s, out);
+  report("torus", st, s.points.size());
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(in, traits, out, s.points.size());
+  EXPECT_EQ(num_faces(out), 2 * num_vertices(out));   // genus 1: F = 2V
+}
+
+TEST(Dual, OpenCylinderKeepsItsTwoBoundaryLoops)
+{
+  const double H = 2.0;
+  const Mesh in = make_param_grid(64, 40, true, false, [&](double u, double v) {
+    return Point(std::cos(2 * kPi * u), std::sin(2 * kPi * u), H * v); });
+  const Traits traits(in);
+  std::vector<Point> pts;
+  for(int j = 0; j < 7; ++j)
+    for(int i = 0; i < 20; ++i)
+    {
+      const double a = 2 * kPi * (i + 0.5 * (j % 2)) / 20.0;
+      pts.push_back(Point(std::cos(a), std::sin(a), H * (0.04 + 0.92 * j / 6.0)));
+    }
+  Sites s = project_sites(traits, pts);
+  Mesh out;
+  const auto st = run_dual(traits, APR::Uniform_metric_field(), s, out);
+  report("cylinder", st, s.points.size());
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(in, traits, out, s.points.size());
+  std::vector<Mesh::Halfedge_index> cycles;
+  PMP::extract_boundary_cycles(out, std::back_inserter(cycles));
+  EXPECT_EQ(cycles.size(), 2u);
+}
+
+// a hexagonal lattice, uniform in the metric diag(S^2, 1, 0): spacing d / S along x
+std::vector<Point> stretched_lattice(double S, double d, const std::function<bool(double, double)>& inside)
+{
+  std::vector<Point> pts;
+  const double dy = d * std::sqrt(3.0) / 2.0;
+  for(int j = 0; j * dy <= 2.0; ++j)
+    for(int i = 0; i * d / S <= 2.0; ++i)
+    {
+      const double x = -1.0 + (i + 0.5 * (j % 2)) * d / S, y = -1.0 + j * dy;
+      if(inside(x, y)) pts.push_back(Point(x, y, 0));
+    }
+  return pts;
+}
+
+TEST(Dual, PlanarSquareStretched)
+{
+  const double S = 8.0;
+  const Mesh in = make_param_grid(32, 32, false, false, [](double u, double v) { return Point(2 * u - 1, 2 * v - 1, 0); });
+  const Traits traits(in);
+  const APR::Uniform_metric_field metric(APR::internal::lift_planar_tensor(S * S, 0.0, 1.0));
+  Sites s = project_sites(traits, stretched_lattice(S, 0.2, [](double x, double y) {
+    return std::abs(x) < 0.98 && std::abs(y) < 0.98; }));
+  const std::size_t n = s.points.size();
+  Mesh out;
+  const auto st = run_dual(traits, metric, s, out);
+  report("square S=8", st, s.points.size());
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(in, traits, out, s.points.size());
+  EXPECT_EQ(s.points.size(), n + st.inserted_particles);
+  // the refinement follows the metric: faces are S times thinner along x than along y
+  EXPECT_GT(st.refined_faces, 20 * n / 2);
+  // in the metric, the dual triangles of a lattice uniform in that metric are nearly equilateral
+  double gmin = 1, gsum = 0;
+  for(auto f : faces(out))
+  {
+    auto h = halfedge(f, out);
+    const Vector3 a = eig(out.point(source(h, out))), b = eig(out.point(target(h, out))),
+                  c = eig(out.point(target(next(h, out), out)));
+    const double g = APR::internal::metric_quality(a, b, c, APR::internal::lift_planar_tensor(S * S, 0, 1)
+                                                   + Matrix3(Eigen::Vector3d(0, 0, S * S).asDiagonal()));
+    gmin = std::min(gmin, g); gsum += g;
+  }
+  std::cout << "[dual] square S=8: G_min " << gmin << " G_avg " << gsum / num_faces(out) << std::endl;
+  EXPECT_GT(gsum / num_faces(out), 0.85);
+}
+
+TEST(Dual, PlanarAnnulusStretched)
+{
+  const double S = 4.0;
+  const Mesh in = make_param_grid(96, 16, true, false, [](double u, double v) {
+    const double r = 0.5 + 0.5 * v, a = 2 * kPi * u;
+    return Point(r * std::cos(a), r * std::sin(a), 0); });
+  const Traits traits(in);
+  const APR::Uniform_metric_field metric(APR::internal::lift_planar_tensor(S * S, 0.0, 1.0));
+  Sites s = farthest_point_sites(in, traits, metric, 250);
+  Mesh out;
+  const auto st = run_dual(traits, metric, s, out);
+  report("annulus S=4", st, s.points.size());
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(in, traits, out, s.points.size());
+  std::vector<Mesh::Halfedge_index> cycles;
+  PMP::extract_boundary_cycles(out, std::back_inserter(cycles));
+  EXPECT_EQ(cycles.size(), 2u);
+}
+
+// the curvature metric of Eq. 30 of the spheroid x^2/a^2 + (y^2 + z^2)/b^2 = 1, from the
+// exact principal curvatures (meridian ab/w^3, parallel a/(b w), w = sqrt(a^2 sin^2 t + b^2 cos^2 t))
+Matrix3 spheroid_metric(double a, double b, const Point& p)
+{
+  const double rho = std::sqrt(p.y() * p.y() + p.z() * p.z());
+  const double t = std::atan2(rho / b, p.x() / a);
+  const double w = std::sqrt(a * a * std::sin(t) * std::sin(t) + b * b * std::cos(t) * std::cos(t));
+  APR::Principal_curvatures c;
+  const double km = a * b / (w * w * w), kp = a / (b * w);
+  Vector3 n(p.x() / (a * a), p.y() / (b * b), p.z() / (b * b));
+  n.normalize();
+  const Vector3 dp = rho > 1e-12 ? Vector3(0, -p.z() / rho, p.y() / rho) : n.unitOrthogonal();
+  const Vector3 dm = dp.cross(n).normalized();
+  c.normal = n;
+  if(std::abs(km) <= std::abs(kp)) { c.k_min = km; c.k_max = kp; c.d_min = dm; c.d_max = dp; }
+  else { c.k_min = kp; c.k_max = km; c.d_min = dp; c.d_max = dm; }
+  return APR::internal::curvature_metric_tensor(c, 100.0, 0.0);
+}
+
+TEST(Dual, EllipsoidCurvatureMetric)
+{
+  const Mesh in = make_icosphere(5, 10.0);      // 20480 faces, semi-axes (10, 1, 1)
+  const Traits traits(in);
+  APR::Per_vertex_metric_field<Mesh>::Tensor_vector tensors;
+  for(auto v : vertices(in)) tensors.push_back(spheroid_metric(10.0, 1.0, in.point(v)));
+  const APR::Per_vertex_metric_field<Mesh> metric(in, tensors);
+  Sites s = farthest_point_sites(in, traits, metric, 400);
+  Mesh out;
+  const auto st = run_dual(traits, metric, s, out);
+  report("ellipsoid", st, s.points.size());
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(in, traits, out, s.points.size());
+  EXPECT_EQ(num_faces(out), 2 * num_vertices(out) - 4);
+  // lesson 5: the sampling follows the metric density, so no region is starved at the tips
+  EXPECT_GE(st.min_faces_per_region, 15u);
+}
+
+TEST(Dual, FourSitesOnATorusAreRepairedOrRejected)
+{
+  const Mesh in = make_torus(48, 16, 1.0, 0.35);
+  const Traits traits(in);
+  Sites s = project_sites(traits, {torus_point(1, 0.35, 0, 0), torus_point(1, 0.35, 0.25, 0.5),
+                                   torus_point(1, 0.35, 0.5, 0), torus_point(1, 0.35, 0.75, 0.5)});
+  Mesh out;
+  const auto st = run_dual(traits, APR::Uniform_metric_field(), s, out);
+  report("torus n=4", st, s.points.size());
+  if(st.valid)
+  {
+    EXPECT_GT(st.inserted_particles, 0u);
+    expect_valid_dual(in, traits, out, s.points.size());
+  }
+  else
+  {
+    EXPECT_FALSE(st.failure.empty());
+    EXPECT_EQ(num_faces(out), 0u);
+  }
+  // with no repair allowed, it must fail and say why
+  APR::internal::Dual_options opt;
+  opt.max_topology_repairs = 0;
+  Sites s2 = project_sites(traits, {torus_point(1, 0.35, 0, 0), torus_point(1, 0.35, 0.25, 0.5),
+                                    torus_point(1, 0.35, 0.5, 0), torus_point(1, 0.35, 0.75, 0.5)});
+  Mesh out2;
+  const auto st2 = run_dual(traits, APR::Uniform_metric_field(), s2, out2, opt);
+  EXPECT_FALSE(st2.valid);
+  EXPECT_NE(st2.failure.find("topology repair"), std::string::npos) << st2.failure;
+  EXPECT_EQ(num_faces(out2), 0u);
+  EXPECT_EQ(s2.points.size(), 4u);
+}
+
+TEST(Dual, SameResultSequentialAndParallel)
+{
+  const Mesh in = make_torus(120, 40, 1.0, 0.35);
+  const Traits traits(in);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  std::vector<Point> pts;
+  for(int j = 0; j < 10; ++j)
+    for(int i = 0; i < 30; ++i)
+      pts.push_back(torus_point(1.0, 0.35, (i + 0.5 * (j % 2) + jitter(rng)) / 30.0, (j + jitter(rng)) / 10.0));
+  Sites s1 = project_sites(traits, pts), s2 = s1;
+  Mesh o1, o2;
+  const auto st1 = APR::internal::restricted_voronoi_dual<Traits, APR::Uniform_metric_field, Mesh, CGAL::Sequential_tag>(
+    traits, APR::Uniform_metric_field(), s1.points, s1.locations, o1);
+  const auto st2 = APR::internal::restricted_voronoi_dual<Traits, APR::Uniform_metric_field, Mesh, CGAL::Parallel_tag>(
+    traits, APR::Uniform_metric_field(), s2.points, s2.locations, o2);
+  ASSERT_TRUE(st1.valid) << st1.failure;
+  ASSERT_TRUE(st2.valid) << st2.failure;
+  ASSERT_EQ(num_vertices(o1), num_vertices(o2));
+  ASSERT_EQ(num_faces(o1), num_faces(o2));
+  for(std::size_t i = 0; i < s1.points.size(); ++i) EXPECT_EQ(s1.points[i], s2.points[i]);
+  auto f2 = faces(o2).begin();
+  for(auto f1 : faces(o1))
+  {
+    auto h1 = halfedge(f1, o1), h2 = halfedge(*f2++, o2);
+    EXPECT_EQ(int(source(h1, o1)), int(source(h2, o2)));
+    EXPECT_EQ(int(target(h1, o1)), int(target(h2, o2)));
+  }
+  expect_valid_dual(in, traits, o1, s1.points.size());
+}
+
+// The dual read off a 20-samples-per-cell refinement against a 16 times finer one.  Raw
+// duals differ only by the diagonals of near-cocircular quads (two 3-junctions closer than a
+// small face); after the metric flips, which settle those by the same criterion, they agree.
+TEST(Dual, RefinementLevelIsConverged)
+{
+  const Mesh in = make_icosphere(5, 10.0);
+  const Traits traits(in);
+  APR::Per_vertex_metric_field<Mesh>::Tensor_vector tensors;
+  for(auto v : vertices(in)) tensors.push_back(spheroid_metric(10.0, 1.0, in.point(v)));
+  const APR::Per_vertex_metric_field<Mesh> metric(in, tensors);
+  const Sites s0 = farthest_point_sites(in, traits, metric, 300);
+  auto triangles = [&](double samples, bool flips) {
+    Sites s = s0;
+    Mesh out;
+    APR::internal::Dual_options opt;
+    opt.post_pass = flips;
+    opt.smoothing_iterations = 0;
+    opt.samples_per_cell = samples;
+    const auto st = run_dual(traits, metric, s, out, opt);
+    EXPECT_TRUE(st.valid) << st.failure;
+    EXPECT_EQ(st.inserted_particles, 0u);
+    std::set<std::array<int, 3> > r;
+    for(auto f : faces(out))
+    {
+      std::array<int, 3> k;
+      int i = 0;
+      for(auto v : vertices_around_face(halfedge(f, out), out)) k[i++] = int(v);
+      std::rotate(k.begin(), std::min_element(k.begin(), k.end()), k.end());
+      r.insert(k);
+    }
+    return r; };
+  auto differ = [](const std::set<std::array<int, 3> >& a, const std::set<std::array<int, 3> >& b) {
+    std::size_t common = 0;
+    for(const auto& t : a) common += b.count(t);
+    return 1.0 - double(common) / double(std::max(a.size(), b.size())); };
+  const double raw = differ(triangles(20.0, false), triangles(320.0, false));
+  const double flipped = differ(triangles(20.0, true), triangles(320.0, true));
+  std::cout << "[dual] 20 vs 320 samples per cell: raw duals differ by " << 100 * raw << " %, after flips by "
+            << 100 * flipped << " %" << std::endl;
+  EXPECT_LT(raw, 0.05);
+  EXPECT_LE(flipped, 0.01);   // at most one pair of triangles here
+}
+
+// input a user cannot rule out: two particles at the same point, an empty set
+TEST(Dual, CoincidentParticlesFailWithAReason)
+{
+  const Mesh in = make_icosphere(3);
+  const Traits traits(in);
+  Mesh coarse = make_icosphere(1);
+  std::vector<Point> pts(coarse.points().begin(), coarse.points().end());
+  pts.push_back(pts[5]);
+  Sites s = project_sites(traits, pts);
+  Mesh out;
+  const auto st = run_dual(traits, APR::Uniform_metric_field(), s, out);
+  EXPECT_FALSE(st.valid);
+  EXPECT_NE(st.failure.find("coincide"), std::string::npos) << st.failure;
+  EXPECT_EQ(num_faces(out), 0u);
+  Sites none;
+  const auto st2 = run_dual(traits, APR::Uniform_metric_field(), none, out);
+  EXPECT_FALSE(st2.valid);
+  EXPECT_FALSE(st2.failure.empty());
+}
+
+// a component without particle gets some from topology control until its dual is valid
+TEST(Dual, ComponentWithoutParticleIsFilled)
+{
+  Mesh in = make_icosphere(3);
+  {
+    Mesh other = make_icosphere(3);
+    for(auto v : vertices(other)) other.point(v) = other.point(v) + K::Vector_3(3, 0, 0);
+    in.join(other);
+  }
+  const Traits traits(in);
+  Mesh coarse = make_icosphere(1);   // 42 sites on the first sphere only
+  std::vector<Point> pts(coarse.points().begin(), coarse.points().end());
+  Sites s = project_sites(traits, pts);
+  Mesh out;
+  const auto st = run_dual(traits, APR::Uniform_metric_field(), s, out);
+  report("two spheres", st, s.points.size());
+  ASSERT_TRUE(st.valid) << st.failure;
+  EXPECT_GE(st.inserted_particles, 4u);   // a sphere needs at least a tetrahedron
+  EXPECT_EQ(s.points.size(), 42 + st.inserted_particles);
+  expect_valid_dual(in, traits, out, s.points.size());
+}
+
+// a flat ellipsoid thinner than the particle spacing: without the normal guard of the
+// classification metric, cells would reach through to the other side
+TEST(Dual, ThinPartIsNotCrossed)
+{
+  const Mesh in = make_icosphere(5);
+  Mesh flat = in;
+  for(auto v : vertices(flat)) flat.point(v) = Point(in.point(v).x(), in.point(v).y(), 0.06 * in.point(v).z());
+  const Traits traits(flat);
+  const APR::Uniform_metric_field metric;
+  Sites s = farthest_point_sites(flat, traits, metric, 200);   // spacing about 0.19 > thickness 0.12
+  Mesh out;
+  const auto st = run_dual(traits, metric, s, out);
+  report("flat ellipsoid", st, s.points.size());
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(flat, traits, out, s.points.size());
+  // no dual edge joins the two sides (z of opposite signs away from the rim)
+  std::size_t crossing = 0;
+  for(auto e : edges(out))
+  {
+    const Point a = out.point(source(halfedge(e, out), out)), b = out.point(target(halfedge(e, out), out));
+    if(a.z() * b.z() < 0 && std::abs(a.z()) > 0.03 && std::abs(b.z()) > 0.03) ++crossing;
+  }
+  EXPECT_EQ(crossing, 0u);
+}
+
+// The benchmark input: the 360 x 360 Dupin cyclide (259,200 triangles) with 8000
+// sites, here an isotropic metric and a staggered parameter lattice (the optimizer is
+// tested elsewhere); target 0.5 s on 2 idle cores.
+TEST(Dual, LargeCyclideTiming)
+{
+  Mesh in;
+  APR::make_dupin_cyclide(in, APR::dupin_cyclide_default_parameters(), 360, 360);
+  const Traits traits(in);
+  const auto p = APR::dupin_cyclide_default_parameters();
+  std::vector<Point> pts;
+  const int nu = 160, nv = 50;
+  for(int j = 0; j < nv; ++j)
+    for(int i = 0; i < nu; ++i)
+    {
+      Eigen::Vector3d x, xu, xv;
+      APR::internal::dupin_cyclide_point(p.a, p.b, p.mu, 2 * kPi * (i + 0.5 * (j % 2)) / nu, 2 * kPi * (j + 0.25) / nv, x, xu, xv);
+      pts.push_back(Point(x.x(), x.y(), x.z()));
+    }
+  Sites s = project_sites(traits, pts);
+  Mesh out;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto st = run_dual(traits, APR::Uniform_metric_field(), s, out);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report("cyclide 360x360, 8000 sites", st, s.points.size());
+  std::cout << "[dual] cyclide 360x360 total " << total << " s" << std::endl;
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(in, traits, out, s.points.size());
+  EXPECT_EQ(num_faces(out), 2 * num_vertices(out));
+  EXPECT_LT(total, 5.0);   // loose: the test machine is shared
+}
+
+} // namespace

@@ -5,7 +5,7 @@
 #ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_DUAL_MESH_H
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_DUAL_MESH_H
 
-#include <CGAL/Anisotropic_particle_remeshing/internal/Labelled_refinement.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Refined_surface.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
 
 #include <algorithm>
@@ -79,7 +79,7 @@ inline Dual_components dual_components(const Dual_mesh& m, const std::vector<std
   const int nv = int(m.points.size());
   std::vector<int> uf(nv);
   for(int i = 0; i < nv; ++i) uf[i] = i;
-  std::function<int(int)> find = [&](int x) { while(uf[x] != x) { uf[x] = uf[uf[x]]; x = uf[x]; } return x; };
+  auto find = [&](int x) { while(uf[x] != x) { uf[x] = uf[uf[x]]; x = uf[x]; } return x; };
   for(const auto& t : m.triangles)
     for(int k = 1; k < 3; ++k)
     {
@@ -131,12 +131,18 @@ inline Dual_components dual_components(const Dual_mesh& m, const std::vector<std
 /// no duplicate triangle, one fan around every vertex, and the same components, Euler
 /// characteristics and boundary loops as the input (`site_component`: input component of
 /// each particle).  With `surface`, also no degenerate triangle and no triangle whose
-/// normal disagrees with the input normal at the closest point of its centroid.
+/// normal disagrees with the input normal at the closest point of its centroid.  That
+/// point is first sought by walking from the locations of the three vertices
+/// (`locations`); unless the three walks agree with the triangle and land within 5 % of
+/// its longest edge from the centroid, the AABB tree gives the global closest point,
+/// which decides (a triangle straddling a sharp rim reaches both sides).
 /// Returns at most `max_issues` problems (empty: valid).
 template <class ConcurrencyTag, class SurfaceTraits>
 std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology& input,
                                       const std::vector<int>& site_component,
-                                      const SurfaceTraits* surface, std::size_t max_issues = 16)
+                                      const SurfaceTraits* surface,
+                                      const std::vector<typename SurfaceTraits::Location>* locations,
+                                      std::size_t max_issues = 16)
 {
   std::vector<Dual_issue> issues;
   auto add = [&](std::string r, std::vector<int> b) {
@@ -206,7 +212,7 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
   if(surface != nullptr)
   {
     std::vector<char> bad(m.triangles.size(), 0);
-    rvd_parallel_for<ConcurrencyTag>(m.triangles.size(), [&](std::size_t i) {
+    parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), [&](std::size_t i) {
       const auto& t = m.triangles[i];
       const Vector3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
       const Vector3 n = (b - a).cross(c - a);
@@ -214,8 +220,15 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
       if(!(n.norm() > 1e-12 * l2)) { bad[i] = 1; return; }
       typedef typename SurfaceTraits::Point_3 P;
       const Vector3 g = (a + b + c) / 3.0;
-      const auto pl = surface->project(P(g.x(), g.y(), g.z()), P(a.x(), a.y(), a.z()));
-      if(!(n.dot(surface->normal(pl.second)) > 0.0)) bad[i] = 2;
+      const P q(g.x(), g.y(), g.z());
+      bool sure = true;
+      for(int k = 0; k < 3 && sure; ++k)
+      {
+        const auto pl = surface->project(q, (*locations)[t[k]]);
+        const double dl = (g - Vector3(pl.first.x(), pl.first.y(), pl.first.z())).squaredNorm();
+        sure = n.dot(surface->normal(pl.second)) > 0.0 && dl <= 0.0025 * l2;
+      }
+      if(!sure && !(n.dot(surface->normal(surface->project(q).second)) > 0.0)) bad[i] = 2;
     });
     for(std::size_t i = 0; i < bad.size(); ++i)
       if(bad[i])

@@ -1,0 +1,208 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_DUAL_POST_PASS_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_DUAL_POST_PASS_H
+
+#include <CGAL/Anisotropic_particle_remeshing/internal/Dual_mesh.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Refined_surface.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+namespace internal {
+
+// The post-pass of RVD_DUAL_NOTES.md, section 4: metric edge flips and guarded
+// metric-weighted smoothing.  Neither changes the vertex count or the topology.
+
+/// Flips an interior edge when the smaller metric quality G of its two triangles grows,
+/// both new triangles keep their orientation against the input normals and the new edge
+/// does not exist yet.  Each triangle is measured in the mean metric of its own vertices
+/// (Sec. 4.5), so a flip strictly raises the sorted vector of qualities and the passes
+/// terminate.  The first pass visits every edge, the next ones only the edges near a
+/// flip.  Returns the number of flips.
+inline std::size_t flip_edges(Dual_mesh& m, int passes)
+{
+  const int nt = int(m.triangles.size());
+  std::unordered_map<std::uint64_t, int> tri_of;   // directed edge -> triangle
+  tri_of.reserve(4 * m.triangles.size());
+  std::vector<double> q(nt);
+  for(int t = 0; t < nt; ++t)
+  {
+    const auto& v = m.triangles[t];
+    q[t] = signed_quality(m, v[0], v[1], v[2]);
+    for(int k = 0; k < 3; ++k) tri_of[edge_key(v[k], v[(k + 1) % 3])] = t;
+  }
+  auto third = [&](int t, int a, int b) {
+    for(int v : m.triangles[t]) if(v != a && v != b) return v;
+    return -1; };
+  std::vector<int> work(nt), next, stamp(nt, -1);
+  for(int t = 0; t < nt; ++t) work[t] = t;
+  std::size_t flips = 0;
+  auto push = [&](int t, int pass) {
+    if(stamp[t] == pass) return;
+    stamp[t] = pass;
+    next.push_back(t);
+    for(int k = 0; k < 3; ++k)
+    {
+      const auto it = tri_of.find(edge_key(m.triangles[t][(k + 1) % 3], m.triangles[t][k]));
+      if(it != tri_of.end() && stamp[it->second] != pass) { stamp[it->second] = pass; next.push_back(it->second); }
+    } };
+  for(int pass = 0; pass < passes && !work.empty(); ++pass)
+  {
+    next.clear();
+    for(int t1 : work)
+      for(int k = 0; k < 3; ++k)
+      {
+        const int a = m.triangles[t1][k], b = m.triangles[t1][(k + 1) % 3];
+        if(pass == 0 && a > b) continue;   // the first pass sees every edge from both sides
+        const auto it = tri_of.find(edge_key(b, a));
+        if(it == tri_of.end()) continue;
+        const int t2 = it->second, c = third(t1, a, b), d = third(t2, a, b);
+        const double old_q = std::min(q[t1], q[t2]) + 1e-9;
+        if(c == d) continue;
+        const double q1 = signed_quality(m, c, a, d);
+        if(!(q1 > 0.0 && q1 > old_q)) continue;
+        const double q2 = signed_quality(m, d, b, c);
+        if(!(q2 > 0.0 && q2 > old_q)) continue;
+        if(tri_of.count(edge_key(c, d)) || tri_of.count(edge_key(d, c))) continue;
+        for(int j = 0; j < 3; ++j)
+        {
+          tri_of.erase(edge_key(m.triangles[t1][j], m.triangles[t1][(j + 1) % 3]));
+          tri_of.erase(edge_key(m.triangles[t2][j], m.triangles[t2][(j + 1) % 3]));
+        }
+        m.triangles[t1] = {{c, a, d}};
+        m.triangles[t2] = {{d, b, c}};
+        q[t1] = q1; q[t2] = q2;
+        for(int j = 0; j < 3; ++j)
+        {
+          tri_of[edge_key(m.triangles[t1][j], m.triangles[t1][(j + 1) % 3])] = t1;
+          tri_of[edge_key(m.triangles[t2][j], m.triangles[t2][(j + 1) % 3])] = t2;
+        }
+        push(t1, pass); push(t2, pass);
+        ++flips;
+        break;   // triangle t1 changed: move on
+      }
+    std::sort(next.begin(), next.end());
+    work.swap(next);
+  }
+  return flips;
+}
+
+/// Moves every interior vertex a fraction `step` toward the metric-weighted centroid of
+/// its neighbours, x* = (sum M_ij)^-1 sum M_ij x_j with M_ij the mean of the two vertex
+/// metrics (the minimizer of the sum of squared metric edge lengths), projects it back
+/// onto the surface, and undoes the move if an incident triangle flips or the minimum
+/// quality of the incident triangles drops.  Targets are computed in parallel from the
+/// old positions and applied in vertex order (deterministic).  Updates `locations`.
+/// Returns the number of accepted moves.
+template <class ConcurrencyTag, class SurfaceTraits, class MetricField>
+std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const MetricField& metric,
+                            std::vector<typename SurfaceTraits::Location>& locations,
+                            int iterations, double step)
+{
+  typedef typename SurfaceTraits::Point_3 Point_3;
+  typedef typename SurfaceTraits::Location Location;
+  const int nv = int(m.points.size());
+  // vertex -> incident triangles (CSR) and border vertices
+  std::vector<int> first(nv + 1, 0);
+  for(const auto& t : m.triangles) for(int v : t) ++first[v + 1];
+  for(int v = 0; v < nv; ++v) first[v + 1] += first[v];
+  std::vector<int> inc(first[nv]);
+  {
+    std::vector<int> pos(first.begin(), first.end() - 1);
+    for(std::size_t t = 0; t < m.triangles.size(); ++t)
+      for(int v : m.triangles[t]) inc[pos[v]++] = int(t);
+  }
+  std::vector<std::uint64_t> directed;
+  for(const auto& t : m.triangles)
+    for(int k = 0; k < 3; ++k) directed.push_back(edge_key(t[k], t[(k + 1) % 3]));
+  std::sort(directed.begin(), directed.end());
+  std::vector<char> fixed(nv, 0);
+  for(const auto& t : m.triangles)
+    for(int k = 0; k < 3; ++k)
+      if(!std::binary_search(directed.begin(), directed.end(), edge_key(t[(k + 1) % 3], t[k])))
+        fixed[t[k]] = fixed[t[(k + 1) % 3]] = 1;
+  std::vector<double> q(m.triangles.size());
+  parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), [&](std::size_t t) {
+    q[t] = signed_quality(m, m.triangles[t][0], m.triangles[t][1], m.triangles[t][2]); });
+  std::vector<double> qn;
+  auto star_quality = [&](int v, bool recompute) {
+    double r = std::numeric_limits<double>::infinity();
+    qn.clear();
+    for(int i = first[v]; i < first[v + 1]; ++i)
+    {
+      const auto& t = m.triangles[inc[i]];
+      qn.push_back(recompute ? signed_quality(m, t[0], t[1], t[2]) : q[inc[i]]);
+      r = std::min(r, qn.back());
+    }
+    return r; };
+  std::size_t moves = 0;
+  std::vector<Vector3> target(nv), target_normal(nv);
+  std::vector<Matrix3> target_metric(nv);
+  std::vector<Location> target_loc(nv);
+  std::vector<char> has_target(nv);
+  for(int it = 0; it < iterations; ++it)
+  {
+    parallel_for_each_index<ConcurrencyTag>(std::size_t(nv), [&](std::size_t vi) {
+      const int v = int(vi);
+      has_target[v] = 0;
+      if(fixed[v] || first[v] == first[v + 1]) return;
+      Matrix3 A = Matrix3::Zero();
+      Vector3 b = Vector3::Zero();
+      for(int i = first[v]; i < first[v + 1]; ++i)
+        for(int w : m.triangles[inc[i]])   // each neighbour counted twice (two triangles)
+        {
+          if(w == v) continue;
+          const Matrix3 M = 0.5 * (m.metrics[v] + m.metrics[w]);
+          A += M; b += M * m.points[w];
+        }
+      const Vector3 c = A.ldlt().solve(b);
+      if(!c.allFinite()) return;
+      const Vector3 q = m.points[v] + step * (c - m.points[v]);
+      const auto pl = surface.project(Point_3(q.x(), q.y(), q.z()), locations[v]);
+      target[v] = Vector3(CGAL::to_double(pl.first.x()), CGAL::to_double(pl.first.y()), CGAL::to_double(pl.first.z()));
+      target_loc[v] = pl.second;
+      target_normal[v] = surface.normal(pl.second);
+      target_metric[v] = guarded_metric(Matrix3(metric(pl.second, pl.first)), target_normal[v]);
+      has_target[v] = 1;
+    });
+    std::size_t moved = 0;
+    for(int v = 0; v < nv; ++v)
+    {
+      if(!has_target[v]) continue;
+      const double before = star_quality(v, false);
+      const Vector3 p = m.points[v], n = m.normals[v];
+      const Matrix3 M = m.metrics[v];
+      m.points[v] = target[v];
+      m.normals[v] = target_normal[v];
+      m.metrics[v] = target_metric[v];
+      const double after = star_quality(v, true);
+      if(after > 0.0 && after >= before)
+      {
+        locations[v] = target_loc[v];
+        for(int i = first[v]; i < first[v + 1]; ++i) q[inc[i]] = qn[std::size_t(i - first[v])];
+        ++moved;
+      }
+      else { m.points[v] = p; m.normals[v] = n; m.metrics[v] = M; }
+    }
+    moves += moved;
+    if(moved == 0) break;
+  }
+  return moves;
+}
+
+} // namespace internal
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_DUAL_POST_PASS_H

@@ -1,0 +1,673 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_REFINED_SURFACE_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_REFINED_SURFACE_H
+
+#include <CGAL/use.h>   // before parallel.h, which uses CGAL_USE without including it
+#include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/assertions.h>
+#include <CGAL/tags.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+namespace internal {
+
+// The refined surface of the labelled refinement (RVD_DUAL_NOTES.md, section 2): a copy of
+// the input mesh whose faces are bisected along their longest metric edge (Rivara's
+// longest-edge propagation path; new points are edge midpoints, so the geometry never
+// changes), with the particles tracked through the splits, and per small face what the
+// classification by the Du-Wang distance (Eq. 4, metric at the point being classified)
+// needs.  The labelling itself is in Labelled_refinement.h.
+
+/// The classification metric of a face: the tangent part `P M P` of `M` plus
+/// `lambda_max n n^T`, so that a point across a thin part (far along the normal) is never
+/// close (PROTOTYPE_LESSONS.md, lesson 1).  For a symmetric `M` and a unit `n`,
+/// P M P = M - n v^T - v n^T + (n.v) n n^T with v = M n (no matrix product).
+inline Matrix3 guarded_metric(const Matrix3& M, const Vector3& n)
+{
+  const Vector3 v = M * n;
+  const Matrix3 T = M - n * v.transpose() - v * n.transpose() + n.dot(v) * n * n.transpose();
+  const double tr = T.trace(), det = tangent_determinant(T);
+  const double lmax = 0.5 * tr + std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+  return T + std::max(lmax, 0.0) * n * n.transpose();
+}
+
+/// determinant of the restriction of the symmetric `M` to the plane orthogonal to the
+/// unit `n`: n^T adj(M) n
+inline double plane_determinant(const Matrix3& M, const Vector3& n)
+{
+  const double a00 = M(1,1) * M(2,2) - M(1,2) * M(1,2), a11 = M(0,0) * M(2,2) - M(0,2) * M(0,2),
+               a22 = M(0,0) * M(1,1) - M(0,1) * M(0,1), a01 = M(0,2) * M(1,2) - M(0,1) * M(2,2),
+               a02 = M(0,1) * M(1,2) - M(0,2) * M(1,1), a12 = M(0,1) * M(0,2) - M(0,0) * M(1,2);
+  return a00 * n[0] * n[0] + a11 * n[1] * n[1] + a22 * n[2] * n[2]
+         + 2.0 * (a01 * n[0] * n[1] + a02 * n[0] * n[2] + a12 * n[1] * n[2]);
+}
+
+/// Topology of a closed or bordered triangulated surface, per connected component.
+struct Surface_topology
+{
+  std::vector<long> euler;           // V - E + F of each component
+  std::vector<int> boundary_loops;   // number of boundary cycles of each component
+  std::size_t number_of_components() const { return euler.size(); }
+};
+
+/// A refined copy of the input surface, with the particles and one label per small face
+/// (the labels are computed by `Labelled_refinement`; splits keep them).
+/// Triangles are stored as three vertex indices (counterclockwise for the input
+/// orientation) and three packed neighbours `3 * triangle + edge` (`-1` on the border);
+/// edge `k` of a triangle joins its corners `k` and `k+1`.
+template <class SurfaceTraits, class MetricField, class ConcurrencyTag>
+class Refined_surface
+{
+public:
+  typedef typename SurfaceTraits::Point_3 Point_3;
+  typedef typename SurfaceTraits::Location Location;
+  typedef typename SurfaceTraits::face_descriptor face_descriptor;
+  typedef std::array<int, 3> Triple;
+
+  Refined_surface(const SurfaceTraits& surface, const MetricField& metric)
+    : m_surface(surface), m_metric(metric)
+  {}
+
+  // ---------------------------------------------------------------- access
+  const SurfaceTraits& surface() const { return m_surface; }
+  std::size_t number_of_triangles() const { return m_tv.size(); }
+  std::size_t number_of_vertices() const { return m_points.size(); }
+  std::size_t number_of_sites() const { return m_site.size(); }
+  const Triple& triangle(int t) const { return m_tv[t]; }
+  int neighbor(int t, int k) const { return m_tn[t][k]; }   // packed, -1 on the border
+  int parent(int t) const { return m_parent[t]; }           // input face index
+  const Vector3& vertex(int v) const { return m_points[v]; }
+  const Vector3& centroid(int t) const { return m_fdata[t].c; }
+  const Vector3& face_normal(int t) const { return m_surface.face_normal(m_parent[t]); }
+  int label(int t) const { return m_label[t]; }
+  double label_distance(int t) const { return m_dist[t]; }
+  const std::vector<int>& labels() const { return m_label; }
+  const Vector3& site(int s) const { return m_site[s]; }
+  const Vector3& site_normal(int s) const { return m_site_normal[s]; }
+  const Matrix3& site_metric(int s) const { return m_site_metric[s]; }
+  const Location& site_location(int s) const { return m_site_location[s]; }
+  int site_face(int s) const { return m_site_face[s]; }
+  bool holds_a_site(int t) const { return m_face_site[t] >= 0; }
+  const Surface_topology& input_topology() const { return m_input_topology; }
+  /// the input connected component of input face `f`
+  int input_component(int f) const { return m_input_component[f]; }
+
+  static Point_3 to_point(const Vector3& p) { return Point_3(p.x(), p.y(), p.z()); }
+
+  /// the location of `p` (a point of input face `f`) in `f`.  Written out rather than
+  /// calling PMP::locate_in_face: it runs once per small face and per new vertex.
+  Location locate(const Vector3& p, int f) const
+  {
+    const std::array<Point_3, 3>& c = m_surface.face_points(std::size_t(f));
+    const Vector3 a = to_eigen(c[0]), e0 = to_eigen(c[1]) - a, e1 = to_eigen(c[2]) - a, d = p - a;
+    const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = d.dot(e0), d21 = d.dot(e1);
+    const double den = d00 * d11 - d01 * d01;
+    typename Location::second_type b = {{1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0}};
+    if(den > 0.0)
+    {
+      b[1] = (d11 * d20 - d01 * d21) / den;
+      b[2] = (d00 * d21 - d01 * d20) / den;
+      b[0] = 1.0 - b[1] - b[2];
+    }
+    return Location(m_surface.face(std::size_t(f)), b);
+  }
+  static Vector3 to_eigen(const Point_3& p)
+  { return Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())); }
+
+  // ------------------------------------------------------- level 0 (the input)
+  /// copies the input mesh; fails on an empty or non-manifold input
+  bool build(std::string& failure)
+  {
+    const auto& tm = m_surface.mesh();
+    const std::size_t nf = m_surface.number_of_faces();
+    if(nf == 0) { failure = "the input surface has no face"; return false; }
+    auto vimap = CGAL::get_initialized_vertex_index_map(tm);
+    m_points.assign(num_vertices(tm), Vector3::Zero());
+    for(auto v : vertices(tm))
+      m_points[get(vimap, v)] = to_eigen(get(m_surface.vertex_point_map(), v));
+    m_tv.resize(nf); m_tn.resize(nf); m_parent.resize(nf);
+    parallel_for_each_index<ConcurrencyTag>(nf, [&](std::size_t i) {
+      const face_descriptor f = m_surface.face(i);
+      auto h = halfedge(f, tm);
+      m_parent[i] = int(i);
+      for(int k = 0; k < 3; ++k, h = next(h, tm))
+      {
+        m_tv[i][k] = int(get(vimap, source(h, tm)));
+        m_tn[i][k] = -1;
+        const auto o = opposite(h, tm);
+        if(is_border(o, tm)) continue;
+        const auto g = face(o, tm);
+        const int j = int(m_surface.face_index(g));
+        auto hg = halfedge(g, tm);
+        for(int kg = 0; kg < 3; ++kg, hg = next(hg, tm))
+          if(hg == o) { m_tn[i][k] = 3 * j + kg; break; }
+      }
+    });
+    m_unsplit.assign(nf, 1);
+    if(!check_input_manifold(failure)) return false;
+    compute_vertex_metrics();
+    compute_input_topology();
+    return true;
+  }
+
+  /// the area of triangle `t` in the mean metric of its vertices (Eq. 26)
+  double metric_area(int t) const
+  {
+    const Triple& v = m_tv[t];
+    const Matrix3 M = (m_vmetric[v[0]] + m_vmetric[v[1]] + m_vmetric[v[2]]) / 3.0;
+    const double area = 0.5 * (m_points[v[1]] - m_points[v[0]]).cross(m_points[v[2]] - m_points[v[0]]).norm();
+    return std::sqrt(std::max(0.0, plane_determinant(M, face_normal(t)))) * area;
+  }
+
+  /// |Omega bar|: the area of the surface in the metric (Eq. 26)
+  double metric_area() const
+  {
+    std::vector<double> a(m_tv.size());
+    parallel_for_each_index<ConcurrencyTag>(m_tv.size(), [&](std::size_t t) { a[t] = metric_area(int(t)); });
+    double s = 0.0;
+    for(double x : a) s += x;   // fixed order: deterministic
+    return s;
+  }
+
+  // ------------------------------------------------------------ refinement
+  /// squared metric length of the edge (a, b), with the mean of the two vertex metrics;
+  /// symmetric bit for bit, so that both sides of an edge agree (LEPP terminates)
+  double edge_length2(int a, int b) const
+  {
+    if(a > b) std::swap(a, b);
+    const Vector3 e = m_points[b] - m_points[a];
+    return 0.5 * (e.dot(m_vmetric[a] * e) + e.dot(m_vmetric[b] * e));
+  }
+
+  double longest_edge_length2(int t) const
+  {
+    const Triple& v = m_tv[t];
+    return std::max({edge_length2(v[0], v[1]), edge_length2(v[1], v[2]), edge_length2(v[2], v[0])});
+  }
+
+  /// bisects (longest-edge propagation path, Rivara) every triangle whose metric area
+  /// exceeds `max_area` or whose longest metric edge exceeds `max_edge`; returns false if
+  /// `max_triangles` would be exceeded
+  bool refine_to(double max_area, double max_edge, std::size_t max_triangles)
+  {
+    const double h2 = max_edge * max_edge;
+    std::vector<char> big(m_tv.size());
+    parallel_for_each_index<ConcurrencyTag>(m_tv.size(), [&](std::size_t t) {
+      big[t] = too_big(int(t), max_area, h2); });
+    std::vector<int> work;
+    for(std::size_t t = 0; t < big.size(); ++t) if(big[t]) work.push_back(int(t));
+    return refine_list(work, max_area, h2, max_triangles);
+  }
+
+  /// bisects each triangle of `list` once (LEPP: neighbours may be split too); returns
+  /// false if `max_triangles` would be exceeded
+  bool split_each(const std::vector<int>& list, std::size_t max_triangles)
+  {
+    for(int t : list)
+    {
+      if(m_tv.size() + 4 > max_triangles || m_degenerate) return false;
+      lepp_bisect(t);
+    }
+    return !m_degenerate;
+  }
+
+  /// true if a bisection was abandoned (the refinement is then unusable)
+  bool degenerate() const { return m_degenerate; }
+
+  /// triangles modified or created by splits since the last call
+  std::vector<int> take_touched()
+  {
+    std::vector<int> r;
+    r.swap(m_touched);
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+    return r;
+  }
+
+  // ----------------------------------------------------------------- sites
+  /// registers the particles (triangle = the input face of their location); call it on
+  /// the unrefined copy (right after `build()`): splits then keep track of the particles
+  void set_sites(const std::vector<Point_3>& sites, const std::vector<Location>& locations)
+  {
+    CGAL_precondition(m_tv.size() == m_surface.number_of_faces());
+    m_face_site.assign(m_tv.size(), -1);
+    m_site_next.clear();
+    m_site.clear(); m_site_normal.clear(); m_site_metric.clear(); m_site_face.clear(); m_site_location.clear();
+    for(std::size_t s = 0; s < sites.size(); ++s)
+      add_site(to_eigen(sites[s]), locations[s], int(m_surface.face_index(locations[s].first)));
+  }
+
+  /// splits triangles holding two particles or more (LEPP) until none does
+  bool separate_sites(std::size_t max_triangles, std::string& failure)
+  {
+    for(int round = 0; ; ++round)
+    {
+      std::vector<int> shared;
+      for(std::size_t t = 0; t < m_face_site.size(); ++t)
+        if(m_face_site[t] >= 0 && m_site_next[m_face_site[t]] >= 0) shared.push_back(int(t));
+      if(shared.empty()) return true;
+      for(int t : shared)
+      {
+        // two particles closer than 1e-9 of the bounding box are the same point
+        const int s = m_face_site[t];
+        const double tol = 1e-9 * m_surface.bbox_diagonal();
+        for(int o = m_site_next[s]; o >= 0; o = m_site_next[o])
+          if((m_site[o] - m_site[s]).squaredNorm() <= tol * tol || round > 200)
+          {
+            failure = "particles " + std::to_string(std::min(s, o)) + " and " + std::to_string(std::max(s, o))
+                      + " coincide (they cannot be separated by refinement)";
+            return false;
+          }
+      }
+      if(m_tv.size() + 4 * shared.size() > max_triangles || m_degenerate)
+      { failure = "separating the particles needs more than max_refined_faces faces"; return false; }
+      for(int t : shared)
+        if(m_face_site[t] >= 0 && m_site_next[m_face_site[t]] >= 0)
+          lepp_bisect(t);
+    }
+  }
+
+  /// the Du-Wang distance (Eq. 4) from the centroid of `t` to site `s`, with the guarded
+  /// metric of `t`; +infinity when the site faces the other way (n_s . n <= 0, unless one
+  /// of the two normals is null: degenerate face)
+  double distance(int t, int s) const
+  {
+    const Vector3& n = face_normal(t);
+    const double c = m_site_normal[s].dot(n);
+    if(!(c > 0.0) && n.squaredNorm() > 0.0 && m_site_normal[s].squaredNorm() > 0.0)
+      return std::numeric_limits<double>::infinity();
+    const Face_data& F = m_fdata[t];
+    const Vector3 d = F.c - m_site[s];
+    const double* g = F.g;
+    return g[0] * d[0] * d[0] + g[3] * d[1] * d[1] + g[5] * d[2] * d[2]
+           + 2.0 * (g[1] * d[0] * d[1] + g[2] * d[0] * d[2] + g[4] * d[1] * d[2]);
+  }
+
+  /// centroids and classification metrics of all triangles (parallel)
+  void compute_classification_data()
+  {
+    m_fdata.resize(m_tv.size());
+    parallel_for_each_index<ConcurrencyTag>(m_tv.size(), [&](std::size_t t) { compute_data(int(t)); });
+    m_data_ready = true;
+  }
+
+  /// calls `f(corner)` for the corners (packed `3 t + k`) around the vertex of `corner`,
+  /// counterclockwise, starting at the clockwise-most one for a border vertex;
+  /// returns true if the vertex is on the border
+  template <class F>
+  bool visit_star(int corner, const F& f) const
+  {
+    // counterclockwise from `corner`; if the fan closes, the vertex is interior
+    thread_local std::vector<int> ccw, cw;
+    ccw.clear(); cw.clear();
+    int c = corner;
+    bool border = false;
+    for(std::size_t guard = 0; guard <= m_tv.size(); ++guard)
+    {
+      ccw.push_back(c);
+      const int nb = m_tn[c / 3][(c % 3 + 2) % 3];   // across edge (v-1, v): counterclockwise
+      if(nb < 0) { border = true; break; }
+      c = nb;                                          // the edge starts at v in the neighbour
+      if(c == corner) break;
+    }
+    if(border)   // the clockwise part, from `corner` to the border
+      for(c = corner; ; )
+      {
+        const int nb = m_tn[c / 3][c % 3];             // across edge (v, v+1): clockwise
+        if(nb < 0) break;
+        c = 3 * (nb / 3) + (nb % 3 + 1) % 3;
+        cw.push_back(c);
+        if(cw.size() > m_tv.size()) break;
+      }
+    for(auto it = cw.rbegin(); it != cw.rend(); ++it) f(*it);
+    for(int x : ccw) f(x);
+    return border;
+  }
+
+protected:
+  // ------------------------------------------------------------ level 0 helpers
+  bool check_input_manifold(std::string& failure) const
+  {
+    for(std::size_t t = 0; t < m_tv.size(); ++t)
+      for(int k = 0; k < 3; ++k)
+      {
+        const int nb = m_tn[t][k];
+        if(nb >= 0 && m_tn[nb / 3][nb % 3] != int(3 * t + k))
+        { failure = "the input mesh is not a consistent manifold triangle mesh"; return false; }
+      }
+    // vertex manifoldness: the corners around each vertex form one fan
+    std::vector<int> corner(m_points.size(), -1), valence(m_points.size(), 0);
+    for(std::size_t t = 0; t < m_tv.size(); ++t)
+      for(int k = 0; k < 3; ++k)
+      {
+        ++valence[m_tv[t][k]];
+        if(corner[m_tv[t][k]] < 0) corner[m_tv[t][k]] = int(3 * t + k);
+      }
+    for(std::size_t v = 0; v < m_points.size(); ++v)
+    {
+      if(corner[v] < 0) continue;
+      int n = 0;
+      visit_star(corner[v], [&](int) { ++n; });
+      if(n != valence[v])
+      { failure = "the input mesh has a non-manifold vertex"; return false; }
+    }
+    return true;
+  }
+
+  void compute_vertex_metrics()
+  {
+    std::vector<int> corner(m_points.size(), -1);
+    for(std::size_t t = 0; t < m_tv.size(); ++t)
+      for(int k = 0; k < 3; ++k)
+        if(corner[m_tv[t][k]] < 0) corner[m_tv[t][k]] = int(3 * t + k);
+    m_vmetric.assign(m_points.size(), Matrix3::Zero());
+    parallel_for_each_index<ConcurrencyTag>(m_points.size(), [&](std::size_t v) {
+      if(corner[v] < 0) return;
+      typename Location::second_type b = {{0.0, 0.0, 0.0}};
+      b[corner[v] % 3] = 1.0;
+      const Location loc(m_surface.face(corner[v] / 3), b);
+      m_vmetric[v] = Matrix3(m_metric(loc, to_point(m_points[v])));
+    });
+  }
+
+  void compute_input_topology()
+  {
+    const std::size_t nf = m_tv.size();
+    m_input_component.assign(nf, -1);
+    int nc = 0;
+    std::vector<int> stack;
+    for(std::size_t f0 = 0; f0 < nf; ++f0)
+    {
+      if(m_input_component[f0] >= 0) continue;
+      m_input_component[f0] = nc;
+      stack.assign(1, int(f0));
+      while(!stack.empty())
+      {
+        const int f = stack.back(); stack.pop_back();
+        for(int k = 0; k < 3; ++k)
+        {
+          const int nb = m_tn[f][k];
+          if(nb >= 0 && m_input_component[nb / 3] < 0) { m_input_component[nb / 3] = nc; stack.push_back(nb / 3); }
+        }
+      }
+      ++nc;
+    }
+    m_input_topology.euler.assign(nc, 0);
+    m_input_topology.boundary_loops.assign(nc, 0);
+    std::vector<long> half(nc, 0);   // 3F + (border edges) = 2E
+    std::vector<int> vcomp(m_points.size(), -1);
+    std::vector<int> bnext(m_points.size(), -1);
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      const int c = m_input_component[f];
+      m_input_topology.euler[c] += 1;          // + F
+      for(int k = 0; k < 3; ++k)
+      {
+        const int v = m_tv[f][k];
+        if(vcomp[v] < 0) { vcomp[v] = c; m_input_topology.euler[c] += 1; }   // + V
+        half[c] += m_tn[f][k] < 0 ? 2 : 1;
+        if(m_tn[f][k] < 0) bnext[v] = m_tv[f][(k + 1) % 3];
+      }
+    }
+    for(int c = 0; c < nc; ++c) m_input_topology.euler[c] -= half[c] / 2;    // - E
+    std::vector<char> seen(m_points.size(), 0);
+    for(std::size_t v = 0; v < m_points.size(); ++v)
+    {
+      if(bnext[v] < 0 || seen[v]) continue;
+      ++m_input_topology.boundary_loops[vcomp[v]];
+      for(int w = int(v); !seen[w]; w = bnext[w]) seen[w] = 1;
+    }
+  }
+
+  // --------------------------------------------------------------- splitting
+  // A strict total order on edges: metric length, then the older edge (smaller vertex
+  // indices) first, so that an edge created by a split never wins a tie (else, where
+  // lengths vanish, each split would make a new longest edge and LEPP would not end).
+  struct Edge_key
+  {
+    double len2; int lo, hi;
+    bool operator<(const Edge_key& o) const
+    { return len2 < o.len2 || (len2 == o.len2 && (hi > o.hi || (hi == o.hi && lo > o.lo))); }
+  };
+
+  Edge_key edge_order_key(int t, int k) const
+  {
+    const int a = m_tv[t][k], b = m_tv[t][(k + 1) % 3];
+    return Edge_key{edge_length2(a, b), std::min(a, b), std::max(a, b)};
+  }
+
+  // the longest edge under a strict total order, the same seen from both sides
+  int longest_edge(int t) const
+  {
+    int best = 0;
+    Edge_key kb = edge_order_key(t, 0);
+    for(int k = 1; k < 3; ++k)
+    {
+      const Edge_key kk = edge_order_key(t, k);
+      if(kb < kk) { kb = kk; best = k; }
+    }
+    return best;
+  }
+
+  bool too_big(int t, double max_area, double h2) const
+  {
+    return longest_edge_length2(t) > h2 || metric_area(t) > max_area;
+  }
+
+  bool refine_list(std::vector<int> work, double max_area, double h2, std::size_t max_triangles)
+  {
+    for(std::size_t i = 0; i < work.size(); ++i)
+    {
+      const int t = work[i];
+      while(too_big(t, max_area, h2))
+      {
+        if(m_tv.size() + 4 > max_triangles || m_degenerate) return false;
+        const std::size_t before = m_tv.size();
+        lepp_bisect(t);
+        for(std::size_t u = before; u < m_tv.size(); ++u)
+          if(too_big(int(u), max_area, h2)) work.push_back(int(u));
+      }
+    }
+    return true;
+  }
+
+  // bisects `t0` once along its longest-edge propagation path; a path longer than any
+  // sane refinement allows marks the refinement as degenerate and stops
+  void lepp_bisect(int t0)
+  {
+    std::vector<int> stack(1, t0);
+    for(std::size_t steps = 0; !stack.empty(); ++steps)
+    {
+      if(steps > 100000) { m_degenerate = true; return; }
+      const int t = stack.back();
+      const int k = longest_edge(t);
+      const int nb = m_tn[t][k];
+      if(nb < 0) { split(t, k, -1, -1); stack.pop_back(); continue; }
+      const int u = nb / 3, ku = nb % 3;
+      if(longest_edge(u) == ku) { split(t, k, u, ku); stack.pop_back(); continue; }
+      stack.push_back(u);
+    }
+  }
+
+  void link(int t, int k, int packed)
+  {
+    m_tn[t][k] = packed;
+    if(packed >= 0) m_tn[packed / 3][packed % 3] = 3 * t + k;
+  }
+
+  int new_vertex(int a, int b, int parent_face)
+  {
+    const Vector3 p = 0.5 * (m_points[a] + m_points[b]);
+    m_points.push_back(p);
+    m_vmetric.push_back(Matrix3(m_metric(locate(p, parent_face), to_point(p))));
+    return int(m_points.size()) - 1;
+  }
+
+  int new_triangle(int parent_face)
+  {
+    m_tv.push_back(Triple{{-1, -1, -1}});
+    m_tn.push_back(Triple{{-1, -1, -1}});
+    m_parent.push_back(parent_face);
+    if(!m_face_site.empty()) m_face_site.push_back(-1);
+    if(m_data_ready) m_fdata.push_back(Face_data());
+    if(m_labels_ready) { m_label.push_back(-1); m_dist.push_back(std::numeric_limits<double>::infinity()); }
+    return int(m_tv.size()) - 1;
+  }
+
+  // splits edge k of t (and edge ku of its neighbour u, if any) at its midpoint m:
+  // t = (a,b,c) -> t = (a,m,c), t2 = (m,b,c); u = (b,a,d) -> u = (b,m,d), u2 = (m,a,d)
+  void split(int t, int k, int u, int ku)
+  {
+    const int a = m_tv[t][k], b = m_tv[t][(k + 1) % 3], c = m_tv[t][(k + 2) % 3];
+    const int n1 = m_tn[t][(k + 1) % 3], n2 = m_tn[t][(k + 2) % 3];
+    const int m = new_vertex(a, b, m_parent[t]);
+    const int t2 = new_triangle(m_parent[t]);
+    m_tv[t] = Triple{{a, m, c}};
+    m_tv[t2] = Triple{{m, b, c}};
+    link(t, 1, 3 * t2 + 2);
+    link(t, 2, n2);
+    link(t2, 1, n1);
+    if(u >= 0)
+    {
+      const int d = m_tv[u][(ku + 2) % 3];
+      const int m1 = m_tn[u][(ku + 1) % 3], m2 = m_tn[u][(ku + 2) % 3];
+      const int u2 = new_triangle(m_parent[u]);
+      m_tv[u] = Triple{{b, m, d}};
+      m_tv[u2] = Triple{{m, a, d}};
+      link(u, 1, 3 * u2 + 2);
+      link(u, 2, m2);
+      link(u2, 1, m1);
+      link(t, 0, 3 * u2 + 0);
+      link(t2, 0, 3 * u + 0);
+      after_split(u, u2);
+    }
+    else
+    {
+      m_tn[t][0] = -1;
+      m_tn[t2][0] = -1;
+    }
+    after_split(t, t2);
+  }
+
+  // keeps sites, classification data and labels up to date after t was split into (t, t2)
+  void after_split(int t, int t2)
+  {
+    if(std::size_t(t) < m_unsplit.size()) m_unsplit[t] = 0;
+    m_touched.push_back(t);
+    m_touched.push_back(t2);
+    if(!m_face_site.empty())
+    {
+      int s = m_face_site[t];
+      m_face_site[t] = -1;
+      while(s >= 0)
+      {
+        const int next = m_site_next[s];
+        push_site(s, in_triangle(t, m_site[s]) ? t : t2);
+        s = next;
+      }
+    }
+    if(m_data_ready) { compute_data(t); compute_data(t2); }
+    if(m_labels_ready)
+    {
+      m_label[t2] = m_label[t];
+      if(m_label[t] >= 0) { m_dist[t] = distance(t, m_label[t]); m_dist[t2] = distance(t2, m_label[t2]); }
+    }
+  }
+
+  // true if p is on the inner side of edge (1, 2) of t = (a, m, c), i.e. in t rather than t2
+  bool in_triangle(int t, const Vector3& p) const
+  {
+    const Vector3& m = m_points[m_tv[t][1]];
+    const Vector3& c = m_points[m_tv[t][2]];
+    return (c - m).cross(p - m).dot(face_normal(t)) >= 0.0;
+  }
+
+  void compute_data(int t)
+  {
+    const Triple& v = m_tv[t];
+    const Vector3 c = (m_points[v[0]] + m_points[v[1]] + m_points[v[2]]) / 3.0;
+    const std::size_t f = std::size_t(m_parent[t]);
+    typename Location::second_type third = {{1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0}};
+    const Location loc = std::size_t(t) < m_unsplit.size() && m_unsplit[t] ? Location(m_surface.face(f), third)
+                                                                           : locate(c, int(f));
+    const Matrix3 G = guarded_metric(Matrix3(m_metric(loc, to_point(c))), face_normal(t));
+    Face_data& F = m_fdata[t];
+    F.c = c;
+    F.g[0] = G(0,0); F.g[1] = 0.5 * (G(0,1) + G(1,0)); F.g[2] = 0.5 * (G(0,2) + G(2,0));
+    F.g[3] = G(1,1); F.g[4] = 0.5 * (G(1,2) + G(2,1)); F.g[5] = G(2,2);
+  }
+
+  int add_site(const Vector3& p, const Location& loc, int t)
+  {
+    const int s = int(m_site.size());
+    m_site.push_back(p);
+    m_site_location.push_back(loc);
+    const Vector3 n = m_surface.normal(loc);
+    m_site_normal.push_back(n);
+    m_site_metric.push_back(guarded_metric(Matrix3(m_metric(loc, to_point(p))), n));
+    m_site_face.push_back(-1);
+    m_site_next.push_back(-1);
+    if(m_face_site.empty()) m_face_site.assign(m_tv.size(), -1);
+    push_site(s, t);
+    return s;
+  }
+
+  void push_site(int s, int t)
+  {
+    m_site_face[s] = t;
+    m_site_next[s] = m_face_site[t];
+    m_face_site[t] = s;
+  }
+
+protected:
+  const SurfaceTraits& m_surface;
+  const MetricField& m_metric;
+  // refined mesh
+  std::vector<Vector3> m_points;
+  std::vector<Matrix3> m_vmetric;          // metric at the vertices (edge lengths)
+  std::vector<Triple> m_tv, m_tn;
+  std::vector<int> m_parent;
+  // what classifying a small face needs, contiguous: its centroid and the upper triangle
+  // (00 01 02 11 12 22) of its guarded metric at the centroid
+  struct Face_data { Vector3 c = Vector3::Zero(); double g[6] = {0, 0, 0, 0, 0, 0}; };
+  std::vector<Face_data> m_fdata;
+  std::vector<char> m_unsplit;             // input faces never split (centroid at (1/3, 1/3, 1/3))
+  bool m_data_ready = false;
+  bool m_degenerate = false;               // a bisection did not end (degenerate geometry)
+  std::vector<int> m_touched;
+  // input topology
+  std::vector<int> m_input_component;
+  Surface_topology m_input_topology;
+  // sites
+  std::vector<Vector3> m_site, m_site_normal;
+  std::vector<Matrix3> m_site_metric;
+  std::vector<Location> m_site_location;
+  std::vector<int> m_site_face, m_site_next, m_face_site;   // per-triangle lists of sites
+  // labels
+  std::vector<int> m_label;
+  std::vector<double> m_dist;
+  bool m_labels_ready = false;
+};
+
+} // namespace internal
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_REFINED_SURFACE_H

@@ -1,0 +1,381 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_RESTRICTED_VORONOI_DUAL_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_RESTRICTED_VORONOI_DUAL_H
+
+#include <CGAL/Anisotropic_particle_remeshing/internal/Dual_builder.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Dual_mesh.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Dual_post_pass.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Labelled_refinement.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/tags.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+namespace internal {
+
+// Mesh generation (paper Sec. 4.3): the dual of the restricted anisotropic Voronoi
+// diagram of the particles (Du and Wang's cells, Eq. 4), computed on a labelled
+// refinement of the input (RVD_DUAL_NOTES.md, section 2), with topology control by
+// particle insertion (Yan et al. 2009) and a metric post-pass (section 4).
+
+/// Options of `restricted_voronoi_dual()`.
+struct Dual_options
+{
+  /// rounds of particle insertion for topology control (closed-ball conditions)
+  int max_topology_repairs = 20;
+  /// metric edge flips and guarded smoothing after the dual is built
+  bool post_pass = true;
+  /// target number of refined faces per cell: input faces are bisected until the metric
+  /// area of each is at most |Omega bar| / (n samples_per_cell) (Eq. 26), so that a cell
+  /// holds about this many of them (PROTOTYPE_LESSONS.md, lesson 5: sized by the metric
+  /// density, not by the input); input faces already finer are kept
+  double samples_per_cell = 20.0;
+  /// and until no small face spans a cell: its longest metric edge is at most this
+  /// fraction of sqrt(|Omega bar| / n) (0.62 is the radius of a regular hexagonal cell)
+  double max_edge_per_cell_size = 0.6;
+  /// regions with fewer refined faces than this have their faces bisected (at most
+  /// `max_refinement_rounds` times), for particles denser than the metric asks for
+  /// (with 6, coarse regions caused 40 insertions on a 180 x 180 cyclide; with 15, none)
+  std::size_t min_faces_per_region = 15;
+  int max_refinement_rounds = 4;
+  /// passes of metric edge flips (the first visits every edge, the next ones the edges
+  /// near a flip); 0 disables flips
+  int flip_passes = 8;
+  /// smoothing iterations and the fraction of the way to the metric centroid moved per step
+  int smoothing_iterations = 3;
+  double smoothing_step = 0.5;
+  /// refinement is abandoned (failure) beyond this number of small faces
+  std::size_t max_refined_faces = 40000000;
+};
+
+/// What `restricted_voronoi_dual()` did.
+struct Dual_statistics
+{
+  std::size_t inserted_particles = 0;             ///< particles appended by topology control
+  std::size_t junctions_of_degree_4_or_more = 0;  ///< dual polygons with 4 corners or more
+  std::size_t flips = 0, smoothing_moves = 0;     ///< post-pass operations kept
+  std::size_t refined_faces = 0;                  ///< faces of the labelled refinement
+  double time_refinement = 0, time_labelling = 0, time_dual = 0, time_post = 0;   ///< seconds
+  bool valid = false;                             ///< the output passed every check
+  std::string failure;                            ///< why it failed if `!valid`
+  std::size_t topology_repair_rounds = 0;         ///< rounds of particle insertion done
+  std::size_t refinement_rounds = 0;              ///< rounds of local refinement of small regions
+  std::size_t min_faces_per_region = 0;           ///< smallest region, in refined faces
+  double mean_faces_per_region = 0;               ///< refined faces per particle
+  std::size_t triangles = 0;                      ///< triangles of the output
+  bool post_pass_reverted = false;                ///< the smoothing broke a check and was undone
+};
+
+/// The loop of `restricted_voronoi_dual()` on a labelled refinement: checks the region
+/// complex and the dual, and inserts particles (or refines) where a check fails.
+template <class Refinement, class ConcurrencyTag>
+class Restricted_voronoi_dual_builder
+{
+  typedef typename Refinement::Location Location;
+
+public:
+  Restricted_voronoi_dual_builder(Refinement& lr, const Dual_options& options, Dual_statistics& st)
+    : m_lr(lr), m_options(options), m_st(st)
+  {}
+
+  /// labels, checks and repairs until the dual of the regions is valid; false on failure
+  bool run(Dual_mesh& dm)
+  {
+    int repairs = 0, refinements = 0;
+    for(;;)
+    {
+      std::vector<Dual_issue> issues;
+      std::vector<int> insert_at, split;
+      const int u = m_lr.first_unlabelled();
+      const auto t0 = std::chrono::steady_clock::now();
+      if(u >= 0)
+      {
+        issues.push_back(Dual_issue{"a connected component of the input holds no particle", {}});
+        insert_at.push_back(u);
+      }
+      else
+      {
+        if(refinements < m_options.max_refinement_rounds && collect_small_regions(split))
+        {
+          m_st.time_dual += seconds_since(t0);
+          if(!refine_locally(split)) return false;
+          ++refinements;
+          continue;
+        }
+        analyse_regions<ConcurrencyTag>(m_lr, m_rc);
+        issues = m_rc.violations;
+        if(issues.empty())
+        {
+          make_dual(dm);
+          const std::vector<Location> locations = site_locations();
+          issues = validate_dual<ConcurrencyTag>(dm, m_lr.input_topology(), site_components(), &m_lr.surface(), &locations);
+        }
+        m_st.time_dual += seconds_since(t0);
+        if(issues.empty())
+        {
+          m_st.topology_repair_rounds = std::size_t(repairs);
+          m_st.refinement_rounds = std::size_t(refinements);
+          record_region_sizes();
+          return true;
+        }
+        for(const Dual_issue& issue : issues) choose_repair(issue, insert_at, split);
+      }
+      if(repairs >= m_options.max_topology_repairs)
+      {
+        m_st.failure = issues.front().reason + " (after " + std::to_string(repairs) + " rounds of topology repair)";
+        return false;
+      }
+      ++repairs;
+      if(!repair(insert_at, split)) return false;
+    }
+  }
+
+  std::vector<int> site_components() const
+  {
+    std::vector<int> c(m_lr.number_of_sites());
+    for(std::size_t s = 0; s < c.size(); ++s) c[s] = m_lr.input_component(m_lr.parent(m_lr.site_face(int(s))));
+    return c;
+  }
+
+  std::vector<Location> site_locations() const
+  {
+    std::vector<Location> l(m_lr.number_of_sites());
+    for(std::size_t s = 0; s < l.size(); ++s) l[s] = m_lr.site_location(int(s));
+    return l;
+  }
+
+  static double seconds_since(std::chrono::steady_clock::time_point t)
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  }
+
+private:
+  // one round of topology control: new particles at `insert_at`, bisections of `split`
+  bool repair(std::vector<int>& insert_at, const std::vector<int>& split)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::sort(insert_at.begin(), insert_at.end());
+    insert_at.erase(std::unique(insert_at.begin(), insert_at.end()), insert_at.end());
+    m_st.inserted_particles += m_lr.insert_sites_at(insert_at).size();
+    m_st.time_labelling += seconds_since(t0);
+    return split.empty() || refine_locally(split);
+  }
+
+  // faces of the regions smaller than the minimum size
+  bool collect_small_regions(std::vector<int>& split) const
+  {
+    std::vector<std::size_t> faces(m_lr.number_of_sites(), 0);
+    for(std::size_t t = 0; t < m_lr.number_of_triangles(); ++t) ++faces[m_lr.label(int(t))];
+    for(std::size_t t = 0; t < m_lr.number_of_triangles(); ++t)
+      if(faces[m_lr.label(int(t))] < m_options.min_faces_per_region)
+        split.push_back(int(t));
+    return !split.empty();
+  }
+
+  // bisects the faces of `split` and relabels the refined faces and their neighbours
+  bool refine_locally(const std::vector<int>& split)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    m_lr.take_touched();
+    if(!m_lr.split_each(split, m_options.max_refined_faces))
+    {
+      m_st.failure = m_lr.degenerate() ? "the refinement degenerated (vanishing metric or geometry)"
+                                       : "the refinement needs more than max_refined_faces faces";
+      return false;
+    }
+    std::vector<int> dirty = m_lr.take_touched();
+    const std::size_t n = dirty.size();
+    for(std::size_t i = 0; i < n; ++i)
+      for(int k = 0; k < 3; ++k)
+        if(m_lr.neighbor(dirty[i], k) >= 0) dirty.push_back(m_lr.neighbor(dirty[i], k) / 3);
+    std::sort(dirty.begin(), dirty.end());
+    dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
+    m_st.time_refinement += seconds_since(t0);
+    const auto t1 = std::chrono::steady_clock::now();
+    m_lr.relabel(dirty);
+    m_st.time_labelling += seconds_since(t1);
+    return true;
+  }
+
+  // one particle in the blamed region farthest from its site, at its farthest face
+  void choose_repair(const Dual_issue& issue, std::vector<int>& insert_at, std::vector<int>& split) const
+  {
+    int r = -1;
+    for(int s : issue.blame)
+      if(r < 0 || m_rc.farthest_distance[s] > m_rc.farthest_distance[r]) r = s;
+    if(r < 0)   // nobody to blame: the region farthest from its site overall
+      for(int s = 0; s < int(m_lr.number_of_sites()); ++s)
+        if(r < 0 || m_rc.farthest_distance[s] > m_rc.farthest_distance[r]) r = s;
+    if(m_rc.farthest_face[r] >= 0) insert_at.push_back(m_rc.farthest_face[r]);
+    else split.push_back(m_lr.site_face(r));
+  }
+
+  void make_dual(Dual_mesh& dm)
+  {
+    const std::size_t ns = m_lr.number_of_sites();
+    dm.points.resize(ns); dm.normals.resize(ns); dm.metrics.resize(ns);
+    for(std::size_t s = 0; s < ns; ++s)
+    {
+      dm.points[s] = m_lr.site(int(s));
+      dm.normals[s] = m_lr.site_normal(int(s));
+      dm.metrics[s] = m_lr.site_metric(int(s));
+    }
+    std::size_t j4 = 0;
+    triangulate_polygons(m_rc, dm, j4);
+    m_st.junctions_of_degree_4_or_more = j4;
+  }
+
+  void record_region_sizes()
+  {
+    m_st.refined_faces = m_lr.number_of_triangles();
+    m_st.min_faces_per_region = m_rc.faces.empty() ? 0 : std::size_t(*std::min_element(m_rc.faces.begin(), m_rc.faces.end()));
+    m_st.mean_faces_per_region = double(m_st.refined_faces) / double(std::max<std::size_t>(1, m_lr.number_of_sites()));
+  }
+
+  Refinement& m_lr;
+  const Dual_options& m_options;
+  Dual_statistics& m_st;
+  Region_complex m_rc;
+};
+
+/// the post-pass of RVD_DUAL_NOTES.md, section 4, on a valid dual `dm`; `dm` stays valid
+template <class ConcurrencyTag, class SurfaceTraits, class MetricField>
+void post_pass(const SurfaceTraits& surface, const MetricField& metric, const Surface_topology& topology,
+               const std::vector<int>& site_components, const Dual_options& options, Dual_mesh& dm,
+               std::vector<typename SurfaceTraits::Location>& locations, Dual_statistics& st)
+{
+  const Dual_mesh raw = dm;
+  const std::vector<typename SurfaceTraits::Location> raw_locations = locations;
+  auto valid = [&]() {
+    return validate_dual<ConcurrencyTag>(dm, topology, site_components, &surface, &locations).empty(); };
+  const std::size_t first_flips = flip_edges(dm, options.flip_passes);
+  const Dual_mesh flipped = dm;
+  st.smoothing_moves = smooth_vertices<ConcurrencyTag>(dm, surface, metric, locations,
+                                                       options.smoothing_iterations, options.smoothing_step);
+  st.flips = first_flips + (st.smoothing_moves > 0 ? flip_edges(dm, options.flip_passes) : 0);
+  if(valid()) return;
+  st.post_pass_reverted = true;   // the smoothing broke a check: keep the first flips only
+  dm = flipped;
+  locations = raw_locations;
+  st.smoothing_moves = 0;
+  st.flips = first_flips;
+  if(first_flips > 0 && !valid()) { dm = raw; st.flips = 0; }
+}
+
+/// Builds the dual of the restricted anisotropic Voronoi diagram of the particles
+/// `sites` (at `locations` on `surface`) in `out`, which is cleared first.
+///
+/// Cells follow Du and Wang's definition (Eq. 4: metric at the point being classified),
+/// with the guarded metric `P M P + lambda_max n n^T` and particles facing away
+/// (`n_i . n <= 0`) ignored, computed on a refinement of the input by metric longest-edge
+/// bisection (new points are edge midpoints: the geometry is unchanged) and a front
+/// propagation from the particles' own faces, so every cell is connected.  The dual is
+/// read off the region complex: one triangle per refined vertex where three regions meet,
+/// a triangulated polygon where more meet, in the counterclockwise order of the input.
+/// Where the closed-ball conditions fail (a region that is not a disk, two regions sharing
+/// several arcs, a boundary loop met by fewer than three regions, a region meeting the
+/// boundary twice) or the dual fails a check, a particle is appended at the face of the
+/// offending region farthest from its site and the labels are updated locally, for at most
+/// `options.max_topology_repairs` rounds.  The optional post-pass (metric flips, guarded
+/// smoothing that moves `sites`/`locations`) is undone if it breaks a check.
+///
+/// On success (`valid`), `out` has one vertex per particle, in order (vertex `i` is
+/// `sites[i]`, including the appended particles), its triangles are oriented like the input
+/// (normal agreeing with the input normal at the closest point), and it is a 2-manifold
+/// with no duplicate or degenerate triangle whose components, Euler characteristics and
+/// boundary loops equal the input's.  Otherwise `out` is left empty and `failure` says why.
+/// The result does not depend on the number of threads.
+template <class SurfaceTraits, class MetricField, class OutputMesh,
+          class ConcurrencyTag = CGAL::Parallel_if_available_tag>
+Dual_statistics restricted_voronoi_dual(const SurfaceTraits& surface, const MetricField& metric,
+                                        std::vector<typename SurfaceTraits::Point_3>& sites,
+                                        std::vector<typename SurfaceTraits::Location>& locations,
+                                        OutputMesh& out, const Dual_options& options = Dual_options())
+{
+  typedef Labelled_refinement<SurfaceTraits, MetricField, ConcurrencyTag> Refinement;
+  typedef Restricted_voronoi_dual_builder<Refinement, ConcurrencyTag> Builder;
+  Dual_statistics st;
+  CGAL::clear(out);
+  if(sites.empty() || sites.size() != locations.size())
+  { st.failure = sites.empty() ? "no particle" : "sites and locations differ in size"; return st; }
+  // refinement
+  auto t0 = std::chrono::steady_clock::now();
+  Refinement lr(surface, metric);
+  if(!lr.build(st.failure)) return st;
+  lr.set_sites(sites, locations);
+  const double cell = lr.metric_area() / double(sites.size());
+  if(!(cell > 0.0) || !std::isfinite(cell)) { st.failure = "the metric area of the surface is not positive"; return st; }
+  if(!lr.refine_to(cell / std::max(1.0, options.samples_per_cell), options.max_edge_per_cell_size * std::sqrt(cell),
+                   options.max_refined_faces))
+  {
+    st.failure = lr.degenerate() ? "the refinement degenerated (vanishing metric or geometry)"
+                                 : "the refinement needs more than max_refined_faces faces";
+    return st;
+  }
+  if(!lr.separate_sites(options.max_refined_faces, st.failure)) return st;
+  lr.take_touched();
+  lr.compute_classification_data();
+  st.time_refinement = Builder::seconds_since(t0);
+  // labelling, checks and topology repair
+  t0 = std::chrono::steady_clock::now();
+  lr.label_all();
+  st.time_labelling = Builder::seconds_since(t0);
+  Dual_mesh dm;
+  Builder builder(lr, options, st);
+  const bool ok = builder.run(dm);
+  const std::size_t n0 = sites.size(), ns = lr.number_of_sites();
+  sites.resize(ns);
+  locations.resize(ns);
+  for(std::size_t s = n0; s < ns; ++s)
+  {
+    sites[s] = Refinement::to_point(lr.site(int(s)));
+    locations[s] = lr.site_location(int(s));
+  }
+  if(!ok) return st;
+  // post-pass, undone if it breaks a check: flips and smoothing, else flips only, else none
+  t0 = std::chrono::steady_clock::now();
+  if(options.post_pass)
+    post_pass<ConcurrencyTag>(surface, metric, lr.input_topology(), builder.site_components(), options, dm, locations, st);
+  for(std::size_t s = 0; s < ns; ++s) sites[s] = Refinement::to_point(dm.points[s]);
+  st.time_post = Builder::seconds_since(t0);
+  // output
+  typedef typename boost::graph_traits<OutputMesh>::vertex_descriptor Out_vertex;
+  typedef typename boost::property_map<OutputMesh, CGAL::vertex_point_t>::type Out_vpm;
+  typedef typename boost::property_traits<Out_vpm>::value_type Out_point;
+  Out_vpm vpm = get(CGAL::vertex_point, out);
+  std::vector<Out_vertex> vs(ns);
+  for(std::size_t s = 0; s < ns; ++s)
+  {
+    vs[s] = add_vertex(out);
+    put(vpm, vs[s], Out_point(dm.points[s].x(), dm.points[s].y(), dm.points[s].z()));
+  }
+  for(const auto& t : dm.triangles)
+  {
+    const std::array<Out_vertex, 3> f = {{vs[t[0]], vs[t[1]], vs[t[2]]}};
+    if(CGAL::Euler::add_face(f, out) == boost::graph_traits<OutputMesh>::null_face())
+    { CGAL::clear(out); st.failure = "the output mesh rejected a dual triangle"; return st; }
+  }
+  st.triangles = dm.triangles.size();
+  st.valid = true;
+  return st;
+}
+
+} // namespace internal
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_RESTRICTED_VORONOI_DUAL_H
