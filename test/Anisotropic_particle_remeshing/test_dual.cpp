@@ -521,6 +521,7 @@ TEST(Dual, FourSitesOnATorusAreRepairedOrRejected)
   EXPECT_EQ(s2.points.size(), 4u);
 }
 
+#ifdef CGAL_LINKED_WITH_TBB
 TEST(Dual, SameResultSequentialAndParallel)
 {
   const Mesh in = make_torus(120, 40, 1.0, 0.35);
@@ -551,6 +552,7 @@ TEST(Dual, SameResultSequentialAndParallel)
   }
   expect_valid_dual(in, traits, o1, s1.points.size());
 }
+#endif
 
 // The dual read off a 20-samples-per-cell refinement against a 16 times finer one.  Raw
 // duals differ only by the diagonals of near-cocircular quads (two 3-junctions closer than a

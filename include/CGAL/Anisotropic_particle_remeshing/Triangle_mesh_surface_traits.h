@@ -27,6 +27,19 @@
 
 namespace CGAL {
 namespace Anisotropic_particle_remeshing {
+namespace internal {
+
+// face(h, g) found by argument-dependent lookup at instantiation (inside the traits
+// class the member face(i) would hide it, and a qualified call would need the graph's
+// overload declared before this header)
+template <typename Graph>
+typename boost::graph_traits<Graph>::face_descriptor
+face_of(typename boost::graph_traits<Graph>::halfedge_descriptor h, const Graph& g)
+{
+  return face(h, g);
+}
+
+} // namespace internal
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
@@ -291,7 +304,7 @@ private:
       for(int k = 0; k < 3; ++k, h = next(h, tm))
       {
         const auto o = opposite(h, tm);
-        m_neighbors[i][k] = is_border(o, tm) ? no_face : std::uint32_t(get(m_fimap, CGAL::face(o, tm)));
+        m_neighbors[i][k] = is_border(o, tm) ? no_face : std::uint32_t(get(m_fimap, internal::face_of(o, tm)));
       }
     }
     m_bbox_diagonal = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin())

@@ -6,6 +6,7 @@
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_PARALLEL_H
 
 #include <CGAL/tags.h>
+#include <CGAL/use.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
