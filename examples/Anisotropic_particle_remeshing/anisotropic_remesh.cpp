@@ -64,7 +64,8 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
   Clock::time_point t = Clock::now();
   Remesher remesher(input, metric);
   remesher.initialize_particles(opt.vertices, APR::parameters::kernel_width_factor(opt.kernel_width_factor,
-                                  CGAL::parameters::random_seed(opt.seed)));
+                                  APR::parameters::number_of_threads(opt.threads,
+                                    CGAL::parameters::random_seed(opt.seed))));
   report.timing["initialization"] = seconds_since(t);
   report.kernel_width = remesher.kernel_width();
   report.embedded_area = remesher.embedded_area();
@@ -78,7 +79,9 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
 
   t = Clock::now();
   Mesh output;
-  const auto stats = remesher.extract_mesh(output);
+  const auto stats = remesher.extract_mesh(output, APR::parameters::post_pass(opt.post_pass,
+                        APR::parameters::number_of_threads(opt.threads,
+                          CGAL::parameters::number_of_relaxation_steps(opt.smoothing))));
   report.timing["extraction"] = seconds_since(t);
   report.set_extraction(stats);
   if(!stats.valid)

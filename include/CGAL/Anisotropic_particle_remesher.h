@@ -218,6 +218,13 @@ public:
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{post_pass} \cgalParamType{bool} \cgalParamDefault{true} \cgalParamNEnd
   ///   \cgalParamNBegin{topology_repairs} \cgalParamType{int} \cgalParamDefault{20} \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_relaxation_steps}
+  ///     \cgalParamDescription{guarded metric smoothing steps of the post-pass after the flips; they
+  ///       raise the minimal angles but make the metric areas less even (ellipsoid (10,1,1), 8,000
+  ///       vertices, 50 iterations: 0 steps G_min 0.637, theta_min 38.4, G_area std 0.048;
+  ///       3 steps G_min 0.769, theta_min 40.9, G_area std 0.083)}
+  ///     \cgalParamType{unsigned int} \cgalParamDefault{0}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_threads} \cgalParamType{int} \cgalParamDefault{all cores} \cgalParamNEnd
   /// \cgalNamedParamsEnd
   template <typename OutputMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -232,6 +239,8 @@ public:
     options.post_pass = choose_parameter(get_parameter(np, APR::internal_np::post_pass), true);
     options.max_topology_repairs = choose_parameter(get_parameter(np, APR::internal_np::topology_repairs),
                                                     options.max_topology_repairs);
+    options.smoothing_iterations = int(choose_parameter(
+      get_parameter(np, CGAL::internal_np::number_of_relaxation_steps), 0u));
     std::vector<Point_3> sites = particle_points();
     std::vector<Location> locations = m_state.location;
     APR::Extraction_statistics stats;

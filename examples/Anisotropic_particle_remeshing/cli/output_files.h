@@ -116,7 +116,8 @@ struct Report
     j["parameters"] = {{"target_vertices", opt.vertices}, {"metric", opt.metric.text},
                        {"max_iterations", opt.iterations}, {"seed", opt.seed}, {"threads", threads},
                        {"kernel_width_factor", opt.kernel_width_factor}, {"force", opt.force},
-                       {"post_pass", opt.post_pass}, {"kernel_width", kernel_width},
+                       {"post_pass", opt.post_pass}, {"smoothing", opt.smoothing},
+                       {"kernel_width", kernel_width},
                        {"embedded_area", embedded_area}};
     j["output"] = {{"path", opt.output}, {"vertices", output_vertices}, {"faces", output_faces}};
     j["optimization"] = optimization;

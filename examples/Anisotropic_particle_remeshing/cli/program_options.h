@@ -42,6 +42,7 @@ struct Options
   double kernel_width_factor = 0.3;
   std::string force = "eq21";
   bool post_pass = true;
+  unsigned int smoothing = 0;
 };
 
 struct Usage_error : std::runtime_error
@@ -128,6 +129,8 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
      "c_sigma in sigma = c_sigma sqrt(embedded area / n) (Sec. 4.1)")
     ("force", po::value<std::string>(&opt.force)->default_value("eq21"),
      "eq21 (the paper's force), eq24 (ASPH) or eq25 (Sec. 3.3)")
+    ("smoothing", po::value<unsigned int>(&opt.smoothing)->default_value(0),
+     "guarded metric smoothing steps after the flips (higher minimal angles, less even areas)")
     ("no-post-pass", "skip the metric edge flips and smoothing after the dual");
   po::options_description hidden;
   hidden.add_options()("input", po::value<std::string>(&opt.input));
