@@ -195,9 +195,7 @@ public:
     if(v.dot(Mv) >= 1.5 * m_cutoff2)
       return 0.0;
     const Vector3 n = (ni + nj).normalized();
-    const Vector3 Mn = M * n;
-    const double nMn = n.dot(Mn);
-    const Matrix3 T = M - n * Mn.transpose() - Mn * n.transpose() + nMn * (n * n.transpose());
+    const Matrix3 T = restrict_to_tangent(M, n);
     const Vector3 Tv = T * v;
     const double d2 = v.dot(Tv);
     if(d2 >= m_cutoff2)

@@ -32,12 +32,14 @@ inline Matrix3 tangent_projector(const Vector3& n)
   return Matrix3::Identity() - n * n.transpose();
 }
 
-/// P M P: the part of `M` acting in the tangent plane (null along `n`).
+/// P M P: the part of the symmetric tensor `M` acting in the tangent plane (null along
+/// `n`), as M - n (M n)^T - (M n) n^T + (n^T M n) n n^T (no 3x3 matrix products).
 inline Matrix3 restrict_to_tangent(const Matrix3& M, const Vector3& n)
 {
-  const Matrix3 P = tangent_projector(n);
-  Matrix3 T = P * M * P;
-  return 0.5 * (T + T.transpose());
+  const Vector3 Mn = M * n;
+  const double nMn = n.dot(Mn);
+  const Matrix3 T = M - n * Mn.transpose() - Mn * n.transpose() + nMn * (n * n.transpose());
+  return 0.5 * (T + T.transpose());   // exactly symmetric despite rounding
 }
 
 /// Product of the two tangent eigenvalues of a tensor `T` that is null along the
