@@ -22,7 +22,9 @@
 #include <tbb/task_arena.h>
 #endif
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -203,6 +205,25 @@ public:
     {
       auto sys = make_system<Force>(skin);
       res = APR::internal::lbfgs_optimize(sys, m_state, s, visitor);
+      // Particles projected onto the same convex corner of the surface coincide, and
+      // the Gaussian force vanishes at zero distance: they would stay together.  Move
+      // the extra ones to random points of their faces (deterministic) and relax.
+      for(int round = 0; round < 3 && res.stop_reason != "visitor"; ++round)
+      {
+        const std::size_t moved = separate_coincident_particles(sys, round);
+        if(moved == 0) break;
+        res.separated_particles += moved;
+        APR::internal::Lbfgs_settings relax = s;
+        relax.max_iterations = 10;
+        const Optimization_result r2 = APR::internal::lbfgs_optimize(sys, m_state, relax, visitor);
+        res.iterations += r2.iterations;
+        res.evaluations += r2.evaluations;
+        res.restarts += r2.restarts;
+        res.energy_final = r2.energy_final;
+        res.gradient_norm_final = r2.gradient_norm_final;
+        res.neighbor_rebuilds = r2.neighbor_rebuilds;
+        res.time += r2.time;
+      }
     });
     m_last_result = res;
     return res;
@@ -320,6 +341,39 @@ private:
     settings.sigma = m_kernel_width;
     settings.skin = skin;
     return System(*m_surface, *m_metric, settings);
+  }
+
+  // moves all but one of every group of particles closer than 1e-9 of the bounding-box
+  // diagonal to a random point of its face; returns how many moved
+  template <typename System>
+  std::size_t separate_coincident_particles(const System& sys, int round)
+  {
+    const std::size_t n = m_state.size();
+    std::vector<std::size_t> order(n);
+    for(std::size_t i = 0; i < n; ++i) order[i] = i;
+    const auto& x = m_state.x;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b)
+    {
+      return std::lexicographical_compare(x[a].data(), x[a].data() + 3, x[b].data(), x[b].data() + 3);
+    });
+    const double tol2 = CGAL::square(1e-9 * m_surface->bbox_diagonal());
+    std::mt19937_64 rng(0x9e3779b97f4a7c15ULL + std::uint64_t(round));
+    std::size_t moved = 0;
+    for(std::size_t k = 1; k < n; ++k)
+    {
+      const std::size_t i = order[k];
+      bool coincident = false;
+      for(std::size_t l = k; l-- > 0 && x[i][0] - x[order[l]][0] <= 1e-9 * m_surface->bbox_diagonal(); )
+        if((x[i] - x[order[l]]).squaredNorm() <= tol2) { coincident = true; break; }
+      if(!coincident) continue;
+      const double r1 = std::sqrt(Anisotropic_particle_remeshing::internal::uniform01(rng));
+      const double r2 = Anisotropic_particle_remeshing::internal::uniform01(rng);
+      m_state.location[i].second = {{1.0 - r1, r1 * (1.0 - r2), r1 * r2}};
+      m_state.x[i] = Surface_traits::to_eigen(m_surface->point(m_state.location[i]));
+      sys.update_metric(m_state, i);
+      ++moved;
+    }
+    return moved;
   }
 
   void place_particles(State& st, std::size_t n, unsigned int seed, CGAL::internal_np::Param_not_found)

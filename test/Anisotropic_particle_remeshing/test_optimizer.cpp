@@ -305,3 +305,25 @@ TEST(Optimizer, PlanarDomainWithHole)
   bent.point(*vertices(bent).begin()) = K::Point_3(0, 0, 0.1);
   EXPECT_THROW(Planar{bent}, APR::Bad_input_error);
 }
+
+// Particles that coincide (projected onto the same convex corner) feel no Gaussian
+// force and would stay together; the optimizer moves the extra ones apart and relaxes.
+TEST(Optimizer, CoincidentParticlesAreSeparated)
+{
+  const Mesh m = unit_sphere(3);
+  const APR::Uniform_metric_field metric;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(m, metric);
+  r.initialize_particles(200, CGAL::parameters::random_seed(4));
+  std::vector<K::Point_3> pts = r.particle_points();
+  pts[1] = pts[0]; pts[2] = pts[0]; pts[7] = pts[5];   // three groups' worth of duplicates
+  r.set_particles(pts);
+  const auto res = r.optimize(CGAL::parameters::number_of_iterations(20));
+  EXPECT_EQ(res.separated_particles, 3u);
+  const auto q = r.particle_points();
+  double closest = std::numeric_limits<double>::max();
+  for(std::size_t i = 0; i < q.size(); ++i)
+    for(std::size_t j = i + 1; j < q.size(); ++j)
+      closest = std::min(closest, std::sqrt(CGAL::squared_distance(q[i], q[j])));
+  // 200 particles on the unit sphere: spacing about sqrt(8 pi / (sqrt 3 * 200)) = 0.27
+  EXPECT_GT(closest, 0.05);
+}

@@ -94,7 +94,8 @@ struct Report
                     {"energy_final", r.energy_final}, {"gradient_norm_initial", r.gradient_norm_initial},
                     {"gradient_norm_final", r.gradient_norm_final}, {"converged", r.converged},
                     {"stop_reason", r.stop_reason}, {"evaluations", r.evaluations},
-                    {"restarts", r.restarts}, {"neighbor_rebuilds", r.neighbor_rebuilds}};
+                    {"restarts", r.restarts}, {"neighbor_rebuilds", r.neighbor_rebuilds},
+                    {"separated_particles", r.separated_particles}};
   }
 
   template <typename Stats>

@@ -50,6 +50,7 @@ struct Optimization_result
   int evaluations = 0;             ///< energy and force evaluations in total
   int restarts = 0;                ///< L-BFGS memory resets (non-descent directions, failed line searches)
   std::size_t neighbor_rebuilds = 0;
+  std::size_t separated_particles = 0;  ///< coincident particles moved apart (and relaxed) at the end
   double time = 0.0;               ///< seconds
 };
 
