@@ -95,9 +95,11 @@ int main(int argc, char** argv)
   const auto t2 = std::chrono::steady_clock::now();
 
   std::printf("surface=%s input_vertices=%zu input_faces=%zu particles=%zu iterations=%d evaluations=%d "
-              "neighbor_rebuilds=%zu init_s=%.4f optimize_s=%.4f ms_per_iteration=%.3f",
+              "neighbor_rebuilds=%zu candidates_per_particle=%.1f neighbors_per_particle=%.1f "
+              "init_s=%.4f optimize_s=%.4f ms_per_iteration=%.3f",
               surface.c_str(), std::size_t(num_vertices(mesh)), std::size_t(num_faces(mesh)), n,
-              res.iterations, res.evaluations, res.neighbor_rebuilds, seconds(t0, t1), seconds(t1, t2),
+              res.iterations, res.evaluations, res.neighbor_rebuilds, res.candidates_per_particle,
+              res.neighbors_per_particle, seconds(t0, t1), seconds(t1, t2),
               1000.0 * seconds(t1, t2) / std::max(1, res.iterations));
   if(extract)
   {

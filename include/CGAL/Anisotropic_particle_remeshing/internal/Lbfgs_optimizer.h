@@ -51,6 +51,8 @@ struct Optimization_result
   int restarts = 0;                ///< L-BFGS memory resets (non-descent directions, failed line searches)
   std::size_t neighbor_rebuilds = 0;
   std::size_t separated_particles = 0;  ///< coincident particles moved apart (and relaxed) at the end
+  double candidates_per_particle = 0.0;  ///< neighbour-list entries per particle (last list)
+  double neighbors_per_particle = 0.0;   ///< of those, pairs within the 5 sigma cut-off (last evaluation)
   double time = 0.0;               ///< seconds
 };
 
@@ -247,6 +249,11 @@ Optimization_result lbfgs_optimize(System& sys, State& st, const Lbfgs_settings&
   res.energy_final = E;
   res.gradient_norm_final = norm(g);
   res.neighbor_rebuilds = sys.neighbors().number_of_builds();
+  if(n > 0)
+  {
+    res.candidates_per_particle = 2.0 * double(sys.neighbors().number_of_pairs()) / double(n);
+    res.neighbors_per_particle = 2.0 * double(sys.number_of_interacting_pairs()) / double(n);
+  }
   res.time = std::chrono::duration<double>(Clock::now() - t0).count();
   return res;
 }

@@ -75,6 +75,14 @@ public:
 
   const Settings& settings() const { return m_s; }
   const Neighbor_lists& neighbors() const { return m_lists; }
+  // pairs within the cut-off at the last evaluation
+  std::size_t number_of_interacting_pairs() const
+  {
+    std::size_t k = 0;
+    for(std::size_t p = 0; p < m_pair_force.size(); ++p)
+      if(m_pair_force[p].squaredNorm() > 0.0 || m_pair_energy[p] != 0.0) ++k;
+    return k;
+  }
 
   // fills the metric data of particle i from its location (throws on a bad tensor)
   void update_metric(State& st, std::size_t i) const
