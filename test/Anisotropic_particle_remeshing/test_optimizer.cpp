@@ -327,3 +327,65 @@ TEST(Optimizer, CoincidentParticlesAreSeparated)
   // 200 particles on the unit sphere: spacing about sqrt(8 pi / (sqrt 3 * 200)) = 0.27
   EXPECT_GT(closest, 0.05);
 }
+
+namespace {
+// A metric field designed from a scaling and a rotation (Sec. 2.1): Q = R S, M = Q^T Q.
+struct Rotated_root_field
+{
+  typedef Eigen::Matrix3d Tensor;
+  Tensor Q;
+  template <typename L, typename P> Tensor operator()(const L&, const P&) const { return Q.transpose() * Q; }
+  template <typename L, typename P> Tensor root(const L&, const P&) const { return Q; }
+};
+} // namespace
+
+// With a given root Q = R S the optimizer uses Q in Eq. 21; a constant rotation R of the
+// embedding changes nothing (L-BFGS only sees dot products), so the particles equal
+// those of the metric S^2 with Q' = sqrt(M), up to rounding.
+TEST(Optimizer, GivenRootEqualsSquareRootUpToRotation)
+{
+  const Mesh m = planar_rectangle(1.0, 1.0, 20, 20);
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  Rotated_root_field rotated;
+  rotated.Q << 3.0 * c, -s, 0.0,  3.0 * s, c, 0.0,  0.0, 0.0, 0.0;
+  const APR::Uniform_metric_field plain(planar_metric(9.0, 0.0, 1.0));
+  CGAL::Anisotropic_particle_remesher<Mesh, Rotated_root_field> a(m, rotated);
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> b(m, plain);
+  a.initialize_particles(300, CGAL::parameters::random_seed(9));
+  b.initialize_particles(300, CGAL::parameters::random_seed(9));
+  EXPECT_NEAR(a.embedded_area(), 3.0, 1e-12);
+  const auto ra = a.optimize(CGAL::parameters::number_of_iterations(15));
+  const auto rb = b.optimize(CGAL::parameters::number_of_iterations(15));
+  EXPECT_NEAR(ra.energy_final, rb.energy_final, 1e-8 * rb.energy_final);
+  const auto pa = a.particle_points(), pb = b.particle_points();
+  double worst = 0.0;
+  for(std::size_t i = 0; i < pa.size(); ++i)
+    worst = std::max(worst, std::sqrt(CGAL::squared_distance(pa[i], pb[i])));
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(ra.energy_final, 0.9 * ra.energy_initial);
+
+  // the pair force is the given root applied to v (Eq. 21 with Q = R S), not sqrt(M) v
+  typedef APR::Triangle_mesh_surface_traits<Mesh> Surface;
+  static_assert(APR::internal::Has_root<Rotated_root_field, Surface::Location, K::Point_3>::value, "");
+  static_assert(!APR::internal::Has_root<APR::Uniform_metric_field, Surface::Location, K::Point_3>::value, "");
+  const Surface surface(m);
+  typedef APR::internal::Particle_system<Surface, Rotated_root_field, APR::Embedding_space_force,
+                                         CGAL::Sequential_tag> System;
+  System::Settings set;
+  set.sigma = 1.0;
+  const System sys(surface, rotated, set);
+  System::State st;
+  st.resize(2);
+  st.x[0] = APR::internal::Vector3(0.5, 0.5, 0.0);
+  st.x[1] = APR::internal::Vector3(0.6, 0.5, 0.0);
+  for(std::size_t i = 0; i < 2; ++i)
+    st.location[i] = surface.project(K::Point_3(st.x[i][0], st.x[i][1], 0.0)).second;
+  sys.update_all_metrics(st);
+  double e = 0.0;
+  APR::internal::Vector3 g = APR::internal::Vector3::Zero();
+  sys.accumulate_pair(st, 0, 1, e, g);
+  const APR::internal::Vector3 v(0.1, 0.0, 0.0);
+  const double w = std::exp(-(rotated.Q * v).squaredNorm() / 4.0);
+  EXPECT_LT((g - w * (rotated.Q * v)).norm(), 1e-14);
+  EXPECT_NEAR(e, w - std::exp(-25.0 / 4.0), 1e-15);
+}

@@ -63,8 +63,12 @@ public:
   the symmetric root \f$ \mathbf{Q}' = \sqrt{\mathbf{M}} \f$ that is used when this
   member is absent (Sec.\ 5.1 compares both).
 
-  \note The current optimizer does not call this member: it always uses
-  \f$ \mathbf{Q}'_{ij} = \sqrt{\mathbf{M}_{ij}} \f$ in the force of Eq.\ 21.
+  When this member exists the optimizer uses it instead of the square root: the pair
+  root is \f$ \mathbf{Q}_{ij} = (\mathbf{Q}_i + \mathbf{Q}_j)/2 \f$ restricted to the mean
+  tangent plane, \f$ \mathbf{M}_{ij} = \mathbf{Q}_{ij}^T\mathbf{Q}_{ij} \f$, the force of
+  Eq.\ 21 is \f$ \mathbf{Q}_{ij}\mathbf{v} \f$, and steps are mapped back by
+  \f$ \mathbf{Q}_i^{-1} \f$; `operator()` must then return \f$ \mathbf{Q}^T\mathbf{Q} \f$
+  (it is still used by the initialization and the mesh extraction).
   */
   template <typename Location, typename Point_3>
   Tensor root(const Location& loc, const Point_3& p) const;

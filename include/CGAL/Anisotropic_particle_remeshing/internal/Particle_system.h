@@ -12,10 +12,13 @@
 #include <CGAL/Anisotropic_particle_remeshing/internal/tensor_checks.h>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -35,15 +38,39 @@ struct Particle_state
   std::vector<Location> location;
   std::vector<Vector3> normal;
   std::vector<Matrix3> metric;
+  // the root Q_i = S R given by a field designed from scaling and rotation (Sec. 2.1),
+  // used only when the metric field has root(); otherwise Q_i = sqrt(M_i)
+  bool with_given_root = false;
+  std::vector<Matrix3> given_root;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n)
   {
     x.resize(n); location.resize(n); normal.resize(n); metric.resize(n);
+    if(with_given_root) given_root.resize(n);
   }
-  Matrix3 root(std::size_t i) const { return tangent_sqrt(metric[i], normal[i]); }
-  Matrix3 inverse_root(std::size_t i) const { return tangent_inverse(root(i), normal[i]); }
+  Matrix3 root(std::size_t i) const
+  {
+    return with_given_root ? given_root[i] : tangent_sqrt(metric[i], normal[i]);
+  }
+  Matrix3 inverse_root(std::size_t i) const
+  {
+    if(!with_given_root)
+      return tangent_inverse(root(i), normal[i]);
+    // Q maps the tangent plane to itself and n to 0: invert it within the plane
+    const Matrix3 nn = normal[i] * normal[i].transpose();
+    return Matrix3(given_root[i] + nn).inverse() - nn;
+  }
 };
+
+// Whether a metric field provides root(location, point) (Q = S R, Sec. 2.1).
+template <typename Field, typename Location, typename Point, typename = void>
+struct Has_root : std::false_type {};
+template <typename Field, typename Location, typename Point>
+struct Has_root<Field, Location, Point,
+                std::void_t<decltype(std::declval<const Field&>().root(std::declval<const Location&>(),
+                                                                       std::declval<const Point&>()))> >
+  : std::true_type {};
 
 // Evaluates the energy of Eq. 12/13 and the force of Eq. 21 (or a variant, see
 // force_policies.h) over the neighbour lists, and moves particles on the surface.
@@ -54,6 +81,7 @@ public:
   typedef Particle_state<SurfaceTraits>       State;
   typedef typename SurfaceTraits::Point_3     Point_3;
   typedef typename SurfaceTraits::Location    Location;
+  static constexpr bool with_root = Has_root<MetricField, Location, Point_3>::value;
 
   struct Settings
   {
@@ -89,14 +117,29 @@ public:
   {
     const Point_3 p(st.x[i][0], st.x[i][1], st.x[i][2]);
     const Vector3& n = m_surface.normal(st.location[i]);
-    const Matrix3 raw = m_metric(st.location[i], p);
-    check_tensor(raw, n, p);
     st.normal[i] = n;
-    st.metric[i] = restrict_to_tangent(raw, n);
+    if constexpr(with_root)
+    {
+      // the designed root restricted to the tangent plane, and M = Q^T Q
+      const Matrix3 P = tangent_projector(n);
+      const Matrix3 Q = P * Matrix3(m_metric.root(st.location[i], p)) * P;
+      const Matrix3 M = Q.transpose() * Q;
+      check_tensor(M, n, p);
+      st.metric[i] = M;
+      st.given_root[i] = Q;
+    }
+    else
+    {
+      const Matrix3 raw = m_metric(st.location[i], p);
+      check_tensor(raw, n, p);
+      st.metric[i] = restrict_to_tangent(raw, n);
+    }
   }
 
   void update_all_metrics(State& st) const
   {
+    st.with_given_root = with_root;
+    st.resize(st.size());
     parallel_for_each_index<ConcurrencyTag>(st.size(), [&](std::size_t i) { update_metric(st, i); });
   }
 
@@ -105,6 +148,7 @@ public:
   // last line) and refreshes its metric; writes the result in `out`.
   void move(const State& base, const std::vector<Vector3>& d, double alpha, State& out) const
   {
+    out.with_given_root = base.with_given_root;
     out.resize(base.size());
     parallel_for_each_index<ConcurrencyTag>(base.size(), [&](std::size_t i)
     {
@@ -203,6 +247,8 @@ public:
     if(v.dot(Mv) >= 1.5 * m_cutoff2)
       return 0.0;
     const Vector3 n = (ni + nj).normalized();
+    if constexpr(with_root)
+      return given_root_pair_terms(st, i, j, v, n, f);
     const Matrix3 T = restrict_to_tangent(M, n);
     const Vector3 Tv = T * v;
     const double d2 = v.dot(Tv);
@@ -218,6 +264,25 @@ public:
     }
     else
       f = (w * m_inv_s2) * ForcePolicy::direction(Matrix3(), T, v);
+    return w - m_energy_shift;
+  }
+
+  // pair terms with the designed roots: Q_ij = (Q_i + Q_j) / 2 in the mean tangent
+  // plane, M_ij = Q_ij^T Q_ij, force Q_ij v (Eq. 21 with Q = S R)
+  double given_root_pair_terms(const State& st, std::size_t i, std::size_t j, const Vector3& v,
+                               const Vector3& n, Vector3& f) const
+  {
+    const Matrix3 P = tangent_projector(n);
+    const Matrix3 Q = P * (0.5 * (st.given_root[i] + st.given_root[j])) * P;
+    const Vector3 Qv = Q * v;
+    const double d2 = Qv.squaredNorm();
+    if(d2 >= m_cutoff2)
+      return 0.0;
+    const double w = std::exp(-d2 * m_inv4s2);
+    if(ForcePolicy::embedding_step)
+      f = (w * m_inv_s2) * Qv;
+    else
+      f = (w * m_inv_s2) * ForcePolicy::direction(Q, Matrix3(Q.transpose() * Q), v);
     return w - m_energy_shift;
   }
 
