@@ -2,6 +2,7 @@
 //
 //   optimizer_benchmark [--surface cyclide|ellipsoid] [--grid G] [--level L]
 //                       [--vertices N] [--iterations K] [--threads T] [--extract]
+//                       [--smoothing S]
 //
 // Builds the input (the Dupin cyclide as a G x G grid with its exact curvature metric,
 // stretch up to about 18 for G = 360; or the ellipsoid (10,1,1) as a level-L
@@ -9,7 +10,11 @@
 // machine-readable line:
 //   surface=... input_vertices=... input_faces=... particles=... iterations=...
 //   evaluations=... neighbor_rebuilds=... init_s=... optimize_s=... ms_per_iteration=...
-//   [extract_s=... output_faces=... valid=...] peak_rss_mb=...
+//   [extract_s=... total_s=... output_vertices=... output_faces=... valid=...
+//    G_min=... G_avg=... theta_min=... theta_avg=... pct_below_30=... G_area_std=...]
+//   peak_rss_mb=...
+// total_s counts initialization, optimization and extraction (not the input and its
+// metric, which the paper's timings do not count either).
 // Timings are wall-clock seconds of this process only; run one case per process so
 // that peak_rss_mb belongs to that case (run_performance.sh does).
 
@@ -19,6 +24,7 @@
 #include <CGAL/Anisotropic_particle_remesher.h>
 #include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
 #include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
 
 #include <boost/program_options.hpp>
 
@@ -53,6 +59,7 @@ int main(int argc, char** argv)
   unsigned int iterations = 50;
   int threads = 0;
   bool extract = false;
+  unsigned int smoothing = 0;
   po::options_description desc("optimizer_benchmark options");
   desc.add_options()
     ("help,h", "help")
@@ -62,7 +69,8 @@ int main(int argc, char** argv)
     ("vertices", po::value(&n), "number of particles")
     ("iterations", po::value(&iterations), "optimizer iterations")
     ("threads", po::value(&threads), "threads (0: all)")
-    ("extract", po::bool_switch(&extract), "also extract the mesh");
+    ("extract", po::bool_switch(&extract), "also extract the mesh and measure its quality (Sec. 4.5)")
+    ("smoothing", po::value(&smoothing), "relaxation steps of the extraction's post-pass");
   po::variables_map vm;
   try { po::store(po::parse_command_line(argc, argv, desc), vm); po::notify(vm); }
   catch(const po::error& e) { std::cerr << e.what() << "\n" << desc; return 2; }
@@ -105,10 +113,21 @@ int main(int argc, char** argv)
   {
     Mesh out;
     const auto t3 = std::chrono::steady_clock::now();
-    const auto stats = remesher.extract_mesh(out, APR::parameters::number_of_threads(threads));
+    const auto stats = remesher.extract_mesh(out, APR::parameters::number_of_threads(threads,
+                                               CGAL::parameters::number_of_relaxation_steps(smoothing)));
     const auto t4 = std::chrono::steady_clock::now();
-    std::printf(" extract_s=%.4f output_faces=%zu valid=%d", seconds(t3, t4), std::size_t(num_faces(out)),
-                int(stats.valid));
+    std::printf(" extract_s=%.4f total_s=%.4f output_vertices=%zu output_faces=%zu valid=%d",
+                seconds(t3, t4), seconds(t0, t4), std::size_t(num_vertices(out)),
+                std::size_t(num_faces(out)), int(stats.valid));
+    // quality in the metric at the output vertices (the particles), as the program reports it
+    const auto& points = remesher.particle_points();
+    const auto& locations = remesher.particle_locations();
+    auto vertex_metric = [&](Mesh::Vertex_index v) -> Eigen::Matrix3d
+    { return metric(locations[std::size_t(v)], points[std::size_t(v)]); };
+    const APR::Mesh_quality q = APR::compute_mesh_quality(out, vertex_metric);
+    std::printf(" G_min=%.4f G_avg=%.4f theta_min=%.2f theta_avg=%.2f pct_below_30=%.4f G_area_std=%.4f",
+                q.G_min, q.G_avg, q.theta_min_deg, q.theta_avg_deg, q.percent_min_angle_below_30,
+                q.G_area_std);
   }
   std::printf(" peak_rss_mb=%.1f\n", peak_rss_mb());
   return 0;

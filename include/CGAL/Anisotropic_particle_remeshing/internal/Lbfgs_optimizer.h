@@ -66,7 +66,13 @@ struct Lbfgs_settings
   double displacement_tolerance = 1e-5; // on the largest move, in units of sigma
   double first_step = 0.3;              // largest move of a steepest-descent step, units of sigma
   double max_step = 1.0;                // largest move of any step, units of sigma
-  int max_line_search = 12;
+  int max_line_search = 12;             // trials of a steepest-descent step
+  // Trials of a quasi-Newton step before the memory is reset.  Eq. 21 is not the
+  // gradient of Eq. 12: late in the run the curvature pairs of the force mislead the
+  // L-BFGS model and a direction that fails twice is better replaced (by steepest
+  // descent) than refined.  Measured on the cyclide of the benchmark, 50 iterations:
+  // 65 instead of 106 evaluations, and a better mesh (G_avg 0.905 instead of 0.896).
+  int max_line_search_quasi_newton = 2;
   double armijo = 1e-4;
   int nonmonotone_window = 5;           // energies the non-monotone test compares with
 };
@@ -172,7 +178,8 @@ Optimization_result lbfgs_optimize(System& sys, State& st, const Lbfgs_settings&
       const double dmax = sys.max_metric_norm(st, d);
       if(!(dmax > 0.0)) break;
       alpha = std::min(steepest ? s.first_step * sigma / dmax : 1.0, s.max_step * sigma / dmax);
-      for(int ls = 0; ls < s.max_line_search; ++ls)
+      const int trials = steepest ? s.max_line_search : std::min(s.max_line_search, s.max_line_search_quasi_newton);
+      for(int ls = 0; ls < trials; ++ls)
       {
         sys.move(st, d, alpha, trial);
         E_trial = sys.evaluate(trial, g_trial);
