@@ -59,7 +59,7 @@ int main(int argc, char** argv)
   unsigned int iterations = 50;
   int threads = 0;
   bool extract = false;
-  unsigned int smoothing = 0;
+  unsigned int smoothing = 1;   // the library default
   po::options_description desc("optimizer_benchmark options");
   desc.add_options()
     ("help,h", "help")
@@ -70,7 +70,7 @@ int main(int argc, char** argv)
     ("iterations", po::value(&iterations), "optimizer iterations")
     ("threads", po::value(&threads), "threads (0: all)")
     ("extract", po::bool_switch(&extract), "also extract the mesh and measure its quality (Sec. 4.5)")
-    ("smoothing", po::value(&smoothing), "relaxation steps of the extraction's post-pass");
+    ("smoothing", po::value(&smoothing), "smoothing steps of the extraction's post-pass (default 1)");
   po::variables_map vm;
   try { po::store(po::parse_command_line(argc, argv, desc), vm); po::notify(vm); }
   catch(const po::error& e) { std::cerr << e.what() << "\n" << desc; return 2; }

@@ -10,6 +10,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/Function_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Planar_domain_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
 
 #include <gtest/gtest.h>
 
@@ -388,4 +389,75 @@ TEST(Optimizer, GivenRootEqualsSquareRootUpToRotation)
   const double w = std::exp(-(rotated.Q * v).squaredNorm() / 4.0);
   EXPECT_LT((g - w * (rotated.Q * v)).norm(), 1e-14);
   EXPECT_NEAR(e, w - std::exp(-25.0 / 4.0), 1e-15);
+}
+
+namespace {
+// A circular field on the annulus 0.3 <= r <= 1 (the anisotropic part of the paper's
+// Fig. 7-8): stretch 3 along the circles, Q = S R(x) with R(x) the rotation of the polar
+// frame at x (rows: the tangent of the circle, the radial direction) and S = diag(4, 12),
+// so the rotation of the embedding varies over the domain.  `use_root` says whether the
+// field offers root() (the designed Q = S R) or only M = Q^T Q (then Q' = sqrt(M)).
+template <bool use_root>
+struct Circular_field
+{
+  typedef Eigen::Matrix3d Tensor;
+  static Tensor Q_at(double x, double y)
+  {
+    const double r = std::sqrt(x * x + y * y);
+    const double c = x / r, s = y / r;
+    Tensor Q = Tensor::Zero();
+    Q(0, 0) = 4.0 * -s; Q(0, 1) = 4.0 * c;    // tangent row, scaled by s1 = 4
+    Q(1, 0) = 12.0 * c; Q(1, 1) = 12.0 * s;   // radial row, scaled by s2 = 12
+    return Q;
+  }
+  template <typename L, typename P> Tensor operator()(const L&, const P& p) const
+  { const Tensor Q = Q_at(p.x(), p.y()); return Q.transpose() * Q; }
+};
+template <>
+struct Circular_field<true> : Circular_field<false>
+{
+  template <typename L, typename P> Tensor root(const L&, const P& p) const { return Q_at(p.x(), p.y()); }
+};
+
+template <bool use_root>
+APR::Mesh_quality remesh_annulus(const Mesh& m, std::size_t& vertices)
+{
+  typedef Circular_field<use_root> Field;
+  typedef APR::Triangle_mesh_surface_traits<Mesh> Surface;
+  static_assert(APR::internal::Has_root<Field, Surface::Location, K::Point_3>::value == use_root, "");
+  const Field field;
+  CGAL::Anisotropic_particle_remesher<Mesh, Field> r(m, field);
+  r.initialize_particles(1500, CGAL::parameters::random_seed(3));
+  r.optimize(CGAL::parameters::number_of_iterations(80));
+  Mesh out;
+  const auto st = r.extract_mesh(out);
+  EXPECT_TRUE(st.valid) << st.failure;
+  vertices = num_vertices(out);
+  return APR::compute_mesh_quality(out, [&](Mesh::Vertex_index v) {
+    const K::Point_3& p = out.point(v);
+    return field(0, p); });
+}
+} // namespace
+
+// Paper Fig. 8: with a rotation field that varies over the domain, the designed root
+// Q = S R and Q' = sqrt(M) give meshes of very close quality (both conform to M).
+TEST(Optimizer, DesignedRootAndSquareRootGiveCloseQuality)
+{
+  Mesh m;
+  APR::make_planar_annulus(m, 0.3, 1.0, 24, 160);
+  std::size_t na = 0, nb = 0;
+  const APR::Mesh_quality qa = remesh_annulus<true>(m, na);
+  const APR::Mesh_quality qb = remesh_annulus<false>(m, nb);
+  std::cout << "designed root Q = S R: G_avg " << qa.G_avg << ", theta_avg " << qa.theta_avg_deg
+            << ", G_area std " << qa.G_area_std << "; Q' = sqrt(M): G_avg " << qb.G_avg << ", theta_avg "
+            << qb.theta_avg_deg << ", G_area std " << qb.G_area_std << std::endl;
+  EXPECT_EQ(na, 1500u);
+  EXPECT_EQ(nb, 1500u);
+  // both conform to the metric ...
+  EXPECT_GT(qa.G_avg, 0.85);
+  EXPECT_GT(qb.G_avg, 0.85);
+  // ... and are close to each other (paper: "very close")
+  EXPECT_LT(std::abs(qa.G_avg - qb.G_avg), 0.02);
+  EXPECT_LT(std::abs(qa.theta_avg_deg - qb.theta_avg_deg), 1.5);
+  EXPECT_LT(std::abs(qa.G_area_std - qb.G_area_std), 0.05);
 }

@@ -32,6 +32,7 @@ namespace internal {
 struct Region_complex
 {
   std::vector<std::vector<int> > polygons;   // dual polygons (k >= 3 corners, counterclockwise)
+  std::vector<int> polygon_faces;            // a refined face at the junction of each polygon
   std::vector<Dual_issue> violations;        // closed-ball conditions that fail
   std::vector<std::uint64_t> pairs;          // adjacent regions (min, max), sorted
   std::vector<int> faces;                    // number of refined faces per region
@@ -94,7 +95,11 @@ void analyse_regions(const Refinement& lr, Region_complex& rc)
         const int x = runs[a], y = runs[(a + 1) % k];
         endpoints.push_back(edge_key(std::min(x, y), std::max(x, y)));
       }
-      if(k >= 3 && !pinch) rc.polygons.push_back(std::vector<int>(runs, runs + k));
+      if(k >= 3 && !pinch)
+      {
+        rc.polygons.push_back(std::vector<int>(runs, runs + k));
+        rc.polygon_faces.push_back(corner[r[i]] / 3);
+      }
     }
   // faces: counts, region-boundary edges, adjacent pairs, farthest face
   std::vector<char> nbound(nt, 0);
@@ -194,12 +199,13 @@ void analyse_regions(const Refinement& lr, Region_complex& rc)
 inline void triangulate_polygons(const Region_complex& rc, Dual_mesh& dm, std::size_t& junctions_4)
 {
   dm.triangles.clear();
+  dm.junction_faces.clear();
   auto penalty = [&](int x, int y) {
     return std::binary_search(rc.pairs.begin(), rc.pairs.end(), edge_key(std::min(x, y), std::max(x, y))) ? 10.0 : 0.0; };
-  for(const std::vector<int>& poly : rc.polygons)
+  for(std::size_t pi = 0; pi < rc.polygons.size(); ++pi)
   {
-    if(poly.size() == 3) { dm.triangles.push_back({{poly[0], poly[1], poly[2]}}); continue; }
-    ++junctions_4;
+    const std::vector<int>& poly = rc.polygons[pi];
+    if(poly.size() > 3) ++junctions_4;
     std::vector<int> p = poly;
     while(p.size() > 3)
     {
@@ -218,6 +224,8 @@ inline void triangulate_polygons(const Region_complex& rc, Dual_mesh& dm, std::s
       p.erase(p.begin() + best);
     }
     dm.triangles.push_back({{p[0], p[1], p[2]}});
+    // every triangle of the polygon is dual to its junction
+    dm.junction_faces.resize(dm.triangles.size(), rc.polygon_faces[pi]);
   }
 }
 

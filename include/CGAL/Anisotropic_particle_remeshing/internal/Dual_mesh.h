@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,9 @@ struct Dual_mesh
   std::vector<Vector3> normals;    // input normal at each particle
   std::vector<Matrix3> metrics;    // guarded metric at each particle
   std::vector<std::array<int, 3> > triangles;
+  // per triangle, a refined face at the junction it is dual to (where its regions meet),
+  // or empty once the triangles no longer follow the junctions (post-pass)
+  std::vector<int> junction_faces;
 };
 
 inline std::uint64_t edge_key(int a, int b)
@@ -63,6 +67,7 @@ struct Dual_issue
 {
   std::string reason;
   std::vector<int> blame;
+  int at_face = -1;   // a refined face where a particle is to be inserted, if known
 };
 
 /// counts the vertices, boundary loops and Euler characteristic of each connected
@@ -229,6 +234,15 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
         sure = n.dot(surface->normal(pl.second)) > 0.0 && dl <= 0.0025 * l2;
       }
       if(!sure && !(n.dot(surface->normal(surface->project(q).second)) > 0.0)) bad[i] = 2;
+#ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
+      if(bad[i] == 2)
+      {
+        const auto pl = surface->project(q);
+        std::fprintf(stderr, "flipped: centroid %g %g %g  cos %g  dist/l %g  l %g\n", g.x(), g.y(), g.z(),
+                     n.normalized().dot(surface->normal(pl.second)),
+                     std::sqrt((g - Vector3(pl.first.x(), pl.first.y(), pl.first.z())).squaredNorm() / l2), std::sqrt(l2));
+      }
+#endif
     });
     for(std::size_t i = 0; i < bad.size(); ++i)
       if(bad[i])
@@ -236,6 +250,8 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
         const auto& t = m.triangles[i];
         add(bad[i] == 1 ? "degenerate dual triangle" : "dual triangle flipped against the input normal",
             {t[0], t[1], t[2]});
+        // insert at the junction itself: it splits the triangle where the surface folds
+        if(i < m.junction_faces.size() && !issues.empty()) issues.back().at_face = m.junction_faces[i];
       }
     if(!issues.empty()) return issues;
   }

@@ -98,17 +98,28 @@ inline std::size_t flip_edges(Dual_mesh& m, int passes)
   return flips;
 }
 
+/// area of the triangle (a, b, c) mapped by sqrt(M), from its Gram matrix in M
+inline double metric_area(const Vector3& a, const Vector3& b, const Vector3& c, const Matrix3& M)
+{
+  const Vector3 e1 = b - a, e2 = c - a;
+  const double l1 = e1.dot(M * e1), l2 = e2.dot(M * e2), g = e1.dot(M * e2);
+  return 0.5 * std::sqrt(std::max(0.0, l1 * l2 - g * g));
+}
+
 /// Moves every interior vertex a fraction `step` toward the metric-weighted centroid of
 /// its neighbours, x* = (sum M_ij)^-1 sum M_ij x_j with M_ij the mean of the two vertex
 /// metrics (the minimizer of the sum of squared metric edge lengths), projects it back
-/// onto the surface, and undoes the move if an incident triangle flips or the minimum
-/// quality of the incident triangles drops.  Targets are computed in parallel from the
-/// old positions and applied in vertex order (deterministic).  Updates `locations`.
-/// Returns the number of accepted moves.
+/// onto the surface, and undoes the move if an incident triangle flips, the minimum
+/// quality of the incident triangles drops, or their metric areas spread further from
+/// the mean metric area (the sum over the k triangles of the star of (A_t / A_mean - 1)^2
+/// grows by more than k `area_tolerance`): smoothing must not trade the even density of
+/// the particles (G_area, Eq. 29) for shape.
+/// Targets are computed in parallel from the old positions and applied in vertex order
+/// (deterministic).  Updates `locations`.  Returns the number of accepted moves.
 template <class ConcurrencyTag, class SurfaceTraits, class MetricField>
 std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const MetricField& metric,
                             std::vector<typename SurfaceTraits::Location>& locations,
-                            int iterations, double step)
+                            int iterations, double step, double area_tolerance)
 {
   typedef typename SurfaceTraits::Point_3 Point_3;
   typedef typename SurfaceTraits::Location Location;
@@ -135,15 +146,25 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
   std::vector<double> q(m.triangles.size());
   parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), [&](std::size_t t) {
     q[t] = signed_quality(m, m.triangles[t][0], m.triangles[t][1], m.triangles[t][2]); });
+  auto area_of = [&](const std::array<int, 3>& t) {
+    return metric_area(m.points[t[0]], m.points[t[1]], m.points[t[2]],
+                       (m.metrics[t[0]] + m.metrics[t[1]] + m.metrics[t[2]]) / 3.0); };
+  double mean_area = 0.0;
+  for(const auto& t : m.triangles) mean_area += area_of(t);
+  mean_area /= double(std::max<std::size_t>(1, m.triangles.size()));
   std::vector<double> qn;
+  double spread = 0.0;   // of the star last measured
   auto star_quality = [&](int v, bool recompute) {
     double r = std::numeric_limits<double>::infinity();
     qn.clear();
+    spread = 0.0;
     for(int i = first[v]; i < first[v + 1]; ++i)
     {
       const auto& t = m.triangles[inc[i]];
       qn.push_back(recompute ? signed_quality(m, t[0], t[1], t[2]) : q[inc[i]]);
       r = std::min(r, qn.back());
+      const double d = area_of(t) / mean_area - 1.0;
+      spread += d * d;
     }
     return r; };
   std::size_t moves = 0;
@@ -180,14 +201,14 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
     for(int v = 0; v < nv; ++v)
     {
       if(!has_target[v]) continue;
-      const double before = star_quality(v, false);
+      const double before = star_quality(v, false), spread_before = spread;
       const Vector3 p = m.points[v], n = m.normals[v];
       const Matrix3 M = m.metrics[v];
       m.points[v] = target[v];
       m.normals[v] = target_normal[v];
       m.metrics[v] = target_metric[v];
       const double after = star_quality(v, true);
-      if(after > 0.0 && after >= before)
+      if(after > 0.0 && after >= before && spread <= spread_before + area_tolerance * double(first[v + 1] - first[v]))
       {
         locations[v] = target_loc[v];
         for(int i = first[v]; i < first[v + 1]; ++i) q[inc[i]] = qn[std::size_t(i - first[v])];

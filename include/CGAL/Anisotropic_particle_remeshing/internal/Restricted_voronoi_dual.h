@@ -20,6 +20,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ namespace internal {
 struct Dual_options
 {
   /// rounds of particle insertion for topology control (closed-ball conditions)
-  int max_topology_repairs = 20;
+  int max_topology_repairs = 60;
   /// metric edge flips and guarded smoothing after the dual is built
   bool post_pass = true;
   /// target number of refined faces per cell: input faces are bisected until the metric
@@ -58,6 +59,11 @@ struct Dual_options
   /// smoothing iterations and the fraction of the way to the metric centroid moved per step
   int smoothing_iterations = 3;
   double smoothing_step = 0.5;
+  /// a smoothing move may spread the metric areas of its star by this much per triangle
+  /// (see `smooth_vertices()`); measured, one step at 0.002 on the benchmark cases: cyclide
+  /// G_avg 0.905 -> 0.911 with G_area std 0.084 -> 0.088, ellipsoid G_area std
+  /// 0.048 -> 0.055 (without the guard: 0.065)
+  double smoothing_area_tolerance = 0.002;
   /// refinement is abandoned (failure) beyond this number of small faces
   std::size_t max_refined_faces = 40000000;
 };
@@ -132,6 +138,9 @@ public:
           record_region_sizes();
           return true;
         }
+#ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
+        std::fprintf(stderr, "dual round %d: %zu issues, first: %s\n", repairs, issues.size(), issues.front().reason.c_str());
+#endif
         for(const Dual_issue& issue : issues) choose_repair(issue, insert_at, split);
       }
       if(repairs >= m_options.max_topology_repairs)
@@ -214,6 +223,7 @@ private:
   // one particle in the blamed region farthest from its site, at its farthest face
   void choose_repair(const Dual_issue& issue, std::vector<int>& insert_at, std::vector<int>& split) const
   {
+    if(issue.at_face >= 0 && !m_lr.holds_a_site(issue.at_face)) { insert_at.push_back(issue.at_face); return; }
     int r = -1;
     for(int s : issue.blame)
       if(r < 0 || m_rc.farthest_distance[s] > m_rc.farthest_distance[r]) r = s;
@@ -262,10 +272,12 @@ void post_pass(const SurfaceTraits& surface, const MetricField& metric, const Su
   const std::vector<typename SurfaceTraits::Location> raw_locations = locations;
   auto valid = [&]() {
     return validate_dual<ConcurrencyTag>(dm, topology, site_components, &surface, &locations).empty(); };
+  dm.junction_faces.clear();   // flips and moves break the triangle-junction link
   const std::size_t first_flips = flip_edges(dm, options.flip_passes);
   const Dual_mesh flipped = dm;
   st.smoothing_moves = smooth_vertices<ConcurrencyTag>(dm, surface, metric, locations,
-                                                       options.smoothing_iterations, options.smoothing_step);
+                                                       options.smoothing_iterations, options.smoothing_step,
+                                                       options.smoothing_area_tolerance);
   st.flips = first_flips + (st.smoothing_moves > 0 ? flip_edges(dm, options.flip_passes) : 0);
   if(valid()) return;
   st.post_pass_reverted = true;   // the smoothing broke a check: keep the first flips only
