@@ -74,6 +74,9 @@ if(DOXYGEN_FOUND)
   set(DOC_OUT ${CMAKE_CURRENT_BINARY_DIR}/doc)
   file(MAKE_DIRECTORY ${DOC_OUT})
   configure_file(doc/Anisotropic_particle_remeshing/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  # Doxygen writes its warnings to doc/doxygen_warnings.log; the target prints the log
+  # (empty when the package's documentation is clean)
   add_custom_target(doc COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+                    COMMAND ${CMAKE_COMMAND} -E cat ${DOC_OUT}/doxygen_warnings.log
                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} COMMENT "Building the documentation")
 endif()

@@ -95,7 +95,7 @@ void soup_to_mesh(const Triangle_soup& soup, TriangleMesh& mesh)
 /// Triangles of an `nu` x `nv` vertex grid, vertex (i, j) of index i*nv + j, optionally
 /// wrapped in i and/or j.  Each cell is split along (i,j)-(i+1,j+1), or along the other
 /// diagonal on every other cell when `alternate`; triangles are counter-clockwise in
-/// the (i, j) parameter plane, i.e. their normal is along X_i x X_j.
+/// the (i, j) parameter plane, i.e.\ their normal is along X_i x X_j.
 inline std::vector<Triangle_indices> grid_triangles(std::size_t nu, std::size_t nv,
                                                     bool wrap_u, bool wrap_v, bool alternate)
 {
@@ -240,6 +240,9 @@ inline void dupin_cyclide_point(double a, double b, double mu, double u, double 
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point
 ///         map whose value type is constructible from three doubles
+/// \param mesh receives the sphere (cleared first)
+/// \param radius the radius
+/// \param level the number of subdivisions of the icosahedron
 /// \return the exact principal curvatures per vertex: `k_min = k_max = 1/radius`
 ///         (umbilic: the directions are an arbitrary tangent frame)
 /// \pre `radius > 0`
@@ -268,10 +271,15 @@ std::vector<Principal_curvatures> make_icosphere(TriangleMesh& mesh, double radi
 ///
 /// The curvatures come from the implicit function F = x^2/a^2 + y^2/b^2 + z^2/c^2 - 1:
 /// n = grad F / |grad F| and the shape operator is the tangent part of Hess F / |grad F|.
-/// E.g. at (a, 0, 0) both curvatures are a/b^2 and a/c^2; at (0, b, 0) they are b/a^2
+/// E.g.\ at (a, 0, 0) both curvatures are a/b^2 and a/c^2; at (0, b, 0) they are b/a^2
 /// (along x) and b/c^2 (along z).
 ///
 /// \tparam TriangleMesh as for `make_icosphere()`
+/// \param mesh receives the ellipsoid (cleared first)
+/// \param a the semi-axis along x
+/// \param b the semi-axis along y
+/// \param c the semi-axis along z
+/// \param level the number of subdivisions of the icosahedron
 /// \return the exact principal curvatures per vertex
 /// \pre `a > 0`, `b > 0`, `c > 0`
 template <typename TriangleMesh>
@@ -306,6 +314,11 @@ std::vector<Principal_curvatures> make_ellipsoid(TriangleMesh& mesh, double a, d
 /// rounding of cos(pi/2)).
 ///
 /// \tparam TriangleMesh as for `make_icosphere()`
+/// \param mesh receives the torus (cleared first)
+/// \param R the radius of the centre circle of the tube
+/// \param r the radius of the tube
+/// \param nu the number of samples of u (around the axis)
+/// \param nv the number of samples of v (around the tube)
 /// \return the exact principal curvatures per vertex: 1/r along the tube circle and
 ///         cos v / (R + r cos v) along the parallel (negative on the inner half)
 /// \pre `R > r > 0`, `nu >= 3`, `nv >= 3`
@@ -341,14 +354,17 @@ std::vector<Principal_curvatures> make_torus(TriangleMesh& mesh, double R, doubl
 /// (c, 0, 0) and radius a - mu in the plane z = 0.
 struct Dupin_cyclide_parameters
 {
+  /// the parameter a (half the distance between the centres of the two cut circles)
   double a;
+  /// the parameter b, with 0 < b < a
   double b;
+  /// the parameter mu, with c < mu < a for a ring cyclide
   double mu;
 
-  /// c = sqrt(a^2 - b^2)
+  /// \return c = sqrt(a^2 - b^2)
   double c() const { return std::sqrt(a * a - b * b); }
-  /// the diameter 2 (a - mu) of the hole: the smallest distance between two facing parts
-  /// of the surface (points whose normals point at each other along the joining segment)
+  /// \return the diameter 2 (a - mu) of the hole: the smallest distance between two facing parts
+  ///         of the surface (points whose normals point at each other along the joining segment)
   double hole_diameter() const { return 2.0 * (a - mu); }
 };
 
@@ -364,7 +380,8 @@ struct Dupin_cyclide_parameters
 /// vertices is set by their distance to these circles (half a grid step for even nv)
 /// and grows like
 /// sqrt(nv): 12.9 on 180 x 180, 18.2 on 360 x 360, 25.7 on 720 x 720.  Clamp the
-/// stretch of the metric (e.g. to 18) rather than rely on it.
+/// stretch of the metric (e.g.\ to 18) rather than rely on it.
+/// \return the parameters (1, 0.95, 0.66)
 inline Dupin_cyclide_parameters dupin_cyclide_default_parameters()
 {
   return Dupin_cyclide_parameters{1.0, 0.95, 0.66};
@@ -376,6 +393,7 @@ inline Dupin_cyclide_parameters dupin_cyclide_default_parameters()
 /// 1 % of its extent (bounding box 3.96 x 3.96 x 2.58): two facing parts of the surface
 /// 0.04 apart, for robustness tests.  Near the hole |k| reaches 1/(a - mu) = 50; the
 /// vertex stretch on 360 x 360 is [1.0002, 13.2].
+/// \return the parameters (1, 0.95, 0.98)
 inline Dupin_cyclide_parameters dupin_cyclide_close_sheets_parameters()
 {
   return Dupin_cyclide_parameters{1.0, 0.95, 0.98};
@@ -386,6 +404,8 @@ inline Dupin_cyclide_parameters dupin_cyclide_close_sheets_parameters()
 /// The offset delta (in grid steps) of the v samples of `make_dupin_cyclide()`:
 /// v_j = 2 pi (j + delta) / nv.  With delta = 1/2 (nv != 2 mod 4) or 0 (nv = 2 mod 4),
 /// no v_j equals pi/2 or 3 pi/2, and the set of v_j is symmetric under v -> -v.
+/// \param nv the number of samples of v
+/// \return delta: 0 if nv = 2 (mod 4), 1/2 otherwise
 inline double dupin_cyclide_v_offset(std::size_t nv)
 {
   return nv % 4 == 2 ? 0.0 : 0.5;
@@ -411,6 +431,12 @@ inline double dupin_cyclide_v_offset(std::size_t nv)
 /// R = a, r = mu of `make_torus()`, with v replaced by pi - v.
 ///
 /// \tparam TriangleMesh as for `make_icosphere()`
+/// \param mesh receives the cyclide (cleared first)
+/// \param a the parameter a
+/// \param b the parameter b
+/// \param mu the parameter mu
+/// \param nu the number of samples of u
+/// \param nv the number of samples of v
 /// \return the exact principal curvatures per vertex
 /// \pre `0 < b < a`, `c < mu < a` (ring cyclide: smooth and embedded), `nu >= 3`, `nv >= 3`
 template <typename TriangleMesh>
@@ -444,6 +470,12 @@ std::vector<Principal_curvatures> make_dupin_cyclide(TriangleMesh& mesh, double 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
 /// Same as `make_dupin_cyclide(mesh, p.a, p.b, p.mu, nu, nv)`.
+/// \tparam TriangleMesh as for `make_icosphere()`
+/// \param mesh receives the cyclide (cleared first)
+/// \param p the parameters (a, b, mu)
+/// \param nu the number of samples of u
+/// \param nv the number of samples of v
+/// \return the exact principal curvatures per vertex
 template <typename TriangleMesh>
 std::vector<Principal_curvatures> make_dupin_cyclide(TriangleMesh& mesh, const Dupin_cyclide_parameters& p,
                                                      std::size_t nu, std::size_t nv)
@@ -460,6 +492,11 @@ std::vector<Principal_curvatures> make_dupin_cyclide(TriangleMesh& mesh, const D
 /// pointing away from the axis.
 ///
 /// \tparam TriangleMesh as for `make_icosphere()`
+/// \param mesh receives the cylinder (cleared first)
+/// \param radius the radius
+/// \param height the height
+/// \param n_theta the number of samples around the axis
+/// \param n_z the number of cells along the axis
 /// \return the exact principal curvatures per vertex: k_min = 0 along the axis,
 ///         k_max = 1/radius along the circle
 /// \pre `radius > 0`, `height > 0`, `n_theta >= 3`, `n_z >= 1`
@@ -494,6 +531,11 @@ std::vector<Principal_curvatures> make_open_cylinder(TriangleMesh& mesh, double 
 /// height j/ny, 0) of index i*(ny+1) + j.  Normals +z, area width * height.
 ///
 /// \tparam TriangleMesh as for `make_icosphere()`
+/// \param mesh receives the rectangle (cleared first)
+/// \param width the extent along x
+/// \param height the extent along y
+/// \param nx the number of cells along x
+/// \param ny the number of cells along y
 /// \pre `width > 0`, `height > 0`, `nx >= 1`, `ny >= 1`
 template <typename TriangleMesh>
 void make_planar_rectangle(TriangleMesh& mesh, double width, double height, std::size_t nx, std::size_t ny)
@@ -516,6 +558,11 @@ void make_planar_rectangle(TriangleMesh& mesh, double width, double height, std:
 /// n_theta-gons, of area (n_theta / 2) sin(2 pi / n_theta) (r_out^2 - r_in^2).
 ///
 /// \tparam TriangleMesh as for `make_icosphere()`
+/// \param mesh receives the annulus (cleared first)
+/// \param r_in the inner radius
+/// \param r_out the outer radius
+/// \param n_r the number of cells along the radius
+/// \param n_theta the number of samples around the centre
 /// \pre `0 < r_in < r_out`, `n_r >= 1`, `n_theta >= 3`
 template <typename TriangleMesh>
 void make_planar_annulus(TriangleMesh& mesh, double r_in, double r_out, std::size_t n_r, std::size_t n_theta)
@@ -547,6 +594,9 @@ void make_planar_annulus(TriangleMesh& mesh, double r_in, double r_out, std::siz
 /// numbered in the order of grid index i*(8n+1) + j, vertex (i, j) = (s i/(4n), s j/(4n), 0).
 ///
 /// \tparam TriangleMesh as for `make_icosphere()`
+/// \param mesh receives the domain (cleared first)
+/// \param size the side s of the three squares of the L shape
+/// \param n the resolution: cells of side s / (4 n)
 /// \pre `size > 0`, `n >= 1`
 template <typename TriangleMesh>
 void make_planar_domain_with_hole(TriangleMesh& mesh, double size, std::size_t n)

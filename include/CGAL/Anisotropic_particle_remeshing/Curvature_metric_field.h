@@ -42,14 +42,14 @@ struct Curvature_estimation_statistics
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
-/// Options of the curvature estimation and of the curvature (Eq. 30) and density
-/// (Eq. 3) metrics.  A plain struct rather than named parameters: CGAL 5.5's
-/// named-parameter chaining cannot be extended outside CGAL (CGAL_STYLE.md, section 4),
+/// Options of the curvature estimation and of the curvature (Eq.\ 30) and density
+/// (Eq.\ 3) metrics.  A plain struct rather than named parameters: CGAL 5.5's
+/// named-parameter chaining cannot be extended outside CGAL,
 /// so these package-specific knobs are grouped here with documented defaults, and the
 /// named parameters keep CGAL's own meaning (`vertex_point_map`, `geom_traits`).
 struct Curvature_metric_options
 {
-  /// the stretch s2/s1 of Eq. 30 is clamped to this value by raising s1 (the paper's
+  /// the stretch s2/s1 of Eq.\ 30 is clamped to this value by raising s1 (the paper's
   /// ellipsoid goes up to 100; 10 keeps the optimizer well conditioned and is what the
   /// command line `curvature[:max_stretch=R]` uses when R is omitted).  0 disables it.
   double max_stretch = 10.0;
@@ -60,7 +60,7 @@ struct Curvature_metric_options
   /// isotropic metric at the floor instead of a zero metric
   double floor_fraction = 0.05;
   /// the robust maximum is this quantile of the per-vertex values (of s2 = sqrt(|k_max|)
-  /// for Eq. 30, of rho for Eq. 3).  If it is zero the maximum is used; if the surface is
+  /// for Eq.\ 30, of rho for Eq.\ 3).  If it is zero the maximum is used; if the surface is
   /// flat everywhere, the curvature 2 / (bounding-box diagonal) of a sphere of that
   /// diameter stands in for it.
   double floor_percentile = 0.95;
@@ -152,7 +152,7 @@ void smooth_with_normals(const TriangleMesh& tm,
   smooth_tangent_tensors<ConcurrencyTag>(tensors, normals, adj, iterations);
 }
 
-/// Eq. 30 at every vertex, floored and clamped as documented in
+/// Eq.\ 30 at every vertex, floored and clamped as documented in
 /// `Curvature_metric_options`, then smoothed; `flat_k` stands in for the robust maximum
 /// of |k_max| on a flat surface.
 template <typename ConcurrencyTag, typename TriangleMesh>
@@ -177,7 +177,7 @@ curvature_metric_field(const TriangleMesh& tm, const std::vector<Principal_curva
   return Per_vertex_metric_field<TriangleMesh>(tm, std::move(tensors));
 }
 
-/// Eq. 3 at every vertex with rho = (|k_min| + |k_max|) / 2, floored, then smoothed.
+/// Eq.\ 3 at every vertex with rho = (|k_min| + |k_max|) / 2, floored, then smoothed.
 template <typename ConcurrencyTag, typename TriangleMesh>
 Per_vertex_metric_field<TriangleMesh>
 density_metric_field(const TriangleMesh& tm, const std::vector<Principal_curvatures>& curvatures,
@@ -222,12 +222,31 @@ void check_concurrency_tag()
 /// `|k_min| <= |k_max|`, with the sign convention of the Monge form: positive where
 /// the surface bends towards n (a sphere with outward normals has negative curvatures).
 ///
-/// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (same result)
-/// \tparam TriangleMesh a model of `FaceListGraph`
-/// \param np optional `vertex_point_map` and `geom_traits`, as in PMP
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag` (the default); the result is the same
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` with triangle faces
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tm the triangle mesh
+/// \param options the neighbourhood sizes (`min_neighbourhood_points`, `max_extra_rings`)
+///        and the optional `statistics` output; the other members are not used
+/// \param np an optional sequence of named parameters among the ones listed below
 /// \pre `tm` has no garbage (its vertex indices are 0 to `num_vertices(tm) - 1`)
 /// \return one entry per vertex, in the order of the vertex indices
 ///         (`CGAL::get_initialized_vertex_index_map(tm)`, as `Per_vertex_metric_field`)
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///       as key type and `%Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a \cgal kernel deduced from the point type}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
           typename TriangleMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -261,7 +280,12 @@ estimate_principal_curvatures(const TriangleMesh& tm,
 }
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
-/// the same with default options
+/// the same with default options.
+/// \tparam ConcurrencyTag as above
+/// \tparam TriangleMesh as above
+/// \param tm the triangle mesh
+/// \param np a sequence of named parameters (`vertex_point_map`, `geom_traits`)
+/// \return one entry per vertex, in the order of the vertex indices
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
           typename TriangleMesh, typename T, typename Tag, typename Base>
 std::vector<Principal_curvatures>
@@ -273,17 +297,24 @@ estimate_principal_curvatures(const TriangleMesh& tm,
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
-/// Laplacian smoothing of a per-vertex tensor field (the paper, Sec. 5.2, after Alliez
-/// et al. 2003).  Each of the `iterations` steps replaces the tensor T_i of each vertex by
+/// Laplacian smoothing of a per-vertex tensor field (the paper, Sec.\ 5.2, after Alliez
+/// et al.\ 2003).  Each of the `iterations` steps replaces the tensor T_i of each vertex by
 /// P_i ((T_i + mean_j T_j) / 2) P_i, the mean over the 1-ring neighbours j whose normal
 /// is on the same side as n_i, each T_j first rotated from the tangent plane of j to that
 /// of i, and P_i = I - n_i n_i^T.  Symmetric PSD tensors stay symmetric PSD, a stretch
 /// bound holding at all vertices keeps holding, and a constant field on a plane is left
 /// unchanged.  Deterministic: the parallel result equals the sequential one.
 ///
-/// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag` (the default); the result is the same
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` with triangle faces
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tm the triangle mesh
 /// \param tensors one tensor per vertex, in vertex-index order (modified in place)
+/// \param iterations the number of smoothing steps (0 leaves `tensors` unchanged)
 /// \param np optional `vertex_point_map` and `geom_traits` for the vertex normals
+///        (`CGAL::Polygon_mesh_processing::compute_vertex_normals()`)
+/// \pre `tensors.size() == num_vertices(tm)`
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
           typename TriangleMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -301,7 +332,14 @@ void smooth_metric_tensors(const TriangleMesh& tm,
 }
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
-/// the same with given unit vertex normals (for example those of exact curvatures)
+/// the same with given unit vertex normals (for example those of exact curvatures).
+/// \tparam ConcurrencyTag as above
+/// \tparam TriangleMesh as above
+/// \param tm the triangle mesh
+/// \param tensors one tensor per vertex, in vertex-index order (modified in place)
+/// \param normals one unit normal per vertex, in vertex-index order
+/// \param iterations the number of smoothing steps
+/// \pre `tensors.size() == num_vertices(tm)` and `normals.size() == tensors.size()`
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename TriangleMesh>
 void smooth_metric_tensors(const TriangleMesh& tm,
                            typename Per_vertex_metric_field<TriangleMesh>::Tensor_vector& tensors,
@@ -315,13 +353,25 @@ void smooth_metric_tensors(const TriangleMesh& tm,
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
-/// the curvature metric of Eq. 30 from given per-vertex curvatures (in vertex-index
+/// the curvature metric of Eq.\ 30 from given per-vertex curvatures (in vertex-index
 /// order; for example exact ones of an analytic surface):
 /// M = [d_min d_max n] diag(s1^2, s2^2, 0) [d_min d_max n]^T with s1 = sqrt(|k_min|),
 /// s2 = sqrt(|k_max|), both roots floored at `options.floor_fraction` times the
 /// `options.floor_percentile` quantile of s2, the stretch s2/s1 clamped to
 /// `options.max_stretch`, then `options.smoothing_iterations` smoothing steps in the
-/// tangent planes of the given normals.
+/// tangent planes of the given normals.  For a flat surface (all curvatures 0) the
+/// floor is taken relative to the curvature \f$ 2/d \f$ of a sphere whose diameter
+/// \f$ d \f$ is the bounding-box diagonal: the metric is then isotropic and uniform.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag` (the default); the result is the same
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` with triangle faces
+/// \param tm the triangle mesh; it must outlive the returned field
+/// \param curvatures one entry per vertex, in vertex-index order (as returned by
+///        `estimate_principal_curvatures()` or by the generators of analytic surfaces)
+/// \param options the stretch bound, floor and smoothing settings
+/// \pre `curvatures.size() == num_vertices(tm)`
+/// \return the metric field, a `Per_vertex_metric_field` on `tm`
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename TriangleMesh>
 Per_vertex_metric_field<TriangleMesh>
 make_curvature_metric_field(const TriangleMesh& tm,
@@ -335,9 +385,18 @@ make_curvature_metric_field(const TriangleMesh& tm,
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
-/// the curvature metric of Eq. 30 from curvatures estimated by
+/// the curvature metric of Eq.\ 30 from curvatures estimated by
 /// `estimate_principal_curvatures()` (command line: `curvature[:max_stretch=R]`).
-/// \param np optional `vertex_point_map` and `geom_traits`
+/// This is the metric of the paper's curvature-adapted results (Sec.\ 5.2): long
+/// triangles along the direction of least curvature, sized by the larger one.
+///
+/// \tparam ConcurrencyTag as above
+/// \tparam TriangleMesh as above
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tm the triangle mesh; it must outlive the returned field
+/// \param options the estimation, stretch bound, floor and smoothing settings
+/// \param np optional `vertex_point_map` and `geom_traits`, as for `estimate_principal_curvatures()`
+/// \return the metric field, a `Per_vertex_metric_field` on `tm`
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
           typename TriangleMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -353,12 +412,21 @@ make_curvature_metric_field(const TriangleMesh& tm,
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
-/// the isotropic density metric of Eq. 3 from given per-vertex curvatures:
+/// the isotropic density metric of Eq.\ 3 from given per-vertex curvatures:
 /// M = rho (I - n n^T), so that sqrt(det M) = rho in the tangent plane, with
-/// rho = (|k_min| + |k_max|) / 2 (the paper's Fig. 9) floored at `options.floor_fraction`
+/// rho = (|k_min| + |k_max|) / 2 (the paper's Fig.\ 9) floored at `options.floor_fraction`
 /// times the `options.floor_percentile` quantile of rho, then
 /// `options.smoothing_iterations` smoothing steps (which keep it isotropic).
 /// `options.max_stretch` is not used.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag` (the default); the result is the same
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` with triangle faces
+/// \param tm the triangle mesh; it must outlive the returned field
+/// \param curvatures one entry per vertex, in vertex-index order
+/// \param options the floor and smoothing settings
+/// \pre `curvatures.size() == num_vertices(tm)`
+/// \return the metric field, a `Per_vertex_metric_field` on `tm`
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename TriangleMesh>
 Per_vertex_metric_field<TriangleMesh>
 make_density_metric_field(const TriangleMesh& tm,
@@ -372,9 +440,17 @@ make_density_metric_field(const TriangleMesh& tm,
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
-/// the density metric of Eq. 3 from curvatures estimated by
-/// `estimate_principal_curvatures()` (command line: `density`).
-/// \param np optional `vertex_point_map` and `geom_traits`
+/// the density metric of Eq.\ 3 from curvatures estimated by
+/// `estimate_principal_curvatures()` (command line: `density`): isotropic triangles,
+/// smaller where the surface is more curved.
+///
+/// \tparam ConcurrencyTag as above
+/// \tparam TriangleMesh as above
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tm the triangle mesh; it must outlive the returned field
+/// \param options the estimation, floor and smoothing settings
+/// \param np optional `vertex_point_map` and `geom_traits`, as for `estimate_principal_curvatures()`
+/// \return the metric field, a `Per_vertex_metric_field` on `tm`
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
           typename TriangleMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>

@@ -13,9 +13,10 @@ namespace CGAL {
 namespace Anisotropic_particle_remeshing {
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
-/// \cgalModels `MetricField`
 ///
 /// A metric given by a user callable `x -> M(x)`, evaluated at the point itself.
+///
+/// \cgalModels `MetricField`
 ///
 /// \tparam Function a callable taking a point (`Point_3` of the surface traits) and
 ///         returning something convertible to `Eigen::Matrix3d`; it is called
@@ -24,11 +25,17 @@ template <typename Function>
 class Function_metric_field
 {
 public:
+  /// the tensor type
   typedef Eigen::Matrix3d Tensor;
 
+  /// \param f the callable, stored by copy
   explicit Function_metric_field(Function f) : m_f(std::move(f)) {}
 
-  /// returns `f(p)`
+  /// evaluates the callable at the point.
+  /// \tparam Location `AnisotropicRemeshingSurfaceTraits::Location`
+  /// \tparam Point `AnisotropicRemeshingSurfaceTraits::Point_3`
+  /// \param p the point
+  /// \return `f(p)` converted to `Eigen::Matrix3d`
   template <typename Location, typename Point>
   Tensor operator()(const Location&, const Point& p) const { return Tensor(m_f(p)); }
 
@@ -37,7 +44,11 @@ private:
 };
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
-/// makes a `Function_metric_field` from a callable (for example a lambda)
+/// makes a `Function_metric_field` from a callable (for example a lambda), without
+/// spelling its type.
+/// \tparam Function a callable as for `Function_metric_field`
+/// \param f the callable
+/// \return `Function_metric_field<Function>(f)`
 template <typename Function>
 Function_metric_field<Function> make_function_metric_field(Function f)
 {

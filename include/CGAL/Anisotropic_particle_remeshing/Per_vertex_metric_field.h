@@ -22,23 +22,33 @@ namespace CGAL {
 namespace Anisotropic_particle_remeshing {
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
-/// \cgalModels `MetricField`
 ///
 /// A metric given by one tensor per vertex of the input mesh, interpolated
-/// barycentrically inside faces (FORMATS.md, section 1).  This is the model behind
-/// metric files, the curvature metric of Eq. 30 and the density metric of Eq. 3.
+/// barycentrically inside faces.  This is the model behind metric files (see
+/// \ref aprSubsecMetricFile), the curvature metric of Eq.\ 30 and the density metric
+/// of Eq.\ 3.
+///
+/// \cgalModels `MetricField`
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`
 template <typename TriangleMesh>
 class Per_vertex_metric_field
 {
 public:
+  /// the tensor type
   typedef Eigen::Matrix3d Tensor;
+  /// one tensor per vertex (the same type as `Metric_tensor_vector`)
   typedef std::vector<Tensor, Eigen::aligned_allocator<Tensor> > Tensor_vector;
+  /// the vertex type of `TriangleMesh`
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
 
-  /// `tensors[i]` is the tensor of the vertex of index `i` (the order of `vertices(tm)`
-  /// for a mesh without garbage, e.g. the order of the input file)
+  /// builds the field; the tensors are shared by the copies of the field.
+  /// \param tm the mesh whose faces the locations refer to, normally the input of the
+  ///        remesher; it must outlive the field
+  /// \param tensors `tensors[i]` is the tensor of the vertex of index `i` in
+  ///        `CGAL::get_initialized_vertex_index_map(tm)` (the order of `vertices(tm)` for
+  ///        a mesh without garbage, e.g.\ the order of the input file)
+  /// \pre `tensors.size() == num_vertices(tm)`
   Per_vertex_metric_field(const TriangleMesh& tm, Tensor_vector tensors)
     : m_tm(&tm), m_vimap(CGAL::get_initialized_vertex_index_map(tm)),
       m_fimap(CGAL::get_initialized_face_index_map(tm)),
@@ -57,7 +67,12 @@ public:
     m_corners = corners;
   }
 
-  /// returns the barycentric interpolation of the tensors of the face's vertices
+  /// returns the barycentric interpolation of the tensors of the face's vertices.
+  /// \tparam Location `AnisotropicRemeshingSurfaceTraits::Location`, whose face is a
+  ///         face of `tm`
+  /// \tparam Point `AnisotropicRemeshingSurfaceTraits::Point_3`
+  /// \param loc the location: a face of `tm` and barycentric coordinates
+  /// \return \f$ b_0\mathbf{M}_0 + b_1\mathbf{M}_1 + b_2\mathbf{M}_2 \f$ for the corners of the face
   template <typename Location, typename Point>
   Tensor operator()(const Location& loc, const Point&) const
   {
@@ -66,9 +81,10 @@ public:
     return loc.second[0] * t[c[0]] + loc.second[1] * t[c[1]] + loc.second[2] * t[c[2]];
   }
 
-  /// the tensor of vertex `v`
+  /// \param v a vertex of `tm`
+  /// \return the tensor of vertex `v`
   const Tensor& tensor(vertex_descriptor v) const { return (*m_tensors)[get(m_vimap, v)]; }
-  /// all vertex tensors
+  /// \return all vertex tensors, in vertex-index order
   const Tensor_vector& tensors() const { return *m_tensors; }
 
 private:

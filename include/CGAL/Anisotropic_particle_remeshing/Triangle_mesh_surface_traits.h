@@ -45,20 +45,30 @@ face_of(typename boost::graph_traits<Graph>::halfedge_descriptor h, const Graph&
 ///
 /// A location on the input surface: a face and the barycentric coordinates of the
 /// point in that face, in the order `source(halfedge(f))`, `target(halfedge(f))`,
-/// `target(next(halfedge(f)))` (the convention of `CGAL::Polygon_mesh_processing::Face_location`).
+/// `target(next(halfedge(f)))` (the convention of `CGAL::Polygon_mesh_processing::Face_location`),
+/// that is `std::pair<boost::graph_traits<TriangleMesh>::%face_descriptor, std::array<double, 3> >`.
+/// \tparam TriangleMesh a model of `FaceGraph`
 template <typename TriangleMesh>
 using Surface_location = CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, double>;
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
-/// \cgalModels `AnisotropicRemeshingSurfaceTraits`
 ///
 /// The surface on which particles live: a triangle mesh with a CGAL AABB tree for
-/// closest-point projection.  The tree and its distance accelerator are built in the
-/// constructor, so that all queries are `const` and safe to run concurrently.
+/// closest-point projection.  The tree is built in the constructor, so that all
+/// queries are `const` and safe to run concurrently.  The normal of the surface at a
+/// point is the normal of its face (the surface is the piecewise linear input).
 ///
-/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// Besides the requirements of the concept, the class offers `geom_traits()`,
+/// `face_vertices()`, `area()`, `locate_in_face()`, `squared_distance()` and
+/// `tangent_projection()`, which the remesher does not use.
+///
+/// \cgalModels `AnisotropicRemeshingSurfaceTraits`
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces
+///         are triangles, without garbage
 /// \tparam GeomTraits a model of `Kernel` (default: deduced from the point type)
 /// \tparam VertexPointMap a readable property map from vertices to `GeomTraits::Point_3`
+///         (default: the internal vertex point map of `TriangleMesh`)
 template <typename TriangleMesh,
           typename GeomTraits = CGAL::Default,
           typename VertexPointMap = CGAL::Default>
@@ -67,18 +77,29 @@ class Triangle_mesh_surface_traits
 public:
   /// \name Types
   /// @{
+
+  /// the vertex point map: `VertexPointMap`, or the internal vertex point map by default
   typedef typename CGAL::Default::Get<VertexPointMap,
     typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::type Vertex_point_map;
+  /// the kernel: `GeomTraits`, or the kernel of the point type by default
   typedef typename CGAL::Default::Get<GeomTraits,
     typename CGAL::Kernel_traits<typename boost::property_traits<Vertex_point_map>::value_type>::Kernel>::type
                                                                      Geom_traits;
+  /// the mesh type, `TriangleMesh`
   typedef TriangleMesh                                               Triangle_mesh;
+  /// the number type of the kernel
   typedef typename Geom_traits::FT                                   FT;
+  /// the point type of the kernel
   typedef typename Geom_traits::Point_3                              Point_3;
+  /// the vector type of the kernel
   typedef typename Geom_traits::Vector_3                             Vector_3;
+  /// the face type of the mesh
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor   face_descriptor;
+  /// the vertex type of the mesh
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  /// a face and barycentric coordinates, `Surface_location<TriangleMesh>`
   typedef Surface_location<TriangleMesh>                             Location;
+  /// the vector type of normals and of the optimizer, `Eigen::Vector3d`
   typedef internal::Vector3                                          Vector3;
   /// @}
 
@@ -88,15 +109,22 @@ private:
   typedef CGAL::AABB_tree<AABB_traits>                                             AABB_tree;
 
 public:
-  /// builds the projection structures for `tm`; `tm` must outlive this object and
-  /// must not be modified while it is in use.
+  /// \name Creation
+  /// @{
+
+  /// builds the projection structures for `tm`.
+  /// \param tm the surface; it must outlive this object and must not be modified while
+  ///        it is in use
   explicit Triangle_mesh_surface_traits(const TriangleMesh& tm)
     : m_tm(&tm), m_vpm(get(CGAL::vertex_point, tm)), m_gt()
   {
     init();
   }
 
-  /// the same with an explicit vertex point map and kernel
+  /// the same with an explicit vertex point map and kernel.
+  /// \param tm the surface
+  /// \param vpm the vertex point map
+  /// \param gt the kernel object
   Triangle_mesh_surface_traits(const TriangleMesh& tm, Vertex_point_map vpm,
                                const Geom_traits& gt = Geom_traits())
     : m_tm(&tm), m_vpm(vpm), m_gt(gt)
@@ -104,44 +132,61 @@ public:
     init();
   }
 
+  /// @}
+
   /// \name Access
   /// @{
+
+  /// \return the mesh
   const TriangleMesh& mesh() const { return *m_tm; }
+  /// \return the kernel object
   const Geom_traits& geom_traits() const { return m_gt; }
+  /// \return the vertex point map
   Vertex_point_map vertex_point_map() const { return m_vpm; }
+  /// \return the number of faces
   std::size_t number_of_faces() const { return m_faces.size(); }
-  /// the `i`-th face (faces are numbered in the order of `faces(tm)`)
+  /// \param i a face number, `0 <= i < number_of_faces()`
+  /// \return the `i`-th face (faces are numbered by `CGAL::get_initialized_face_index_map()`,
+  ///         the order of `faces(tm)` for a mesh without garbage)
   face_descriptor face(std::size_t i) const { return m_faces[i]; }
-  /// the number of `f` in that order
+  /// \param f a face of the mesh
+  /// \return the number of `f` in that order, the inverse of `face()`
   std::size_t face_index(face_descriptor f) const { return get(m_fimap, f); }
-  /// the area of the `i`-th face
+  /// \param i a face number
+  /// \return the area of the `i`-th face
   double face_area(std::size_t i) const { return m_areas[i]; }
-  /// the unit normal of the `i`-th face (zero for a degenerate face)
+  /// \param i a face number
+  /// \return the unit normal of the `i`-th face (zero for a degenerate face)
   const Vector3& face_normal(std::size_t i) const { return m_normals[i]; }
-  /// the three corners of the `i`-th face, in the order of the barycentric coordinates
+  /// \param i a face number
+  /// \return the three corners of the `i`-th face, in the order of the barycentric coordinates
   std::array<Point_3, 3> face_points(std::size_t i) const
   {
     const std::array<std::uint32_t, 3>& c = m_corner_index[i];
     return {{ m_points[c[0]], m_points[c[1]], m_points[c[2]] }};
   }
-  /// the three vertices of the `i`-th face, in the order of the barycentric coordinates
+  /// \param i a face number
+  /// \return the three vertices of the `i`-th face, in the order of the barycentric coordinates
   std::array<vertex_descriptor, 3> face_vertices(std::size_t i) const
   {
     const std::array<std::uint32_t, 3>& c = m_corner_index[i];
     return {{ m_vertices[c[0]], m_vertices[c[1]], m_vertices[c[2]] }};
   }
-  /// total area of the surface
+  /// \return the total area of the surface
   double area() const { return m_total_area; }
-  /// length of the bounding box diagonal
+  /// \return the length of the diagonal of the bounding box of the vertices
   double bbox_diagonal() const { return m_bbox_diagonal; }
   /// @}
 
-  /// \name Geometric queries (all thread-safe)
+  /// \name Geometric Queries (All Thread-Safe)
   /// @{
-  /// the unit normal of the surface at `loc` (the face normal)
+
+  /// \param loc a location on the surface
+  /// \return the unit normal of the surface at `loc` (the normal of its face)
   const Vector3& normal(const Location& loc) const { return m_normals[face_index(loc.first)]; }
 
-  /// the point at `loc`
+  /// \param loc a location on the surface
+  /// \return the point at `loc`
   Point_3 point(const Location& loc) const
   {
     const std::array<Point_3, 3> c = face_points(face_index(loc.first));
@@ -151,15 +196,18 @@ public:
                    b[0]*c[0].z() + b[1]*c[1].z() + b[2]*c[2].z());
   }
 
-  /// the location of `p` in face `f` (barycentric coordinates of the projection of
-  /// `p` onto the plane of `f`)
+  /// \param p a point
+  /// \param f a face of the mesh
+  /// \return the location of `p` in face `f`: the barycentric coordinates of the
+  ///         projection of `p` onto the plane of `f` (negative outside the face)
   Location locate_in_face(const Point_3& p, face_descriptor f) const
   {
     const std::array<Point_3, 3> c = face_points(face_index(f));
     return Location(f, CGAL::Polygon_mesh_processing::barycentric_coordinates(c[0], c[1], c[2], p, m_gt));
   }
 
-  /// the closest point of the surface to `q`, with its location.
+  /// \param q a point
+  /// \return the closest point of the surface to `q`, with its location (AABB tree query)
   std::pair<Point_3, Location> project(const Point_3& q) const
   {
     const auto pp = m_tree->closest_point_and_primitive(q);
@@ -174,6 +222,9 @@ public:
   /// as its initial bound.  For the small moves of an optimizer this finds the local
   /// closest point in a few hundred nanoseconds and never jumps to another sheet of
   /// the surface that happens to be as close.
+  /// \param q a point
+  /// \param hint a location on the surface close to the answer
+  /// \return the closest point of the surface to `q` near `hint`, with its location
   std::pair<Point_3, Location> project(const Point_3& q, const Location& hint) const
   {
     std::pair<Point_3, Location> result;
@@ -184,13 +235,17 @@ public:
     return std::make_pair(pp.first, clamp(locate_in_face(pp.first, pp.second)));
   }
 
-  /// squared distance from `q` to the surface
+  /// \param q a point
+  /// \return the squared distance from `q` to the surface
   double squared_distance(const Point_3& q) const
   {
     return CGAL::to_double(m_tree->squared_distance(q));
   }
 
-  /// removes the component of `v` along the normal at `loc` (Eq. 27)
+  /// removes the component of `v` along the normal at `loc` (Eq.\ 27).
+  /// \param v a vector
+  /// \param loc a location on the surface
+  /// \return \f$ \mathbf{v} - (\mathbf{v}\cdot\mathbf{n})\,\mathbf{n} \f$ with \f$ \mathbf{n} \f$ the normal at `loc`
   Vector3 tangent_projection(const Vector3& v, const Location& loc) const
   {
     const Vector3& n = normal(loc);
@@ -319,7 +374,8 @@ private:
   }
 
 public:
-  /// conversion helper
+  /// \param p a point
+  /// \return the coordinates of `p` as an Eigen vector (converted with `CGAL::to_double()`)
   static Vector3 to_eigen(const Point_3& p)
   {
     return Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));

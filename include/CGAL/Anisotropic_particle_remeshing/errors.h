@@ -20,15 +20,19 @@ namespace Anisotropic_particle_remeshing {
 class Bad_input_error : public std::runtime_error
 {
 public:
+  /// \param what the message, returned by `what()`
   explicit Bad_input_error(const std::string& what) : std::runtime_error(what) {}
-  /// `file:line: what`
+  /// an error at a line of a file; the message is `file:line: what`.
+  /// \param file the file the problem is in
+  /// \param line the line of the problem, 1-based
+  /// \param what the description of the problem
   Bad_input_error(const std::string& file, std::size_t line, const std::string& what)
     : std::runtime_error(file + ":" + std::to_string(line) + ": " + what),
       m_file(file), m_line(line)
   {}
-  /// the file the problem is in (empty if none)
+  /// \return the file the problem is in (empty if none)
   const std::string& file() const { return m_file; }
-  /// the line of the problem, 1-based (0 if none)
+  /// \return the line of the problem, 1-based (0 if none)
   std::size_t line() const { return m_line; }
 
 private:
@@ -39,9 +43,13 @@ private:
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
 /// Thrown when a run cannot produce a valid mesh (the command-line program's exit code 4).
+/// The remesher itself does not throw it: `Anisotropic_particle_remesher::extract_mesh()`
+/// reports a failure in `Extraction_statistics::valid`; the exception is for code that
+/// prefers to turn that report into an error.
 class Meshing_failure : public std::runtime_error
 {
 public:
+  /// \param what the message, returned by `what()`
   explicit Meshing_failure(const std::string& what) : std::runtime_error(what) {}
 };
 

@@ -45,9 +45,9 @@ struct Quality_options
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
-/// The triangle quality measures of the paper's Sec. 4.5 (after Frey and Borouchaki 1997),
+/// The triangle quality measures of the paper's Sec.\ 4.5 (after Frey and Borouchaki 1997),
 /// computed on the triangles mapped to the embedding space.  Per-face vectors are indexed
-/// by the face index (`CGAL::get_initialized_face_index_map()`, i.e. the order of
+/// by the face index (`CGAL::get_initialized_face_index_map()`, i.e.\ the order of
 /// `faces(tm)` for a mesh without garbage).  A degenerate mapped triangle has G = 0, a
 /// minimal angle of 0 and a mapped area of 0.  Everything is 0 for a mesh without faces.
 struct Mesh_quality
@@ -61,7 +61,7 @@ struct Mesh_quality
   std::vector<double> min_angle_deg;
   /// per face: the area of the mapped triangle
   std::vector<double> mapped_area;
-  /// per face: G_area = mapped area / mean mapped area (Eq. 29)
+  /// per face: G_area = mapped area / mean mapped area (Eq.\ 29)
   std::vector<double> G_area;
 
   double G_min = 0.;            ///< minimum of G
@@ -305,12 +305,13 @@ Mesh_quality mesh_quality_impl(const TriangleMesh& tm, const Quality_options& op
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
-/// computes the quality measures of the paper's Sec. 4.5 on the output mesh `out`: each
+/// computes the quality measures of the paper's Sec.\ 4.5 on the output mesh `out`: each
 /// triangle is mapped by Q'_T = sqrt(M_T), M_T the mean of its three vertex tensors,
-/// restricted to the triangle's plane (`internal::tangent_sqrt(internal::restrict_to_tangent(M_T, n_T), n_T)`,
-/// n_T the triangle's unit normal), then measured as an isotropic triangle.  The mapped
+/// restricted to the triangle's plane (the symmetric square root of P M_T P with
+/// P = I - n_T n_T^T, n_T the triangle's unit normal), then measured as an isotropic
+/// triangle.  The mapped
 /// triangle's edge lengths are the metric lengths sqrt(e^T M_T e), so full tensors,
-/// rank-2 surface metrics (Eq. 30) and planar metrics null along z are all handled.
+/// rank-2 surface metrics (Eq.\ 30) and planar metrics null along z are all handled.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles, with an
 ///         internal vertex point property map and face indices 0 .. n_t - 1 (for a
@@ -318,6 +319,13 @@ Mesh_quality mesh_quality_impl(const TriangleMesh& tm, const Quality_options& op
 /// \tparam VertexMetricMap a callable `metric_of_vertex(v)`, or else a readable property
 ///         map `get(metric_of_vertex, v)`, taking a `vertex_descriptor` and returning
 ///         (something convertible to) the `Eigen::Matrix3d` metric tensor at `v`
+/// \param out the mesh to measure, typically the output of
+///        `Anisotropic_particle_remesher::extract_mesh()`
+/// \param metric_of_vertex the metric at each vertex of `out`, for example the metric
+///        field evaluated at the vertex, or `particle_metrics()[i]` for the vertex of
+///        index `i` of an extracted mesh
+/// \param options the histogram bin width
+/// \return the per-face measures and their statistics
 template <typename TriangleMesh, typename VertexMetricMap>
 Mesh_quality compute_mesh_quality(const TriangleMesh& out, VertexMetricMap metric_of_vertex,
                                   const Quality_options& options = Quality_options())
@@ -339,7 +347,7 @@ Mesh_quality compute_mesh_quality(const TriangleMesh& out, VertexMetricMap metri
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
-/// computes the quality measures of Sec. 4.5 for the 6D mode (Sec. 4.4): each triangle is
+/// computes the quality measures of Sec.\ 4.5 for the 6D mode (Sec.\ 4.4): each triangle is
 /// measured directly in R^6 with the images phi(v) = [x, s n] of its vertices (angles and
 /// area from the Gram matrix of its edge vectors).  With s = 0 this equals
 /// `compute_mesh_quality()` with the identity metric.
@@ -348,6 +356,10 @@ Mesh_quality compute_mesh_quality(const TriangleMesh& out, VertexMetricMap metri
 /// \tparam VertexPoint6Map a callable `phi_of_vertex(v)`, or else a readable property map
 ///         `get(phi_of_vertex, v)`, returning (something convertible to)
 ///         `Eigen::Matrix<double, 6, 1>`
+/// \param out the mesh to measure
+/// \param phi_of_vertex the image \f$ \phi(v) \f$ of each vertex in \f$ \mathbb{R}^6 \f$ (Eq.\ 28)
+/// \param options the histogram bin width
+/// \return the per-face measures and their statistics
 template <typename TriangleMesh, typename VertexPoint6Map>
 Mesh_quality compute_mesh_quality_6d(const TriangleMesh& out, VertexPoint6Map phi_of_vertex,
                                      const Quality_options& options = Quality_options())
@@ -391,6 +403,9 @@ std::size_t face_side_of(typename boost::graph_traits<TriangleMesh>::halfedge_de
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` with face
 ///         indices 0 .. F - 1 (for a `Surface_mesh`: no garbage)
+/// \param tm the mesh
+/// \return its topological summary; only `valid` and `isolated_vertices` are set when
+///         `tm` is not a valid polygon mesh
 template <typename TriangleMesh>
 Topology_summary topology_summary(const TriangleMesh& tm)
 {
@@ -446,6 +461,9 @@ Topology_summary topology_summary(const TriangleMesh& tm)
 /// returns whether two summaries describe the same surface topology: same manifoldness,
 /// number of components, boundary loops, Euler characteristic, genus and multiset of
 /// per-component (genus, boundary loops).
+/// \param a the first summary
+/// \param b the second summary
+/// \return `true` if they agree in all these respects (and in validity and isolated vertices)
 inline bool same_topology(const Topology_summary& a, const Topology_summary& b)
 {
   return a.valid == b.valid && a.manifold == b.manifold && a.components == b.components
@@ -474,7 +492,12 @@ inline bool same_topology(const Topology_summary& a, const Topology_summary& b)
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 ///         `CGAL::Parallel_if_available_tag` (the distance queries run in parallel)
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \param a the first mesh (the output)
+/// \param b the second mesh (the input), whose bounding box sets the unit
+/// \param options the seed and the number of samples
 /// \pre `a` and `b` are non-empty triangle meshes
+/// \return the distance in percent of the diagonal of the bounding box of `b` (0 if
+///         that diagonal is 0)
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename TriangleMesh>
 double hausdorff_percent_bbox_diagonal(const TriangleMesh& a, const TriangleMesh& b,
                                        const Hausdorff_options& options = Hausdorff_options())

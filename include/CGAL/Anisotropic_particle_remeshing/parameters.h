@@ -43,9 +43,14 @@ namespace parameters {
   { return CGAL::Named_function_parameters<K, internal_np::TAG,                          \
                                   CGAL::Named_function_parameters<T, Tag, Base> >(k, np); }
 
-/// c_sigma in sigma = c_sigma sqrt(|embedded area| / n) (Sec. 4.1); default 0.3
+// The functions generated below are documented, one page per named parameter, in
+// doc/Anisotropic_particle_remeshing/Reference/named_parameters.h (Doxygen cannot attach
+// a comment to each of the two overloads that one macro call declares).
+/// \cond SKIP_IN_MANUAL
+
+/// c_sigma in sigma = c_sigma sqrt(|embedded area| / n) (Sec.\ 4.1); default 0.3
 CGAL_APR_ADD_NAMED_PARAMETER(kernel_width_factor_t, kernel_width_factor)
-/// `Embedding_space_force` (Eq. 21, default), `ASPH_force` (Eq. 24) or `Unscaled_force` (Eq. 25)
+/// `Embedding_space_force` (Eq.\ 21, default), `ASPH_force` (Eq.\ 24) or `Unscaled_force` (Eq.\ 25)
 CGAL_APR_ADD_NAMED_PARAMETER(force_policy_t, force_policy)
 /// an object with `on_iteration(const Iteration_info&)` returning `false` to stop (see `Default_visitor`)
 CGAL_APR_ADD_NAMED_PARAMETER(visitor_t, visitor)
@@ -66,6 +71,8 @@ CGAL_APR_ADD_NAMED_PARAMETER(initial_points_t, initial_points)
 CGAL_APR_ADD_NAMED_PARAMETER(post_pass_t, post_pass)
 /// rounds of particle insertion that topology control may use; default 20
 CGAL_APR_ADD_NAMED_PARAMETER(topology_repairs_t, topology_repairs)
+
+/// \endcond
 
 #undef CGAL_APR_ADD_NAMED_PARAMETER
 

@@ -1,0 +1,67 @@
+// Documentation only: this file is read by Doxygen and never compiled.
+//
+// In the code, `Extraction_statistics` is a typedef (in
+// include/CGAL/Anisotropic_particle_remesher.h) of the struct `Dual_statistics` of
+// include/CGAL/Anisotropic_particle_remeshing/internal/Restricted_voronoi_dual.h, which
+// the documentation does not read; keep this page in sync with that definition.
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+
+/*!
+\ingroup PkgAnisotropicParticleRemeshingRef
+
+What `CGAL::Anisotropic_particle_remesher::extract_mesh()` did: whether it succeeded,
+and the work done by the labelled refinement, the topology control and the post-pass.
+(In the code this is a typedef of an internal struct with these public members.)
+
+\code
+#include <CGAL/Anisotropic_particle_remesher.h>
+\endcode
+*/
+struct Extraction_statistics
+{
+  /// whether the output passed every check (2-manifold, no duplicate or degenerate
+  /// triangle, orientation agreeing with the input, components, Euler characteristics
+  /// and boundary loops equal to the input's); the output mesh must not be used otherwise
+  bool valid = false;
+  /// why the extraction failed if `!valid`, empty otherwise
+  std::string failure;
+  /// particles appended by the topology control (the output has that many more
+  /// vertices than there were particles)
+  std::size_t inserted_particles = 0;
+  /// rounds of particle insertion done
+  std::size_t topology_repair_rounds = 0;
+  /// dual polygons with 4 corners or more (points where four cells or more meet); a
+  /// quadrilateral is split along the diagonal that gives the larger minimal metric
+  /// quality, a larger polygon by clipping its best ear first
+  std::size_t junctions_of_degree_4_or_more = 0;
+  /// edge flips of the post-pass that were kept
+  std::size_t flips = 0;
+  /// vertex moves of the post-pass smoothing that were kept
+  std::size_t smoothing_moves = 0;
+  /// whether the smoothing of the post-pass broke a check and was undone (the flips
+  /// are then kept alone, or undone as well if they broke a check)
+  bool post_pass_reverted = false;
+  /// faces of the labelled refinement of the input
+  std::size_t refined_faces = 0;
+  /// rounds of local refinement of cells with too few refined faces
+  std::size_t refinement_rounds = 0;
+  /// the smallest cell, in refined faces
+  std::size_t min_faces_per_region = 0;
+  /// refined faces per particle
+  double mean_faces_per_region = 0;
+  /// triangles of the output
+  std::size_t triangles = 0;
+  /// seconds spent in the refinement
+  double time_refinement = 0;
+  /// seconds spent in the labelling of the refined faces
+  double time_labelling = 0;
+  /// seconds spent in the checks and the construction of the dual
+  double time_dual = 0;
+  /// seconds spent in the post-pass
+  double time_post = 0;
+};
+
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
