@@ -19,7 +19,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 readonly ROOT
 readonly PACKAGES=(cmake g++ make libcgal-dev libeigen3-dev libtbb-dev libboost-dev
                    libboost-program-options-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev
-                   libcairo2-dev pkg-config)
+                   python3 libcgal-demo)
 readonly DOC_PACKAGES=(doxygen)
 
 usage() {

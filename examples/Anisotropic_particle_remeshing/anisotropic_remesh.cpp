@@ -5,9 +5,12 @@
 // Remeshes a triangulated surface (or planar domain) with the particle method of
 // Zhong et al. 2013 under a Riemannian metric, with a target number of vertices.
 // Without INPUT it remeshes a built-in ellipsoid with semi-axes (10, 1, 1) under its
-// exact curvature metric (Eq. 30).
+// exact curvature metric (Eq. 30), and writes the report next to the output mesh
+// unless --report is given.
 //
-// Exit codes: 0 success, 2 bad command line, 3 bad input, 4 no valid mesh produced.
+// Exit codes: 0 success, 2 bad command line, 3 bad input (also: an output that cannot
+// be written), 4 no valid mesh produced.  Every error is one line on stderr, and no
+// output file appears (they are written under temporary names, renamed at the end).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -58,9 +61,10 @@ bool is_planar(const Mesh& mesh)
 // Runs the remesher with a concrete metric type and fills the report.
 template <typename Metric>
 int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI::Report& report,
-           Clock::time_point t_start)
+           CLI::Progress_visitor& progress)
 {
   typedef CGAL::Anisotropic_particle_remesher<Mesh, Metric> Remesher;
+  progress.stage("initialize");
   Clock::time_point t = Clock::now();
   Remesher remesher(input, metric);
   remesher.initialize_particles(opt.vertices, APR::parameters::kernel_width_factor(opt.kernel_width_factor,
@@ -70,13 +74,13 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
   report.kernel_width = remesher.kernel_width();
   report.embedded_area = remesher.embedded_area();
 
+  progress.stage("optimize");
   t = Clock::now();
-  CLI::Progress_visitor progress(opt.show_progress, opt.iterations, t_start);
   const auto res = CLI::optimize(remesher, opt, progress);
-  progress.finish();
   report.timing["optimization"] = seconds_since(t);
   report.set_optimization(res);
 
+  progress.stage("extract");
   t = Clock::now();
   Mesh output;
   const auto stats = remesher.extract_mesh(output, APR::parameters::post_pass(opt.post_pass,
@@ -89,6 +93,7 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
                                + stats.failure);
 
   // quality in the metric (Sec. 4.5), with the metric at the output vertices
+  progress.stage("quality");
   const auto& points = remesher.particle_points();
   const auto& locations = remesher.particle_locations();
   auto vertex_metric = [&](Mesh::Vertex_index v) -> Eigen::Matrix3d
@@ -102,6 +107,7 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
   if(!APR::same_topology(report.topology_input, report.topology_output))
     throw APR::Meshing_failure("the output's topology differs from the input's");
 
+  progress.stage("write");
   CLI::write_outputs(output, report, opt);
   report.output_vertices = num_vertices(output);
   report.output_faces = num_faces(output);
@@ -112,8 +118,14 @@ int run(const CLI::Options& opt)
 {
   const Clock::time_point t_start = Clock::now();
   CLI::Report report(opt);
+  CLI::Progress_visitor progress(opt.show_progress, opt.iterations, t_start);
+
+  // what can be checked before any work: the vertex count, the output paths
+  APR::check_vertex_count(opt.vertices);
+  CLI::check_output_paths(opt);
 
   // input
+  progress.stage("load");
   Clock::time_point t = Clock::now();
   Mesh input;
   std::vector<APR::Principal_curvatures> exact_curvatures;
@@ -124,21 +136,28 @@ int run(const CLI::Options& opt)
   {
     std::vector<std::string> warnings;
     APR::read_input_mesh(opt.input, input, warnings, &origin);
+    if(!warnings.empty() && !opt.quiet) progress.finish();
     for(const std::string& w : warnings) CLI::warn(opt, w);
   }
   report.input_vertices = num_vertices(input);
   report.input_faces = num_faces(input);
   report.timing["load"] = seconds_since(t);
   const bool planar = is_planar(input);
+  if(!opt.svg.empty() && !planar)
+    throw APR::Bad_input_error("--svg draws planar domains only (all z = 0), and the input "
+                               + (opt.input.empty() ? std::string("(the built-in ellipsoid)")
+                                                    : "'" + opt.input + "'")
+                               + " is a surface; use --histogram for its quality");
 
   // metric
+  progress.stage("metric");
   t = Clock::now();
   const CLI::Metric_spec& spec = opt.metric;
   int code = 0;
   auto timed = [&](const auto& metric)
   {
     report.timing["metric"] = seconds_since(t);
-    code = remesh(input, metric, opt, report, t_start);
+    code = remesh(input, metric, opt, report, progress);
   };
   switch(spec.kind)
   {
@@ -146,7 +165,7 @@ int run(const CLI::Options& opt)
     timed(APR::Uniform_metric_field());
     break;
   case CLI::Metric_spec::UNIFORM:
-    timed(APR::Uniform_metric_field(APR::parse_uniform_metric_spec(spec.argument, planar)));
+    timed(APR::Uniform_metric_field(APR::parse_uniform_metric_spec(spec.text, planar)));
     break;
   case CLI::Metric_spec::FILE:
   {
@@ -175,7 +194,22 @@ int run(const CLI::Options& opt)
                                "version of the program");
   }
   report.timing["total"] = seconds_since(t_start);
+  progress.finish(); // the summary goes to stdout, maybe the same terminal
   CLI::finish(report, opt);
+  return code;
+}
+
+// The message of an exception on one line (FORMATS.md: one clear line on stderr).
+std::string one_line(std::string what)
+{
+  for(char& c : what)
+    if(c == '\n' || c == '\r') c = ' ';
+  return what;
+}
+
+int error(const std::exception& e, int code)
+{
+  std::cerr << "anisotropic_remesh: error: " << one_line(e.what()) << std::endl;
   return code;
 }
 
@@ -191,29 +225,14 @@ int main(int argc, char** argv)
   {
     return run(opt);
   }
-  catch(const APR::Bad_input_error& e)
-  {
-    std::cerr << "anisotropic_remesh: error: " << e.what() << std::endl;
-    return 3;
-  }
-  catch(const APR::Meshing_failure& e)
-  {
-    std::cerr << "anisotropic_remesh: error: " << e.what() << std::endl;
-    return 4;
-  }
-  catch(const CLI::Output_error& e)
-  {
-    std::cerr << "anisotropic_remesh: error: " << e.what() << std::endl;
-    return 3;
-  }
+  catch(const APR::Bad_input_error& e) { return error(e, 3); }
+  catch(const CLI::Output_error& e) { return error(e, 3); }
+  catch(const APR::Meshing_failure& e) { return error(e, 4); }
   catch(const std::bad_alloc&)
   {
-    std::cerr << "anisotropic_remesh: error: out of memory" << std::endl;
+    std::cerr << "anisotropic_remesh: error: out of memory (for " << opt.vertices
+              << " vertices; ask for fewer with -n)" << std::endl;
     return 4;
   }
-  catch(const std::exception& e)
-  {
-    std::cerr << "anisotropic_remesh: error: " << e.what() << std::endl;
-    return 4;
-  }
+  catch(const std::exception& e) { return error(e, 4); }
 }

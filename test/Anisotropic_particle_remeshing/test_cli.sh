@@ -1,45 +1,85 @@
 #!/usr/bin/env bash
-# Tests of the anisotropic_remesh program (FORMATS.md, sections 2 and 3): exit codes,
-# one clear error line naming the problem, no output file on failure, the effect of
-# options on the outputs.  Usage: test_cli.sh PROGRAM  (run by CTest)
+# Tests of the anisotropic_remesh program against FORMATS.md, sections 2 and 3.
+#
+#   bash test_cli.sh PROGRAM        (run by CTest as anisotropic_remesh_cli)
+#
+# Every documented option is checked for its effect on the outputs, every error path
+# for its exit code, its one line on stderr (naming the file and line where there is
+# one) and for leaving no file behind.  The input meshes are made here (awk); the
+# checks of the JSON report, of the PLY and SVG outputs and of the mesh geometry use
+# python3 and are reported as skipped without it.  Runs in well under a minute on two
+# cores: the runs use few vertices and iterations, except the one without arguments.
 set -u
+if [ $# -ne 1 ] || [ ! -x "$1" ]; then
+  echo "usage: bash test_cli.sh PATH_TO_anisotropic_remesh" >&2
+  exit 2
+fi
 prog="$(readlink -f "$1")"
 work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+trap 'chmod -R u+rwx "$work" 2> /dev/null; rm -rf "$work"' EXIT
 cd "$work" || exit 1
+PY="$(command -v python3 || true)"
+started=$SECONDS
 pass=0
 fail=0
+skipped=0
 
 ok()   { pass=$((pass + 1)); }
 bad()  { fail=$((fail + 1)); echo "FAILED: $*"; }
+skip() { skipped=$((skipped + 1)); echo "SKIPPED: $*"; }
+# check DESCRIPTION COMMAND...: the command must succeed
+check() { local what="$1"; shift; if "$@"; then ok; else bad "$what"; fi; }
+# differ FILE1 FILE2: the files differ
+differ() { ! cmp -s "$1" "$2"; }
+# pycheck DESCRIPTION ARGS... < SCRIPT: a python3 check (with the helpers of check.py)
+pycheck() {
+  local what="$1"; shift
+  if [ -z "$PY" ]; then cat > /dev/null; skip "$what (no python3)"; return; fi
+  if "$PY" - "$@" > py.txt 2>&1; then ok; else bad "$what: $(tail -n 4 py.txt)"; fi
+}
+# The files of the working folder (hidden ones too), but the captured streams.
+listing() { ls -A | grep -v -E '^(stdout|stderr|py)\.txt$' | sort; }
 
-# expect CODE REGEX -- ARGS... : exit code, a stderr line matching REGEX, no out.* file
-expect() {
-  local code="$1" regex="$2"; shift 3
-  rm -f out.* report.json
-  "$prog" "$@" -o out.off --report report.json --quiet > stdout.txt 2> stderr.txt
-  local got=$?
-  if [ "$got" -ne "$code" ]; then bad "'$*': exit $got, expected $code; stderr: $(cat stderr.txt)"; return; fi
-  if ! grep -Eq "$regex" stderr.txt; then bad "'$*': stderr does not match '$regex': $(cat stderr.txt)"; return; fi
-  if [ "$code" -ne 0 ] && { [ -e out.off ] || [ -e report.json ] || ls .out.* > /dev/null 2>&1; }; then
-    bad "'$*': an output file exists after a failure"; return
+# run ARGS...: runs the program, stdout > stdout.txt, stderr > stderr.txt; sets $rc
+LIMIT=()
+command -v timeout > /dev/null 2>&1 && LIMIT=(timeout 300)
+remesh() { "${LIMIT[@]}" "$prog" "$@" < /dev/null; }
+run() { remesh "$@" > stdout.txt 2> stderr.txt; rc=$?; }
+
+# fails CODE REGEX ARGS...: the program must exit with CODE, print exactly one line on
+# stderr matching REGEX (extended, case-sensitive), nothing on stdout, and leave no new
+# file (not even a temporary one) in the working folder.
+fails() {
+  local code="$1" regex="$2"; shift 2
+  local before; before="$(listing)"
+  run "$@"
+  local after; after="$(listing)"
+  local lines; lines="$(wc -l < stderr.txt)"
+  if [ "$rc" -ne "$code" ]; then bad "'$*': exit $rc, expected $code; stderr: $(head -c 600 stderr.txt)"
+  elif [ "$lines" -ne 1 ]; then bad "'$*': $lines lines on stderr, expected one: $(head -c 600 stderr.txt)"
+  elif ! grep -Eq -- "$regex" stderr.txt; then bad "'$*': stderr does not match '$regex': $(cat stderr.txt)"
+  elif [ -s stdout.txt ]; then bad "'$*': printed on stdout after an error: $(head -c 300 stdout.txt)"
+  elif [ "$before" != "$after" ]; then
+    bad "'$*': files left after a failure: $(comm -13 <(echo "$before") <(echo "$after") | tr '\n' ' ')"
+  else ok
   fi
-  ok
 }
 
-# small inputs
-cat > tet.off <<'EOF'
-OFF
-4 4 0
-0 0 0
-1 0 0
-0 1 0
-0 0 1
-3 0 2 1
-3 0 1 3
-3 0 3 2
-3 1 2 3
-EOF
+# succeeds ARGS...: the program must exit with 0
+succeeds() {
+  run "$@"
+  if [ "$rc" -eq 0 ]; then ok; return 0; fi
+  bad "'$*': exit $rc; stderr: $(head -c 600 stderr.txt)"
+  return 1
+}
+
+# the usual outputs of a failing run: none of them may appear
+O=(-o out.off --report report.json --histogram hist.svg --quiet)
+
+# ------------------------------------------------------------------------------------
+# inputs
+
+# planar square [0,1]^2, 3 x 3 vertices
 cat > square.off <<'EOF'
 OFF
 9 8 0
@@ -61,78 +101,786 @@ OFF
 3 4 5 8
 3 4 8 7
 EOF
+# cylinder along z: radius 1, z in [-2, 2], NU vertices around, NV rings (open: 2 boundary loops)
+gen_cylinder() {
+  awk -v nu="$1" -v nv="$2" 'BEGIN { pi = atan2(0, -1);
+    printf "OFF\n%d %d 0\n", nu * nv, 2 * nu * (nv - 1);
+    for(j = 0; j < nv; ++j) for(i = 0; i < nu; ++i)
+      printf "%.17g %.17g %.17g\n", cos(2 * pi * i / nu), sin(2 * pi * i / nu), -2 + 4 * j / (nv - 1);
+    for(j = 0; j + 1 < nv; ++j) for(i = 0; i < nu; ++i) {
+      a = j * nu + i; b = j * nu + (i + 1) % nu;
+      printf "3 %d %d %d\n3 %d %d %d\n", a, b, b + nu, a, b + nu, a + nu } }'
+}
+# planar grid of N x N quads on [0,1]^2 (a polygon mesh)
+gen_quads() {
+  awk -v n="$1" 'BEGIN { printf "OFF\n%d %d 0\n", (n + 1) * (n + 1), n * n;
+    for(j = 0; j <= n; ++j) for(i = 0; i <= n; ++i) printf "%.17g %.17g 0\n", i / n, j / n;
+    for(j = 0; j < n; ++j) for(i = 0; i < n; ++i) {
+      a = j * (n + 1) + i; printf "4 %d %d %d %d\n", a, a + 1, a + n + 2, a + n + 1 } }'
+}
+# Moebius strip of N quads (2 triangles each): not orientable
+gen_moebius() {
+  awk -v n="$1" 'BEGIN { pi = atan2(0, -1);
+    printf "OFF\n%d %d 0\n", 2 * n, 2 * n;
+    for(i = 0; i < n; ++i) for(s = -1; s <= 1; s += 2) {
+      u = 2 * pi * i / n; w = 0.3 * s;
+      printf "%.17g %.17g %.17g\n", (1 + w * cos(u / 2)) * cos(u), (1 + w * cos(u / 2)) * sin(u), w * sin(u / 2) }
+    for(i = 0; i < n; ++i) {
+      a = 2 * i; b = a + 1; if(i + 1 < n) { c = a + 2; d = a + 3 } else { c = 1; d = 0 }
+      printf "3 %d %d %d\n3 %d %d %d\n", a, c, d, a, d, b } }'
+}
+# N metric lines "LINE"
+repeat() { awk -v n="$1" -v l="$2" 'BEGIN { for(i = 0; i < n; ++i) print l }'; }
+
+gen_cylinder 24 13 > cylinder.off          # 312 vertices
+gen_quads 4 > quads.off                    # 25 vertices, 16 quads
+gen_moebius 24 > moebius.off
+cp square.off SQUARE.OFF
+awk 'NR > 2 && NF == 3 { print "v", $0 } NR > 2 && NF == 4 { print "f", $2 + 1, $3 + 1, $4 + 1 }' square.off > square.obj
+{ printf 'ply\nformat ascii 1.0\nelement vertex 9\nproperty double x\nproperty double y\nproperty double z\n'
+  printf 'element face 8\nproperty list uchar int vertex_indices\nend_header\n'; tail -n +3 square.off; } > square.ply
+awk 'NR > 2 && NF == 3 { v[n++] = $0 } NR > 2 && NF == 4 {
+       print "facet normal 0 0 1\nouter loop"; for(k = 2; k <= 4; ++k) print "vertex", v[$k]; print "endloop\nendfacet" }
+     BEGIN { print "solid square" } END { print "endsolid square" }' square.off > square.stl
 printf 'OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n' > nan.off
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 inf 0\n3 0 1 2\n' > inf.off
 printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n' > truncated.off
-printf '1 0 1\n1 0 1\n' > short_metric.txt
-for i in 1 2 3 4 5 6 7 8 9; do echo "1 0 1"; done > good_metric.txt
-for i in 1 2 3 4 5 6 7 8; do echo "1 0 1"; done > negative_line.txt
-echo "1 0 -1" >> negative_line.txt
-( for i in 1 2 3 4; do echo "1 0 1"; done; echo "1 0 abc"; for i in 1 2 3 4; do echo "1 0 1"; done ) > nonnumber.txt
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n' > badindex.off
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n' > badindex.obj
+printf 'ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nend_header\n' > malformed.ply
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n' > degenerate.off
+printf 'OFF\n0 0 0\n' > nofaces.off
+: > empty.off
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > triangle.xyz
+mkdir folder.off
+# two triangles sharing one vertex (a non-manifold vertex, split by the reader)
+printf 'OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 3 4\n' > bowtie.off
+# the square with one more, zero-area triangle on its boundary (removed by the reader)
+{ printf 'OFF\n10 9 0\n'; sed -n '3,11p' square.off; echo "0.25 0 0"; sed -n '12,$p' square.off; echo "3 0 9 1"; } > sliver.off
 
-# --- bad command line: exit 2 ---
-expect 2 "unknown --metric" -- --metric bogus
-expect 2 "vertices must be at least 3" -- -n 2
-expect 2 "force must be" -- --force eq99
-expect 2 "unrecognised|unrecognized" -- --no-such-option
-expect 2 "max_stretch" -- --metric curvature:max_stretch=abc
-expect 2 "needs a path" -- --metric file:
+# metric files
+repeat 9 "1 0 0 1 0 1" > identity9_3d.txt
+repeat 9 "100 0 1" > x100.txt                       # planar diag(100, 1)
+{ echo "# diag(100, 1) again, with comments, blank lines, tabs, CRLF and other notations"; echo;
+  for i in 1 2 3 4; do printf '1e2\t0 1.0\r\n'; done; echo "   # indented comment"; echo "";
+  for i in 1 2 3 4 5; do echo "  +100.0   0e0  10e-1 "; done; } > x100_styled.txt
+repeat 2 "1 0 1" > short.txt
+repeat 12 "1 0 1" > long.txt
+{ repeat 8 "1 0 1"; echo "1 0 -1"; } > nonpositive.txt                  # line 9
+{ repeat 4 "1 0 1"; echo "1 0 abc"; repeat 4 "1 0 1"; } > nonnumber.txt  # line 5
+{ repeat 2 "1 0 1"; echo "nan 0 1"; repeat 6 "1 0 1"; } > nan.txt        # line 3
+{ repeat 6 "1 0 1"; echo "1 0 inf"; repeat 2 "1 0 1"; } > inf.txt        # line 7
+{ repeat 3 "1 0 1"; echo "1e999 0 1"; repeat 5 "1 0 1"; } > overflow.txt # line 4
+{ repeat 5 "1 0 1"; echo "1 0"; repeat 3 "1 0 1"; } > twovalues.txt      # line 6
+repeat 9 "1 0 0 1 0 1" > sixvalues.txt                                   # line 1: planar needs 3
+repeat 312 "1 0 0 1 0 100" > cyl_z100.txt                                # surface, stretched along z
+{ repeat 10 "1 0 0 1 0 1"; echo "1 0 0 0 1 0 0 0 1"; repeat 301 "1 0 0 1 0 1"; } > cyl_nine.txt   # line 11
+{ repeat 20 "1 0 0 1 0 1"; echo "0 0 0 0 0 1"; repeat 291 "1 0 0 1 0 1"; } > cyl_tangent.txt     # line 21
+# rank 2 with the normal (cos u, sin u, 0) as null direction (Eq. 30): I - n n^T + 3 z z^T
+awk 'BEGIN { pi = atan2(0, -1); for(j = 0; j < 13; ++j) for(i = 0; i < 24; ++i) {
+       c = cos(2 * pi * i / 24); s = sin(2 * pi * i / 24);
+       printf "%.17g %.17g 0 %.17g 0 4\n", 1 - c * c, -c * s, 1 - s * s } }' > cyl_rank2.txt
+mkdir folder.txt
+# pristine copies, to check at the end that no run changed an input
+mkdir pristine && cp square.off cylinder.off quads.off x100.txt cyl_rank2.txt pristine/
 
-# --- bad input: exit 3 ---
-expect 3 "missing\.off" -- missing.off
-expect 3 "nan\.off" -- nan.off --metric isotropic
-expect 3 "truncated\.off" -- truncated.off --metric isotropic
-expect 3 "short_metric\.txt" -- square.off --metric file:short_metric.txt -n 20
-expect 3 "negative_line\.txt:9" -- square.off --metric file:negative_line.txt -n 20
-expect 3 "nonnumber\.txt:5" -- square.off --metric file:nonnumber.txt -n 20
-expect 3 "metric specification.*not positive definite" -- square.off --metric uniform:1,0,-1 -n 20
-expect 3 "number of vertices" -- square.off --metric isotropic -n 30000000
-"$prog" square.off --metric isotropic -n 20 -o /nonexistent/dir/out.off --quiet 2> stderr.txt
-[ $? -eq 3 ] && grep -q "does not exist" stderr.txt && ok || bad "unwritable output: $(cat stderr.txt)"
+# ------------------------------------------------------------------------------------
+# --help
 
-# --- success on a planar square, with every output ---
-rm -f out.* report.json
-if "$prog" square.off --metric uniform:100,0,1 -n 60 --iterations 30 -o out.ply --report report.json \
-     --svg square.svg --histogram hist.svg --quiet > stdout.txt 2> stderr.txt; then
-  ok
-  [ -s out.ply ] && head -c 400 out.ply | grep -q "property double G" && ok || bad "PLY without the G property"
-  [ ! -s stderr.txt ] && ok || bad "--quiet printed on stderr: $(cat stderr.txt)"
-  [ ! -s stdout.txt ] && ok || bad "--quiet printed a summary"
-  grep -q "<svg" square.svg && ok || bad "no SVG picture"
-  grep -q "<svg" hist.svg && ok || bad "no SVG histogram"
-  python3 - report.json <<'EOF' && ok || bad "report content"
-import json, sys
-r = json.load(open(sys.argv[1]))
-assert r["parameters"]["target_vertices"] == 60, r["parameters"]
-assert r["parameters"]["metric"] == "uniform:100,0,1"
-assert r["output"]["vertices"] == 60, r["output"]
-assert r["output"]["faces"] > 0
-assert r["optimization"]["iterations"] <= 30
-assert r["optimization"]["energy_final"] < r["optimization"]["energy_initial"]
-q = r["quality"]
-assert 0 < q["G_min"] <= q["G_avg"] <= 1, q
-assert sum(q["angle_histogram"]["counts"]) == 3 * r["output"]["faces"]
-assert r["topology"]["matches_input"] and r["topology"]["boundary_loops"] == 1
-for k in ("load", "metric", "initialization", "optimization", "extraction", "total"):
-    assert r["timing"][k] >= 0
-EOF
+run --help
+check "--help exits with 0 and prints nothing on stderr" eval '[ "$rc" -eq 0 ] && [ ! -s stderr.txt ]'
+for w in "Usage: anisotropic_remesh \[INPUT\] \[options\]" "-o \[ --output \]" "-n \[ --vertices \]" "--metric" \
+         "--iterations" "--seed" "--threads" "--report" "--svg" "--histogram" "--quiet" "isotropic" \
+         "Metrics \(--metric\):" "^  isotropic +the Euclidean metric" "^  uniform:m00,m01,m02,m11,m12,m22" \
+         "planar: uniform:m00,m01,m11" "^  file:PATH +one tensor per input vertex" \
+         "^  curvature\[:max_stretch=R\] +Eq. 30" "^  density +isotropic" "^  6d:S +" "Examples:" \
+         "Exit codes: 0 success, 2 bad command line, 3 bad input" "4 no valid mesh produced"; do
+  check "--help mentions '$w'" grep -Eq -- "$w" stdout.txt
+done
+check "--help shows at least 4 example command lines" [ "$(grep -c '^  anisotropic_remesh' stdout.txt)" -ge 4 ]
+run -h
+check "-h is --help" eval '[ "$rc" -eq 0 ] && grep -q "Examples:" stdout.txt'
+
+# ------------------------------------------------------------------------------------
+# bad command line: exit 2, one line naming the option and the value
+
+fails 2 "unrecognised option '--no-such-option'"                --no-such-option
+fails 2 "too many positional options"                           square.off cylinder.off "${O[@]}"
+fails 2 "the input file name is empty"                          "" "${O[@]}"
+fails 2 "--vertices must be an integer of at least 3, got '2'"  square.off -n 2 "${O[@]}"
+fails 2 "--vertices .* got '0'"                                 square.off -n 0 "${O[@]}"
+fails 2 "--vertices .* got '-5'"                                square.off -n -5 "${O[@]}"
+fails 2 "--vertices .* got 'abc'"                               square.off --vertices abc "${O[@]}"
+fails 2 "--vertices .* got '1e3'"                               square.off -n 1e3 "${O[@]}"
+fails 2 "--vertices .* got '99999999999999999999999'"           square.off -n 99999999999999999999999 "${O[@]}"
+fails 2 "required|missing"                                      square.off --quiet -n
+fails 2 "--iterations must be a non-negative integer, got '-1'" square.off --iterations -1 "${O[@]}"
+fails 2 "--iterations .* got '2.5'"                             square.off --iterations 2.5 "${O[@]}"
+fails 2 "--seed must be an integer between 0 and 4294967295, got '-1'" square.off --seed -1 "${O[@]}"
+fails 2 "--seed .* got '4294967296'"                            square.off --seed 4294967296 "${O[@]}"
+fails 2 "--threads must be 0 \(all cores\) .* got '-1'"         square.off --threads -1 "${O[@]}"
+fails 2 "--threads .* got 'x'"                                  square.off --threads x "${O[@]}"
+fails 2 "--threads .* got '5000'"                               square.off --threads 5000 "${O[@]}"
+fails 2 "unknown --metric 'bogus'"                              square.off --metric bogus "${O[@]}"
+fails 2 "unknown --metric 'Isotropic'"                          square.off --metric Isotropic "${O[@]}"
+fails 2 "max_stretch must be a positive number, got 'abc'"      square.off --metric curvature:max_stretch=abc "${O[@]}"
+fails 2 "max_stretch must be at least 1, got '0.5'"             square.off --metric curvature:max_stretch=0.5 "${O[@]}"
+fails 2 "expected 'curvature:max_stretch=R', got 'curvature:5'" square.off --metric curvature:5 "${O[@]}"
+fails 2 "--metric file: needs a path"                           square.off --metric file: "${O[@]}"
+fails 2 "--metric 6d:S must be a positive number, got 'x'"      square.off --metric 6d:x "${O[@]}"
+fails 2 "--metric 'uniform:1,2': expected 6 .*got 2"            square.off --metric uniform:1,2 "${O[@]}"
+fails 2 "--metric 'uniform:': expected 6"                       square.off --metric uniform: "${O[@]}"
+fails 2 "value 2 is not a finite number: 'nan'"                 square.off --metric uniform:1,nan,1 "${O[@]}"
+fails 2 "value 3 is not a finite number: 'inf'"                 square.off --metric uniform:1,0,inf "${O[@]}"
+fails 2 "value 1 is not a finite number: '1x'"                  square.off --metric uniform:1x,0,0,1,0,1 "${O[@]}"
+fails 2 "--output 'out.xyz': unknown mesh format '.xyz'"        square.off -o out.xyz --quiet
+fails 2 "--output 'out': no extension"                          square.off -o out --quiet
+fails 2 "--output needs a file name"                            square.off -o "" --quiet
+fails 2 "--output and --report name the same file 'same.off'"   square.off -o same.off --report same.off --quiet
+fails 2 "--svg and --histogram name the same file '\./p.svg'"   square.off --svg p.svg --histogram ./p.svg --quiet
+fails 2 "--force must be eq21, eq24 or eq25, got 'eq99'"        square.off --force eq99 "${O[@]}"
+fails 2 "--kernel-width-factor must be a positive number"       square.off --kernel-width-factor 0 "${O[@]}"
+fails 2 "--kernel-width-factor must be a positive number"       square.off --kernel-width-factor nan "${O[@]}"
+fails 2 "--smoothing .* got '-1'"                               square.off --smoothing -1 "${O[@]}"
+check "a command-line error points to --help" grep -q "(see anisotropic_remesh --help)" stderr.txt
+
+# ------------------------------------------------------------------------------------
+# bad input: exit 3, one line naming the file (and the line)
+
+# mesh files
+fails 3 "^anisotropic_remesh: error: missing\.off: cannot open the mesh file: no such file$" missing.off "${O[@]}"
+fails 3 "folder\.off: cannot open the mesh file: it is a directory" folder.off "${O[@]}"
+fails 3 "triangle\.xyz: unknown mesh file extension 'xyz'"    triangle.xyz "${O[@]}"
+fails 3 "empty\.off: the file is empty"                       empty.off "${O[@]}"
+fails 3 "nofaces\.off: no faces"                              nofaces.off "${O[@]}"
+fails 3 "nan\.off:4: vertex 1: value is not a finite number: 'nan'" nan.off "${O[@]}"
+fails 3 "inf\.off:5: vertex 2: value is not a finite number: 'inf'" inf.off "${O[@]}"
+fails 3 "truncated\.off:6: the file ends after 0 of the 2 faces of its header" truncated.off "${O[@]}"
+fails 3 "badindex\.off:6: face 0: vertex index '7'"           badindex.off "${O[@]}"
+fails 3 "badindex\.obj:4: face vertex '4' does not refer to one of the 3 vertices" badindex.obj "${O[@]}"
+fails 3 "malformed\.ply: cannot read the file as PLY"         malformed.ply "${O[@]}"
+fails 3 "degenerate\.off: every face is degenerate"           degenerate.off "${O[@]}"
+fails 3 "moebius\.off: the surface is not orientable"         moebius.off "${O[@]}"
+if [ "$(id -u)" -ne 0 ]; then
+  cp square.off locked.off && chmod 000 locked.off
+  fails 3 "locked\.off: cannot open the mesh file"            locked.off "${O[@]}"
+  chmod 644 locked.off
 else
-  bad "planar square run failed: $(cat stderr.txt)"
+  skip "unreadable mesh file (running as root, who reads every file)"
 fi
 
-# --- the same seed gives the same mesh, another seed another one ---
-"$prog" square.off --metric isotropic -n 40 --iterations 10 --seed 5 -o a.off --quiet
-"$prog" square.off --metric isotropic -n 40 --iterations 10 --seed 5 -o b.off --quiet --threads 1
-"$prog" square.off --metric isotropic -n 40 --iterations 10 --seed 6 -o c.off --quiet
-cmp -s a.off b.off && ok || bad "same seed (and 1 vs all threads) gave different meshes"
-cmp -s a.off c.off && bad "different seeds gave the same mesh" || ok
+# metric files (planar: 3 values per line, surface: 6)
+fails 3 "missing\.txt: cannot open the metric file: no such file" square.off --metric file:missing.txt "${O[@]}"
+fails 3 "folder\.txt: cannot open the metric file: it is a directory" square.off --metric file:folder.txt "${O[@]}"
+fails 3 "short\.txt:2: the file has 2 tensor lines but the mesh has 9 vertices.*ends here" \
+        square.off --metric file:short.txt "${O[@]}"
+fails 3 "long\.txt:10: the file has 12 tensor lines but the mesh has 9 vertices.*first extra" \
+        square.off --metric file:long.txt "${O[@]}"
+fails 3 "twovalues\.txt:6: the line has 2 values, expected 3 \(m00 m01 m11, planar domain\)" \
+        square.off --metric file:twovalues.txt "${O[@]}"
+fails 3 "sixvalues\.txt:1: the line has 6 values, expected 3" square.off --metric file:sixvalues.txt "${O[@]}"
+fails 3 "cyl_nine\.txt:11: the line has 9 values, expected 6 \(m00 m01 m02 m11 m12 m22, surface\)" \
+        cylinder.off --metric file:cyl_nine.txt "${O[@]}"
+fails 3 "nonnumber\.txt:5: value is not a finite number: 'abc'" square.off --metric file:nonnumber.txt "${O[@]}"
+fails 3 "nan\.txt:3: value is not a finite number: 'nan'"     square.off --metric file:nan.txt "${O[@]}"
+fails 3 "inf\.txt:7: value is not a finite number: 'inf'"     square.off --metric file:inf.txt "${O[@]}"
+fails 3 "overflow\.txt:4: value is not a finite number: '1e999'" square.off --metric file:overflow.txt "${O[@]}"
+fails 3 "nonpositive\.txt:9: tensor is not positive definite in the plane" \
+        square.off --metric file:nonpositive.txt "${O[@]}"
+fails 3 "cyl_tangent\.txt:21: tensor of vertex 20 is not positive definite in the tangent plane" \
+        cylinder.off --metric file:cyl_tangent.txt "${O[@]}"
+fails 3 "identity9_3d\.txt:9: the file has 9 tensor lines but the mesh has 40962 vertices" \
+        --metric file:identity9_3d.txt -o out.off --histogram hist.svg --quiet
 
-# --- never overwrite the input ---
-cp square.off keep.off
-"$prog" keep.off --metric isotropic -n 20 -o keep.off --quiet 2> stderr.txt
-[ $? -eq 3 ] && cmp -s keep.off square.off && ok || bad "the input was overwritten or no error"
+# metric specifications that do not suit the input
+fails 3 "metric specification 'uniform:1,0,-1': tensor is not positive definite in the plane" \
+        square.off --metric uniform:1,0,-1 "${O[@]}"
+fails 3 "metric specification 'uniform:1,0,0,0,0,0': the tensor must be positive semi-definite of rank at least 2" \
+        cylinder.off --metric uniform:1,0,0,0,0,0 "${O[@]}"
+fails 3 "metric specification 'uniform:1,0,1': expected 6 comma-separated values" \
+        cylinder.off --metric uniform:1,0,1 "${O[@]}"
+fails 3 "--metric 6d:S: the 6D curvature-adaptive mode is not available" cylinder.off --metric 6d:1 "${O[@]}"
 
-# --- --help ---
-"$prog" --help > help.txt 2>&1 && grep -q "Examples" help.txt && grep -q -- "--metric" help.txt && ok || bad "--help"
+# impossible requests
+fails 3 "the number of vertices must be between 3 and 20000000, got 30000000" square.off -n 30000000 "${O[@]}"
+fails 3 "the number of vertices must be between 3 and 20000000" -n 20000001 "${O[@]}"
+fails 3 "--svg draws planar domains only .*'cylinder\.off' is a surface" cylinder.off --svg mesh.svg "${O[@]}"
+fails 3 "--svg draws planar domains only .*built-in ellipsoid" --svg mesh.svg "${O[@]}"
 
-echo "$pass passed, $fail failed"
+# outputs that cannot be written, or would overwrite an input: refused before the run
+echo "not a folder" > plain.txt
+fails 3 "cannot write the output mesh '/nonexistent/dir/out\.off': folder '/nonexistent/dir' does not exist" \
+        square.off -o /nonexistent/dir/out.off --report report.json --quiet
+fails 3 "cannot write the report 'nofolder/r\.json': folder 'nofolder' does not exist" \
+        square.off -o out.off --report nofolder/r.json --quiet
+fails 3 "cannot write the histogram 'plain\.txt/h\.svg': 'plain\.txt' is not a folder" \
+        square.off -o out.off --histogram plain.txt/h.svg --quiet
+fails 3 "cannot write the SVG picture 'folder\.off': it is a folder" square.off -o out.off --svg folder.off --quiet
+fails 3 "cannot write the output mesh 'folder\.off': it is a folder" square.off -o folder.off --quiet
+# (a FIFO here, not /dev/null: a faulty program renaming onto it as root would replace the device)
+if mkfifo pipe.json 2> /dev/null; then
+  fails 3 "cannot write the report 'pipe\.json': it is not a regular file" square.off -o out.off --report pipe.json --quiet
+  check "a special file is left as it was" [ -p pipe.json ]
+  rm -f pipe.json
+else
+  skip "output onto a special file (mkfifo failed)"
+fi
+cp square.off input.off
+fails 3 "the output mesh 'input\.off' is the input file 'input\.off': refusing to overwrite it" \
+        input.off -o input.off --quiet
+fails 3 "the output mesh '\./input\.off' is the input file" input.off -o ./input.off --quiet
+fails 3 "the report 'input\.off' is the input file" input.off -o out.off --report input.off --quiet
+cp x100.txt metric_in.txt
+fails 3 "the histogram 'metric_in\.txt' is the input file 'metric_in\.txt'" \
+        square.off --metric file:metric_in.txt -o out.off --histogram metric_in.txt --quiet
+check "a refused output leaves the input mesh untouched" cmp -s input.off square.off
+check "a refused output leaves the metric file untouched" cmp -s metric_in.txt x100.txt
+if [ "$(id -u)" -ne 0 ]; then
+  mkdir readonly && chmod 555 readonly
+  fails 3 "cannot write the output mesh 'readonly/out\.off': folder 'readonly' is not writable" \
+          square.off -o readonly/out.off --quiet
+  check "nothing written in a read-only folder" [ -z "$(ls -A readonly)" ]
+else
+  skip "read-only output folder (running as root, who writes everywhere)"
+fi
+# an existing output is left as it was by a failing run
+echo "old content" > out.off
+fails 3 "nan\.txt:3" square.off --metric file:nan.txt -o out.off --quiet
+check "a failing run leaves an existing output file as it was" [ "$(cat out.off)" = "old content" ]
+rm -f out.off
+
+# a run that fails: exit 4 (here: out of memory, under a 300 MB address-space limit)
+before="$(listing)"
+( ulimit -v 300000 2> /dev/null || exit 99; exec "$prog" square.off -n 19000000 --threads 1 --metric isotropic "${O[@]}" ) \
+  > stdout.txt 2> stderr.txt
+rc=$?
+if [ "$rc" -eq 99 ]; then skip "exit 4 (ulimit -v is not available)"
+else
+  check "out of memory: exit 4 (got $rc)" [ "$rc" -eq 4 ]
+  check "out of memory: one line on stderr" eval '[ "$(wc -l < stderr.txt)" -eq 1 ] && grep -q "error: out of memory (for 19000000 vertices; ask for fewer with -n)" stderr.txt'
+  check "out of memory: no file left" [ "$before" = "$(listing)" ]
+fi
+
+# a write that fails half-way (file size limit, SIGXFSZ ignored): exit 3, no partial file
+before="$(listing)"
+( trap '' XFSZ; ulimit -f 8 2> /dev/null || exit 99
+  exec "$prog" square.off -n 2000 --iterations 2 --metric isotropic -o big.off --report big.json --quiet ) \
+  > stdout.txt 2> stderr.txt
+rc=$?
+if [ "$rc" -eq 99 ]; then skip "failing write (ulimit -f is not available)"
+else
+  check "failing write: exit 3 (got $rc)" [ "$rc" -eq 3 ]
+  check "failing write: one line naming the file and the reason" \
+        eval '[ "$(wc -l < stderr.txt)" -eq 1 ] && grep -q "cannot write the output mesh .big\.off.: File too large" stderr.txt'
+  check "failing write: no partial or temporary file left" [ "$before" = "$(listing)" ]
+fi
+
+# ------------------------------------------------------------------------------------
+# helpers of the python checks: meshes, report schema (FORMATS.md section 3), SVG
+
+cat > check.py <<'EOF'
+import json, math, re, struct, sys
+import xml.etree.ElementTree as ET
+
+def read_off(path):
+    t = open(path).read().split()
+    assert t[0] == 'OFF', path + ': not OFF'
+    nv, nf, k = int(t[1]), int(t[2]), 4
+    V = [tuple(map(float, t[k + 3 * i:k + 3 * i + 3])) for i in range(nv)]
+    k += 3 * nv
+    F = []
+    for _ in range(nf):
+        n = int(t[k]); F.append(tuple(map(int, t[k + 1:k + 1 + n]))); k += n + 1
+    assert k == len(t), path + ': trailing data'
+    return V, F
+
+def read_obj(path):
+    V, F = [], []
+    for line in open(path):
+        w = line.split()
+        if w and w[0] == 'v': V.append(tuple(map(float, w[1:4])))
+        if w and w[0] == 'f': F.append(tuple(int(x.split('/')[0]) - 1 for x in w[1:]))
+    return V, F
+
+PLY_TYPES = {'char': 'b', 'uchar': 'B', 'short': 'h', 'ushort': 'H', 'int': 'i', 'uint': 'I',
+             'float': 'f', 'double': 'd', 'int8': 'b', 'uint8': 'B', 'int32': 'i', 'uint32': 'I',
+             'float32': 'f', 'float64': 'd'}
+
+def read_ply(path):
+    """elements: name -> list of dicts (a list property gives a tuple)"""
+    data = open(path, 'rb').read()
+    end = data.index(b'end_header\n') + len(b'end_header\n')
+    header = data[:end].decode('ascii').split('\n')
+    assert header[0] == 'ply'
+    fmt = header[1].split()[1]
+    elements = []
+    for line in header:
+        w = line.split()
+        if w and w[0] == 'element': elements.append((w[1], int(w[2]), []))
+        if w and w[0] == 'property': elements[-1][2].append(w[1:])
+    out, pos = {}, end
+    tokens = data[end:].split() if fmt == 'ascii' else None
+    for name, count, props in elements:
+        rows = []
+        for _ in range(count):
+            row = {}
+            for p in props:
+                if p[0] == 'list':
+                    if fmt == 'ascii':
+                        n = int(tokens[0]); row[p[3]] = tuple(float(x) for x in tokens[1:1 + n]); tokens = tokens[1 + n:]
+                    else:
+                        c = PLY_TYPES[p[1]]; n = struct.unpack_from('<' + c, data, pos)[0]; pos += struct.calcsize(c)
+                        c = PLY_TYPES[p[2]]; row[p[3]] = struct.unpack_from('<%d%s' % (n, c), data, pos)
+                        pos += n * struct.calcsize(c)
+                else:
+                    if fmt == 'ascii':
+                        row[p[1]] = float(tokens[0]); tokens = tokens[1:]
+                    else:
+                        c = PLY_TYPES[p[0]]; row[p[1]] = struct.unpack_from('<' + c, data, pos)[0]; pos += struct.calcsize(c)
+            rows.append(row)
+        out[name] = rows
+    assert fmt == 'ascii' or pos == len(data), 'trailing bytes'
+    return header, out
+
+def edges(F):
+    E = set()
+    for f in F:
+        for i in range(len(f)):
+            a, b = f[i], f[(i + 1) % len(f)]; E.add((min(a, b), max(a, b)))
+    return E
+
+def extent_ratio(V, F, along, across, keep=lambda p: True):
+    """sum over edges of the extent along the axis `along` over the extent across it"""
+    E = [(a, b) for a, b in edges(F) if keep(V[a])]
+    s1 = sum(abs(V[a][along] - V[b][along]) for a, b in E)
+    s2 = sum(math.sqrt(sum((V[a][k] - V[b][k]) ** 2 for k in across)) for a, b in E)
+    return s1 / s2
+
+INT, NUM, STR, BOOL = 'integer', 'number', 'string', 'boolean'
+SCHEMA = {
+    'input': {'path': STR, 'vertices': INT, 'faces': INT},
+    'parameters': {'target_vertices': INT, 'metric': STR, 'max_iterations': INT, 'seed': INT,
+                   'threads': INT, 'kernel_width_factor': NUM},
+    'output': {'path': STR, 'vertices': INT, 'faces': INT},
+    'optimization': {'iterations': INT, 'energy_initial': NUM, 'energy_final': NUM,
+                     'gradient_norm_final': NUM, 'converged': BOOL},
+    'timing': {k: NUM for k in ('load', 'metric', 'initialization', 'optimization', 'extraction', 'total')},
+    'quality': {'G_min': NUM, 'G_avg': NUM, 'theta_min_deg': NUM, 'theta_avg_deg': NUM,
+                'percent_min_angle_below_30': NUM, 'G_area_min': NUM, 'G_area_avg': NUM, 'G_area_max': NUM,
+                'angle_histogram': {'bin_width_deg': NUM, 'counts': [INT]}},
+    'hausdorff_percent_bbox_diagonal': NUM,
+    'topology': {'manifold': BOOL, 'components': INT, 'boundary_loops': INT, 'genus': INT,
+                 'matches_input': BOOL},
+}
+
+def check_type(value, schema, where):
+    if isinstance(schema, dict):
+        assert isinstance(value, dict), where + ' is not an object'
+        for k, s in schema.items():
+            assert k in value, where + '.' + k + ' is missing'
+            check_type(value[k], s, where + '.' + k)
+    elif isinstance(schema, list):
+        assert isinstance(value, list), where + ' is not an array'
+        for i, v in enumerate(value): check_type(v, schema[0], '%s[%d]' % (where, i))
+    elif schema == INT: assert type(value) is int, '%s = %r is not an integer' % (where, value)
+    elif schema == NUM:
+        assert type(value) in (int, float) and math.isfinite(value), '%s = %r is not a number' % (where, value)
+    elif schema == STR: assert type(value) is str, '%s = %r is not a string' % (where, value)
+    elif schema == BOOL: assert type(value) is bool, '%s = %r is not a boolean' % (where, value)
+
+def report(path):
+    """the report, checked against FORMATS.md section 3 (keys, types, consistency)"""
+    r = json.load(open(path))
+    check_type(r, SCHEMA, 'report')
+    q, t = r['quality'], r['timing']
+    assert 0 < q['G_min'] <= q['G_avg'] <= 1 + 1e-12, q
+    assert 0 < q['theta_min_deg'] <= q['theta_avg_deg'] <= 60 + 1e-9, q
+    assert 0 <= q['percent_min_angle_below_30'] <= 100
+    assert 0 < q['G_area_min'] <= q['G_area_avg'] <= q['G_area_max'], q
+    h = q['angle_histogram']
+    assert h['bin_width_deg'] == 1 and len(h['counts']) == 180, h['bin_width_deg']
+    assert sum(h['counts']) == 3 * r['output']['faces'], 'histogram total'
+    assert all(v >= 0 for v in t.values()), t
+    assert t['total'] >= max(t.values()) - 1e-9 and t['total'] + 1e-3 >= sum(t.values()) - t['total'], t
+    assert r['optimization']['iterations'] <= r['parameters']['max_iterations']
+    assert r['hausdorff_percent_bbox_diagonal'] >= 0
+    topo = r['topology']
+    assert topo['manifold'] and topo['matches_input'] and topo['components'] >= 1
+    V, F = r['output']['vertices'], r['output']['faces']
+    assert V >= 3 and F >= 1
+    return r
+
+def euler_ok(r, V, F):
+    """V - E + F = 2 C - 2 g - b for the mesh (V, F) and the report's topology"""
+    E = len(edges(F))
+    t = r['topology']
+    assert len(V) - E + len(F) == 2 * t['components'] - 2 * t['genus'] - t['boundary_loops'], (len(V), E, len(F), t)
+
+SVG = '{http://www.w3.org/2000/svg}'
+
+def svg(path):
+    """(root, all the text of the picture) of a well-formed SVG file"""
+    root = ET.parse(path).getroot()
+    assert root.tag == SVG + 'svg', root.tag
+    size = lambda v: float(re.match(r'[0-9.]+', v).group(0))
+    assert size(root.get('width')) > 0 and size(root.get('height')) > 0
+    return root, ' '.join(t.text or '' for t in root.iter(SVG + 'text'))
+
+def color_scale(t):
+    """blue (0) -> cyan -> green -> yellow -> red (1), as in the program"""
+    t = min(1.0, max(0.0, t))
+    c = lambda x: int(math.floor(255.0 * min(1.0, max(0.0, x)) + 0.5))
+    g = 4 * t if t < 0.25 else (1.0 if t < 0.75 else 4 - 4 * t)
+    return (c(4 * t - 2), c(g), c(2 - 4 * t))
+EOF
+
+# ------------------------------------------------------------------------------------
+# no argument: the built-in ellipsoid (10,1,1) and its curvature metric, 8000 vertices,
+# with a summary of what was done and the files written
+
+mkdir default && cd default || exit 1
+remesh > ../stdout.txt 2> ../stderr.txt
+rc=$?
+cd ..
+if [ "$rc" -ne 0 ]; then bad "no argument: exit $rc: $(cat stderr.txt)"
+else
+  ok
+  check "no argument: nothing on stderr when it is not a terminal" [ ! -s stderr.txt ]
+  check "no argument: only the mesh and the report are written" \
+        [ "$(ls -A default | tr '\n' ' ')" = "ellipsoid_remeshed.json ellipsoid_remeshed.off " ]
+  for w in "^input: +built-in ellipsoid \(10,1,1\) \(40962 vertices, 81920 faces\)" \
+           "^target: +8000 vertices, metric curvature, [0-9]+ iterations \(at most 100\)" \
+           "^output: +ellipsoid_remeshed\.off \(8000 vertices, [0-9]+ faces\)" \
+           "^report: +ellipsoid_remeshed\.json" \
+           "^quality: G_min 0\.[0-9]+ +G_avg 0\.[0-9]+ +theta_min [0-9.]+ +theta_avg [0-9.]+ +<30deg [0-9.]+%" \
+           "^time: +[0-9.]+ s"; do
+    check "no argument: the summary has '$w'" grep -Eq -- "$w" stdout.txt
+  done
+  pycheck "no argument: the report and the mesh" <<'EOF'
+import check as c
+r = c.report('default/ellipsoid_remeshed.json')
+V, F = c.read_off('default/ellipsoid_remeshed.off')
+assert r['input']['path'].startswith('built-in') and r['input']['vertices'] == 40962, r['input']
+assert r['parameters']['metric'] == 'curvature' and r['parameters']['target_vertices'] == 8000
+assert r['parameters']['max_iterations'] == 100 and r['parameters']['seed'] == 0
+assert r['output']['path'] == 'ellipsoid_remeshed.off'
+assert len(V) == r['output']['vertices'] == 8000 and len(F) == r['output']['faces']
+assert r['topology']['genus'] == 0 and r['topology']['boundary_loops'] == 0 and r['topology']['components'] == 1
+c.euler_ok(r, V, F)
+assert r['quality']['G_avg'] > 0.8, r['quality']
+EOF
+fi
+
+# ------------------------------------------------------------------------------------
+# the planar square with every output: PLY with per-face G, G_area and colors, report,
+# SVG picture and histogram; --quiet prints nothing
+
+if succeeds square.off --metric uniform:100,0,1 -n 60 --iterations 30 --seed 2 --threads 2 -o out.ply \
+     --report report.json --svg mesh.svg --histogram hist.svg --quiet; then
+  check "--quiet: nothing on stderr" [ ! -s stderr.txt ]
+  check "--quiet: nothing on stdout" [ ! -s stdout.txt ]
+  check "no temporary file left" [ -z "$(ls -A | grep -E '^\..*tmp')" ]
+  check "the PLY output is a PLY file" [ "$(head -n 1 out.ply)" = "ply" ]
+  pycheck "planar square: report values" <<'EOF'
+import check as c
+r = c.report('report.json')
+assert r['input'] == {'path': 'square.off', 'vertices': 9, 'faces': 8}, r['input']
+p = r['parameters']
+assert (p['target_vertices'], p['metric'], p['max_iterations'], p['seed'], p['threads']) == \
+       (60, 'uniform:100,0,1', 30, 2, 2), p
+assert p['kernel_width_factor'] == 0.3
+assert r['output']['path'] == 'out.ply' and r['output']['vertices'] == 60, r['output']
+o = r['optimization']
+assert 1 <= o['iterations'] <= 30 and o['energy_final'] < o['energy_initial'], o
+assert o['gradient_norm_final'] >= 0
+t = r['topology']
+assert (t['components'], t['boundary_loops'], t['genus']) == (1, 1, 0), t
+EOF
+  pycheck "planar square: PLY with per-face G, G_area and colors matching the report" <<'EOF'
+import check as c
+r = c.report('report.json')
+header, e = c.read_ply('out.ply')
+for p in ('property double G', 'property double G_area', 'property uchar red', 'property uchar green',
+          'property uchar blue'):
+    assert p in header, p + ' missing in the PLY header'
+V, F = e['vertex'], e['face']
+assert len(V) == r['output']['vertices'] == 60 and len(F) == r['output']['faces']
+assert all(v['z'] == 0 for v in V)
+G = [f['G'] for f in F]; Ga = [f['G_area'] for f in F]
+assert all(0 < g <= 1 + 1e-12 for g in G)
+assert abs(min(G) - r['quality']['G_min']) < 1e-9 and abs(sum(G) / len(G) - r['quality']['G_avg']) < 1e-9
+assert abs(min(Ga) - r['quality']['G_area_min']) < 1e-9 and abs(max(Ga) - r['quality']['G_area_max']) < 1e-9
+assert abs(sum(Ga) / len(Ga) - r['quality']['G_area_avg']) < 1e-9
+for f in F:
+    assert (f['red'], f['green'], f['blue']) == c.color_scale(f['G']), (f, c.color_scale(f['G']))
+c.euler_ok(r, [(v['x'], v['y'], v['z']) for v in V], [f['vertex_indices'] for f in F])
+EOF
+  pycheck "--svg: a valid SVG of the mesh colored by G, with a legend and the quality figures" <<'EOF'
+import check as c
+r = c.report('report.json'); q = r['quality']
+root, text = c.svg('mesh.svg')
+polygons = list(root.iter(c.SVG + 'polygon'))
+assert len(polygons) == r['output']['faces'], (len(polygons), r['output']['faces'])
+assert len({p.get('fill') for p in polygons}) > 1, 'all triangles have one color'
+assert 'legend' in text and 'quality G' in text, text
+assert 'G_min %.3f' % q['G_min'] in text and 'G_avg %.3f' % q['G_avg'] in text, text
+assert 'theta_min %.1f' % q['theta_min_deg'] in text and 'theta_avg %.1f' % q['theta_avg_deg'] in text, text
+assert '%%<30 %.2f' % q['percent_min_angle_below_30'] in text, text
+EOF
+  pycheck "--histogram: a valid SVG with the histogram bars and the quality figures" <<'EOF'
+import check as c
+r = c.report('report.json'); q = r['quality']
+root, text = c.svg('hist.svg')
+bars = [b for b in root.iter(c.SVG + 'rect') if b.get('fill') != 'white']
+assert len(bars) == sum(1 for n in q['angle_histogram']['counts'] if n > 0), len(bars)
+for w in ('G_min %.4f' % q['G_min'], 'G_avg %.4f' % q['G_avg'], 'theta_min %.2f' % q['theta_min_deg'],
+          'theta_avg %.2f' % q['theta_avg_deg'], '%%<30 %.4f' % q['percent_min_angle_below_30'],
+          '%d triangles' % r['output']['faces']):
+    assert w in text, w + ' not in: ' + text
+EOF
+fi
+
+# ------------------------------------------------------------------------------------
+# -n gives that number of vertices; output format follows the extension (any case)
+
+for spec in "square.off 25 out.off" "square.off 60 out.obj" "cylinder.off 150 out.stl" "cylinder.off 120 out.ts" \
+            "quads.off 40 OUT.OFF" "square.off 30 OUT.PLY"; do
+  set -- $spec
+  if succeeds "$1" --metric isotropic -n "$2" --iterations 30 -o "$3" --report report.json --quiet; then
+    pycheck "-n $2 -o $3: $2 vertices in a file of the extension's format" "$2" "$3" <<'EOF'
+import sys, struct, check as c
+n, path = int(sys.argv[1]), sys.argv[2]
+r = c.report('report.json')
+assert r['output']['vertices'] == n and r['parameters']['target_vertices'] == n, r['output']
+ext = path.lower().rsplit('.', 1)[1]
+if ext == 'off':
+    V, F = c.read_off(path); assert len(V) == n and len(F) == r['output']['faces']; c.euler_ok(r, V, F)
+elif ext == 'obj':
+    V, F = c.read_obj(path); assert len(V) == n and len(F) == r['output']['faces']; c.euler_ok(r, V, F)
+elif ext == 'stl':   # binary STL: 80-byte header, facet count, 50 bytes a facet
+    data = open(path, 'rb').read()
+    assert struct.unpack_from('<I', data, 80)[0] == r['output']['faces'] and len(data) == 84 + 50 * r['output']['faces']
+elif ext == 'ply':   # any letter case: still with the per-face quality
+    header, e = c.read_ply(path)
+    assert 'property double G' in header and 'property double G_area' in header, header
+    assert len(e['vertex']) == n and len(e['face']) == r['output']['faces']
+elif ext == 'ts':
+    lines = open(path).read().split('\n')
+    assert lines[0].startswith('GOCAD TSurf'), lines[0]
+    assert sum(1 for l in lines if l.startswith('VRTX')) == n
+    assert sum(1 for l in lines if l.startswith('TRGL')) == r['output']['faces']
+EOF
+  fi
+done
+
+# other input formats, and a binary STL output read back as input
+for f in square.obj square.ply square.stl SQUARE.OFF out.stl; do
+  if succeeds "$f" --metric isotropic -n 30 --iterations 20 -o out.off --report report.json --quiet; then
+    pycheck "input $f is read" "$f" <<'EOF'
+import sys, check as c
+r = c.report('report.json')
+assert r['input']['path'] == sys.argv[1] and r['output']['vertices'] == 30, r
+if sys.argv[1] != 'out.stl': assert (r['input']['vertices'], r['input']['faces']) == (9, 8), r['input']
+EOF
+  fi
+done
+
+# polygons are triangulated with a warning (not under --quiet); repairs warn too
+if succeeds quads.off --metric isotropic -n 40 --iterations 20 -o out.off; then
+  check "quad input: a warning on stderr" grep -q "warning: quads\.off: 16 polygons triangulated (16 triangles added)" stderr.txt
+  check "quad input: the summary gives the triangulated input" grep -q "^input: *quads\.off (25 vertices, 32 faces)" stdout.txt
+fi
+succeeds quads.off --metric isotropic -n 40 --iterations 20 -o out.off --quiet && \
+  check "quad input under --quiet: no warning" [ ! -s stderr.txt ]
+succeeds bowtie.off --metric isotropic -n 20 --iterations 20 -o out.off && \
+  check "non-manifold vertex: split with a warning" grep -q "warning: bowtie\.off: the surface is not manifold at 1 vertex" stderr.txt
+succeeds sliver.off --metric isotropic -n 20 --iterations 20 -o out.off && \
+  check "degenerate triangle: removed with a warning" grep -q "warning: sliver\.off: removed 1 degenerate (zero area) triangle" stderr.txt
+
+# ------------------------------------------------------------------------------------
+# --seed, --threads, --iterations
+
+remesh cylinder.off -n 200 --iterations 15 --seed 5 --threads 1 -o a.off --report a.json --quiet
+remesh cylinder.off -n 200 --iterations 15 --seed 5 --threads 2 -o b.off --report b.json --quiet
+remesh cylinder.off -n 200 --iterations 15 --seed 6 --threads 2 -o c.off --report c.json --quiet
+check "--seed: equal seeds give equal meshes (with 1 or 2 threads)" cmp -s a.off b.off
+check "--seed: another seed gives another mesh" differ a.off c.off
+# 1 vs 2 threads on the large built-in input (parallel loops over its 81920 faces)
+remesh -n 400 --iterations 10 --threads 1 -o t1.off --report t1.json --quiet
+remesh -n 400 --iterations 10 --threads 2 -o t2.off --report t2.json --quiet
+check "--threads 1 and 2 give the same mesh" cmp -s t1.off t2.off
+pycheck "--threads, --seed: same report figures, the seed and threads recorded" <<'EOF'
+import check as c
+a, b, s = c.report('a.json'), c.report('b.json'), c.report('c.json')
+assert (a['parameters']['seed'], b['parameters']['seed'], s['parameters']['seed']) == (5, 5, 6)
+assert (a['parameters']['threads'], b['parameters']['threads']) == (1, 2)
+assert a['quality'] == b['quality'] and a['quality'] != s['quality']
+t1, t2 = c.report('t1.json'), c.report('t2.json')
+assert (t1['parameters']['threads'], t2['parameters']['threads']) == (1, 2)
+for k in ('quality', 'topology', 'hausdorff_percent_bbox_diagonal'):
+    assert t1[k] == t2[k], k
+assert (t1['output']['vertices'], t1['output']['faces']) == (t2['output']['vertices'], t2['output']['faces'])
+for k in ('iterations', 'energy_initial', 'energy_final', 'gradient_norm_final', 'converged'):
+    assert t1['optimization'][k] == t2['optimization'][k], k
+EOF
+succeeds square.off --metric isotropic -n 30 --iterations 5 --threads 0 -o out.off --report report.json --quiet && \
+  pycheck "--threads 0: all cores, recorded as a positive count" <<'EOF'
+import check as c
+assert c.report('report.json')['parameters']['threads'] >= 1
+EOF
+for k in 0 3 40; do
+  remesh cylinder.off -n 200 --iterations $k -o it$k.off --report it$k.json --quiet || bad "--iterations $k failed"
+done
+pycheck "--iterations: the report's iteration count follows it" <<'EOF'
+import check as c
+r0, r3, r40 = (c.report('it%d.json' % k) for k in (0, 3, 40))
+assert [r['parameters']['max_iterations'] for r in (r0, r3, r40)] == [0, 3, 40]
+assert r0['optimization']['iterations'] == 0 and r0['optimization']['energy_final'] == r0['optimization']['energy_initial']
+assert r3['optimization']['iterations'] == 3, r3['optimization']
+assert 3 < r40['optimization']['iterations'] <= 40, r40['optimization']
+assert r40['optimization']['energy_final'] < r3['optimization']['energy_final'] < r3['optimization']['energy_initial']
+assert r40['quality']['G_avg'] > r0['quality']['G_avg']
+EOF
+
+# ------------------------------------------------------------------------------------
+# --metric: each kind changes the mesh as documented
+
+for m in isotropic uniform:100,0,1 uniform:1,0,100 file:x100.txt file:x100_styled.txt; do
+  tag="$(echo "$m" | tr ':,.' '___')"
+  remesh square.off --metric "$m" -n 100 --iterations 30 -o "sq_$tag.off" --report "sq_$tag.json" --quiet \
+    || bad "--metric $m on the square failed: exit $?"
+done
+check "--metric file: comments, blank lines, tabs, CRLF and notations do not change the tensors" \
+      cmp -s sq_file_x100_txt.off sq_file_x100_styled_txt.off
+pycheck "--metric on the planar square: isotropic, uniform and file stretch the triangles as their tensor" <<'EOF'
+import check as c
+ratio = {}
+for tag in ('isotropic', 'uniform_100_0_1', 'uniform_1_0_100', 'file_x100_txt'):
+    r = c.report('sq_%s.json' % tag)
+    V, F = c.read_off('sq_%s.off' % tag)
+    assert len(V) == 100
+    ratio[tag] = c.extent_ratio(V, F, 0, (1,))     # x extent of the edges over their y extent
+assert 0.7 < ratio['isotropic'] < 1.4, ratio
+assert ratio['uniform_100_0_1'] < 0.25, ratio     # 10 times shorter along x
+assert ratio['uniform_1_0_100'] > 4, ratio        # 10 times shorter along y
+assert abs(ratio['file_x100_txt'] / ratio['uniform_100_0_1'] - 1) < 0.01, ratio
+assert c.report('sq_file_x100_txt.json')['parameters']['metric'] == 'file:x100.txt'
+EOF
+for m in isotropic curvature curvature:max_stretch=1 curvature:max_stretch=3 density file:cyl_z100.txt file:cyl_rank2.txt; do
+  tag="$(echo "$m" | tr ':=.' '___')"
+  remesh cylinder.off --metric "$m" -n 200 --iterations 30 -o "cy_$tag.off" --report "cy_$tag.json" --quiet \
+    || bad "--metric $m on the cylinder failed: exit $?"
+done
+pycheck "--metric on the cylinder: curvature stretches along the axis up to max_stretch, density does not" <<'EOF'
+import check as c
+ratio = {}
+for tag in ('isotropic', 'curvature', 'curvature_max_stretch_1', 'curvature_max_stretch_3', 'density',
+            'file_cyl_z100_txt', 'file_cyl_rank2_txt'):
+    r = c.report('cy_%s.json' % tag)
+    assert r['parameters']['metric'].replace(':', '_').replace('=', '_').replace('.', '_') == tag
+    assert (r['topology']['boundary_loops'], r['topology']['genus']) == (2, 0)
+    V, F = c.read_off('cy_%s.off' % tag)
+    assert len(V) == 200
+    ratio[tag] = c.extent_ratio(V, F, 2, (0, 1))   # extent along the axis z over the extent around it
+assert 0.7 < ratio['isotropic'] < 1.4, ratio
+assert 0.7 < ratio['curvature_max_stretch_1'] < 1.4, ratio   # stretch 1: isotropic
+assert 2.0 < ratio['curvature_max_stretch_3'] < 4.0, ratio   # K_min = 0: stretch clamped to 3
+assert ratio['curvature'] > 5, ratio                          # default clamp 10
+assert 0.7 < ratio['density'] < 1.4, ratio                    # isotropic (constant curvature)
+assert ratio['file_cyl_z100_txt'] < 0.25, ratio               # 10 times shorter along z
+assert ratio['file_cyl_rank2_txt'] < 0.8, ratio               # rank 2 (null along the normal): 2 times
+EOF
+for m in isotropic curvature curvature:max_stretch=1 density; do
+  tag="$(echo "$m" | tr ':=.' '___')"
+  remesh --metric "$m" -n 400 --iterations 30 -o "el_$tag.off" --report "el_$tag.json" --quiet \
+    || bad "--metric $m on the built-in ellipsoid failed: exit $?"
+done
+pycheck "--metric on the built-in ellipsoid: curvature elongates along x, density refines the tips" <<'EOF'
+import check as c
+ratio, tips = {}, {}
+for tag in ('isotropic', 'curvature', 'curvature_max_stretch_1', 'density'):
+    c.report('el_%s.json' % tag)
+    V, F = c.read_off('el_%s.off' % tag)
+    assert len(V) == 400
+    ratio[tag] = c.extent_ratio(V, F, 0, (1, 2), keep=lambda p: abs(p[0]) < 5)
+    tips[tag] = sum(1 for p in V if abs(p[0]) > 8) / len(V)
+assert 0.7 < ratio['isotropic'] < 1.4 and 0.7 < ratio['curvature_max_stretch_1'] < 1.4, ratio
+assert ratio['curvature'] > 5, ratio       # K_min = 0.01, K_max = 1 at the middle: stretch 10
+assert 0.7 < ratio['density'] < 1.4, ratio
+assert tips['density'] > 1.4 * tips['isotropic'], tips   # more vertices where the curvature is high
+EOF
+
+# other documented options: --kernel-width-factor, --force, --smoothing, --no-post-pass
+remesh cylinder.off -n 200 --iterations 15 -o base.off --report base.json --quiet
+for extra in "--kernel-width-factor 0.5" "--force eq24" "--force eq25" "--smoothing 0" "--smoothing 3" "--no-post-pass"; do
+  tag="$(echo "$extra" | tr -d ' -.')"
+  if remesh cylinder.off -n 200 --iterations 15 $extra -o "x_$tag.off" --report "x_$tag.json" --quiet; then
+    check "$extra changes the mesh" differ base.off "x_$tag.off"
+  else bad "$extra failed"
+  fi
+done
+pycheck "--kernel-width-factor, --force, --smoothing, --no-post-pass are recorded in the report" <<'EOF'
+import check as c
+b = c.report('base.json')
+assert (b['parameters']['force'], b['parameters']['post_pass'], b['parameters']['smoothing']) == ('eq21', True, 1)
+z = c.report('x_smoothing0.json')
+assert z['parameters']['smoothing'] == 0 and z['extraction']['smoothing_moves'] == 0 and b['extraction']['smoothing_moves'] > 0
+assert c.report('x_kernelwidthfactor05.json')['parameters']['kernel_width_factor'] == 0.5
+assert c.report('x_forceeq24.json')['parameters']['force'] == 'eq24'
+assert c.report('x_forceeq25.json')['parameters']['force'] == 'eq25'
+s = c.report('x_smoothing3.json')
+assert s['parameters']['smoothing'] == 3 and s['extraction']['smoothing_moves'] > 0
+n = c.report('x_nopostpass.json')
+assert n['parameters']['post_pass'] is False and n['extraction']['flips'] == 0 and b['extraction']['flips'] > 0
+EOF
+
+# ------------------------------------------------------------------------------------
+# outputs: an existing file is replaced whole, links are followed, sub-folders work
+
+echo "old content" > out.off
+mkdir -p sub && ln -s sub/real.off link.off
+if succeeds square.off --metric isotropic -n 30 --iterations 10 -o out.off --report sub/r.json --histogram link.off.svg --quiet; then
+  check "an existing output is replaced by the new mesh" [ "$(head -n 1 out.off)" = "OFF" ]
+  check "the report is written in a sub-folder" [ -s sub/r.json ]
+fi
+if succeeds square.off --metric isotropic -n 30 --iterations 10 -o link.off --quiet; then
+  check "an output through a symbolic link writes the linked file" eval '[ -L link.off ] && [ "$(head -n 1 sub/real.off)" = "OFF" ]'
+fi
+check "no temporary file left anywhere" [ -z "$(find . -name '.*tmp*')" ]
+
+# ------------------------------------------------------------------------------------
+# progress: on a terminal only (script gives the program a pseudo-terminal as stderr)
+
+if command -v script > /dev/null 2>&1 && script -qec true /dev/null > /dev/null 2>&1; then
+  script -qec "'$prog' cylinder.off -n 200 --iterations 20 -o out.off --report report.json > summary.txt" /dev/null \
+    > tty.txt 2>&1 < /dev/null
+  rc=$?
+  tr '\r' '\n' < tty.txt > progress.txt
+  check "progress run on a terminal: exit 0 (got $rc)" [ "$rc" -eq 0 ]
+  for w in "^\[load\] elapsed [0-9.]+ s" "^\[metric\] elapsed" "^\[initialize\] elapsed" \
+           "^\[optimize\] iteration +[0-9]+/20 +energy [0-9.e+-]+ +\|gradient\| [0-9.e+-]+ +elapsed [0-9.]+ s +remaining <= [0-9.]+ s" \
+           "^\[extract\] elapsed" "^\[quality\] elapsed" "^\[write\] elapsed"; do
+    check "progress on a terminal shows '$w'" grep -Eq -- "$w" progress.txt
+  done
+  check "progress: the summary still goes to stdout" grep -q "^output: *out\.off (200 vertices" summary.txt
+  check "progress: not on stdout" eval '! grep -q "elapsed" summary.txt'
+  script -qec "'$prog' cylinder.off -n 200 --iterations 20 -o out.off --quiet" /dev/null > tty.txt 2>&1 < /dev/null
+  check "--quiet on a terminal: nothing at all" [ ! -s tty.txt ]
+  script -qec "'$prog' cylinder.off -n 200 --iterations 20 -o out.off --metric file:nan.txt > summary.txt" /dev/null \
+    > tty.txt 2>&1 < /dev/null
+  rc=$?
+  check "an error on a terminal: exit 3 (got $rc)" [ "$rc" -eq 3 ]
+  tr '\r' '\n' < tty.txt > progress.txt
+  check "an error on a terminal: the error on a line of its own" grep -q "^anisotropic_remesh: error: nan\.txt:" progress.txt
+  succeeds cylinder.off -n 200 --iterations 20 -o out.off
+  check "no progress when stderr is not a terminal" [ ! -s stderr.txt ]
+else
+  skip "progress display (no working 'script' command to provide a terminal)"
+fi
+
+for f in square.off cylinder.off quads.off x100.txt cyl_rank2.txt; do
+  check "the input $f was never modified" cmp -s "$f" "pristine/$f"
+done
+
+echo "$pass passed, $fail failed, $skipped skipped in $((SECONDS - started)) s"
 [ "$fail" -eq 0 ]

@@ -10,7 +10,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <CGAL/Anisotropic_particle_remesher.h>
 #include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
+#include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Function_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Per_vertex_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Triangle_mesh_surface_traits.h>
@@ -693,6 +695,32 @@ TEST(Dual, LargeCyclideTiming)
   expect_valid_dual(in, traits, out, s.points.size());
   EXPECT_EQ(num_faces(out), 2 * num_vertices(out));
   EXPECT_LT(total, 5.0);   // loose: the test machine is shared
+}
+
+// The 2014 follow-up paper reports non-manifold vertices and edges from the 2013 method
+// on a Dupin cyclide whose two sheets come close to each other; here the whole pipeline
+// (exact curvature metric, optimization, extraction) must give a valid torus whose
+// triangles all agree with the input normals.
+TEST(Dual, CyclideWithCloseSheets)
+{
+  Mesh in;
+  const auto curvatures = APR::make_dupin_cyclide(in, APR::dupin_cyclide_close_sheets_parameters(), 240, 240);
+  APR::Curvature_metric_options co;
+  co.max_stretch = 0.0;
+  co.floor_fraction = 0.0;
+  co.smoothing_iterations = 0;
+  const auto metric = APR::make_curvature_metric_field(in, curvatures, co);
+  typedef std::remove_const_t<decltype(metric)> Metric;
+  CGAL::Anisotropic_particle_remesher<Mesh, Metric> r(in, metric);
+  r.initialize_particles(3000, CGAL::parameters::random_seed(1));
+  r.optimize(CGAL::parameters::number_of_iterations(40));
+  Mesh out;
+  const auto st = r.extract_mesh(out);
+  report("close-sheets cyclide, 3000 particles", st, num_vertices(out));
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(in, Traits(in), out, num_vertices(out));
+  EXPECT_EQ(st.inserted_particles, 0u);
+  EXPECT_EQ(num_faces(out), 2 * num_vertices(out));   // genus 1: V - E + F = 0
 }
 
 } // namespace

@@ -417,6 +417,11 @@ TEST_F(Input, ObjWithBadIndexOrCoordinate)
   const std::string e = error_of([&] { APR::read_input_mesh(idx, tm, w); });
   EXPECT_CONTAINS(e, idx + ":6:");
   EXPECT_CONTAINS(e, "'7'");
+  // one past the last vertex: CGAL's reader accepts the file, the line is found after
+  const std::string next = write("next.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
+  const std::string x = error_of([&] { APR::read_input_mesh(next, tm, w); });
+  EXPECT_CONTAINS(x, next + ":4:");
+  EXPECT_CONTAINS(x, "'4'");
   const std::string nan = write("nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n");
   const std::string n = error_of([&] { APR::read_input_mesh(nan, tm, w); });
   EXPECT_CONTAINS(n, nan + ":2:");

@@ -16,7 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -36,9 +39,61 @@ struct Output_error : std::runtime_error
   explicit Output_error(const std::string& w) : std::runtime_error(w) {}
 };
 
+// "cannot write WHAT 'PATH'", with the reason errno gives, if any (set errno to 0 first)
+inline Output_error write_failure(const std::string& what, const std::string& path)
+{
+  return Output_error("cannot write " + what + " '" + path + "'"
+                      + (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
+}
+
 inline void warn(const Options& opt, const std::string& w)
 {
   if(!opt.quiet) std::cerr << "anisotropic_remesh: warning: " << w << std::endl;
+}
+
+// Checks, before the run, that `target` can be written: its folder exists and is
+// writable, and it is not a folder or a special file (renaming onto /dev/null would
+// replace the device).  A typo in a path then costs no run.
+inline void check_writable(const std::string& option, const std::string& target)
+{
+  namespace fs = std::filesystem;
+  const fs::path t(target);
+  const fs::path dir = t.has_parent_path() ? t.parent_path() : fs::path(".");
+  const std::string what = "cannot write " + option + " '" + target + "': ";
+  std::error_code ec;
+  if(!fs::exists(dir, ec))
+    throw Output_error(what + "folder '" + dir.string() + "' does not exist");
+  if(!fs::is_directory(dir, ec))
+    throw Output_error(what + "'" + dir.string() + "' is not a folder");
+  if(fs::is_directory(t, ec))
+    throw Output_error(what + "it is a folder");
+  if(fs::exists(t, ec) && !fs::is_regular_file(t, ec))
+    throw Output_error(what + "it is not a regular file");
+  if(::access(dir.c_str(), W_OK) != 0)
+    throw Output_error(what + "folder '" + dir.string() + "' is not writable");
+}
+
+// Checks every output path of `opt` (check_writable()) and that none is the input mesh
+// or the metric file, so that no input is ever overwritten.
+inline void check_output_paths(const Options& opt)
+{
+  namespace fs = std::filesystem;
+  std::vector<std::string> inputs;
+  if(!opt.input.empty()) inputs.push_back(opt.input);
+  if(opt.metric.kind == Metric_spec::FILE) inputs.push_back(opt.metric.argument);
+  const std::pair<const char*, std::string> outputs[] = {
+    {"the output mesh", opt.output}, {"the report", opt.report}, {"the SVG picture", opt.svg},
+    {"the histogram", opt.histogram}};
+  for(const auto& o : outputs)
+  {
+    if(o.second.empty()) continue;
+    std::error_code ec;
+    for(const std::string& in : inputs)
+      if(fs::exists(o.second, ec) && fs::equivalent(in, o.second, ec))
+        throw Output_error(std::string(o.first) + " '" + o.second + "' is the input file '" + in
+                           + "': refusing to overwrite it");
+    check_writable(o.first, o.second);
+  }
 }
 
 // Files written under temporary names, renamed by commit(), removed otherwise.
@@ -47,28 +102,44 @@ class Staged_files
 public:
   ~Staged_files() { for(const auto& f : m_files) std::remove(f.first.c_str()); }
 
-  // a temporary path next to `target` with the same extension (writers choose the
-  // format by extension)
+  // a temporary path next to `target` (next to the file it links to, for a symbolic
+  // link) with the same extension (writers choose the format by extension)
   std::string stage(const std::string& target)
   {
     namespace fs = std::filesystem;
-    const fs::path t(target);
-    const fs::path dir = t.has_parent_path() ? t.parent_path() : fs::path(".");
     std::error_code ec;
+    fs::path t(target);
+    for(int links = 0; links < 40 && fs::is_symlink(t, ec); ++links)
+    {
+      const fs::path to = fs::read_symlink(t, ec);
+      t = to.is_absolute() ? to : t.parent_path() / to;
+    }
+    const fs::path dir = t.has_parent_path() ? t.parent_path() : fs::path(".");
     if(!fs::is_directory(dir, ec))
       throw Output_error("cannot write '" + target + "': folder '" + dir.string() + "' does not exist");
     if(fs::is_directory(t, ec))
       throw Output_error("cannot write '" + target + "': it is a folder");
+    if(fs::exists(t, ec) && !fs::is_regular_file(t, ec))
+      throw Output_error("cannot write '" + target + "': it is not a regular file");
     const fs::path tmp = dir / ("." + t.stem().string() + ".tmp" + std::to_string(::getpid()) + t.extension().string());
-    m_files.emplace_back(tmp.string(), target);
+    m_files.emplace_back(tmp.string(), t.string());
     return tmp.string();
   }
 
+  // Renames every staged file to its target.  If one rename fails, the targets renamed
+  // so far are removed too, so that the outputs appear all together or not at all.
   void commit()
   {
-    for(const auto& f : m_files)
-      if(std::rename(f.first.c_str(), f.second.c_str()) != 0)
-        throw Output_error("cannot rename '" + f.first + "' to '" + f.second + "'");
+    for(std::size_t i = 0; i < m_files.size(); ++i)
+      if(std::rename(m_files[i].first.c_str(), m_files[i].second.c_str()) != 0)
+      {
+        const std::string error = std::strerror(errno);
+        for(std::size_t j = 0; j < i; ++j)
+          std::remove(m_files[j].second.c_str());
+        m_files.erase(m_files.begin(), m_files.begin() + std::ptrdiff_t(i));
+        throw Output_error("cannot rename '" + m_files[0].first + "' to '" + m_files[0].second + "' ("
+                           + error + ")");
+      }
     m_files.clear();
   }
 
@@ -157,11 +228,8 @@ template <typename Mesh>
 void write_outputs(Mesh& output, Report& report, const Options& opt)
 {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  if(!opt.input.empty() && fs::exists(opt.output, ec) && fs::equivalent(opt.input, opt.output, ec))
-    throw Output_error("the output '" + opt.output + "' is the input file: refusing to overwrite it");
-
-  const std::string ext = fs::path(opt.output).extension().string();
+  std::string ext = fs::path(opt.output).extension().string();
+  for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if(ext == ".ply")
   {
     auto G = output.template add_property_map<typename Mesh::Face_index, double>("f:G", 0.0).first;
@@ -175,13 +243,15 @@ void write_outputs(Mesh& output, Report& report, const Options& opt)
     }
   }
   const std::string tmp = report.staged.stage(opt.output);
+  errno = 0;
   if(!CGAL::IO::write_polygon_mesh(tmp, output, CGAL::parameters::stream_precision(17)))
-    throw Output_error("cannot write the output mesh '" + opt.output + "' (unknown extension '" + ext +
-                       "' or unwritable folder; use .off, .obj, .ply or .stl)");
-  if(!opt.histogram.empty())
-    svg::write_histogram(report.staged.stage(opt.histogram), report.quality);
-  if(!opt.svg.empty())
-    svg::write_planar_mesh(report.staged.stage(opt.svg), output, report.quality);
+    throw write_failure("the output mesh", opt.output);
+  errno = 0;
+  if(!opt.histogram.empty() && !svg::write_histogram(report.staged.stage(opt.histogram), report.quality))
+    throw write_failure("the histogram", opt.histogram);
+  errno = 0;
+  if(!opt.svg.empty() && !svg::write_planar_mesh(report.staged.stage(opt.svg), output, report.quality))
+    throw write_failure("the SVG picture", opt.svg);
 }
 
 // Writes the report, renames every staged file, prints the summary.
@@ -190,10 +260,12 @@ inline void finish(Report& report, const Options& opt)
   if(!opt.report.empty())
   {
     const std::string tmp = report.staged.stage(opt.report);
+    errno = 0;
     std::ofstream os(tmp);
     os << report.to_json().dump(2) << '\n';
-    if(!os.good())
-      throw Output_error("cannot write the report '" + opt.report + "'");
+    os.close();
+    if(os.fail())
+      throw write_failure("the report", opt.report);
   }
   report.staged.commit();
   if(opt.quiet) return;
@@ -201,10 +273,12 @@ inline void finish(Report& report, const Options& opt)
   std::cout << "input:   " << (opt.input.empty() ? std::string("built-in ellipsoid (10,1,1)") : opt.input)
             << " (" << report.input_vertices << " vertices, " << report.input_faces << " faces)\n"
             << "target:  " << opt.vertices << " vertices, metric " << opt.metric.text << ", "
-            << report.optimization.value("iterations", 0) << " iterations\n"
+            << report.optimization.value("iterations", 0) << " iterations (at most " << opt.iterations << ")\n"
             << "output:  " << opt.output << " (" << report.output_vertices << " vertices, "
             << report.output_faces << " faces)\n";
   if(!opt.report.empty()) std::cout << "report:  " << opt.report << "\n";
+  if(!opt.svg.empty()) std::cout << "picture: " << opt.svg << "\n";
+  if(!opt.histogram.empty()) std::cout << "angles:  " << opt.histogram << "\n";
   std::printf("quality: G_min %.4f  G_avg %.4f  theta_min %.2f  theta_avg %.2f  <30deg %.4f%%  "
               "G_area std %.4f  Hausdorff %.5f%% of bbox diagonal\n",
               q.G_min, q.G_avg, q.theta_min_deg, q.theta_avg_deg, q.percent_min_angle_below_30,

@@ -4,12 +4,19 @@
 #ifndef APR_CLI_PROGRAM_OPTIONS_H
 #define APR_CLI_PROGRAM_OPTIONS_H
 
+#include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
+
 #include <boost/program_options.hpp>
 
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -42,7 +49,7 @@ struct Options
   double kernel_width_factor = 0.3;
   std::string force = "eq21";
   bool post_pass = true;
-  unsigned int smoothing = 0;
+  unsigned int smoothing = 1;
 };
 
 struct Usage_error : std::runtime_error
@@ -57,6 +64,41 @@ inline double parse_positive(const std::string& s, const std::string& what)
   if(s.empty() || *end != '\0' || !std::isfinite(v) || !(v > 0.0))
     throw Usage_error(what + " must be a positive number, got '" + s + "'");
   return v;
+}
+
+// Parses a whole decimal integer (no sign, no blank) between `min` and `max`: a negative
+// value is an error, not a huge unsigned one.
+inline unsigned long long parse_integer(const std::string& s, const std::string& option,
+                                        unsigned long long min, unsigned long long max,
+                                        const std::string& expected)
+{
+  unsigned long long v = 0;
+  const char* end = s.data() + s.size();
+  const std::from_chars_result r = std::from_chars(s.data(), end, v);
+  if(s.empty() || r.ptr != end || r.ec != std::errc() || v < min || v > max)
+    throw Usage_error(option + " must be " + expected + ", got '" + s + "'");
+  return v;
+}
+
+// The syntax of `uniform:...`: 3 or 6 comma-separated finite numbers.  Whether the
+// tensor suits the input (planar or not, positive definite) is checked once the input
+// is read, by parse_uniform_metric_spec().
+inline void check_uniform_metric_syntax(const std::string& s, const std::string& values)
+{
+  std::vector<std::string> fields(1);
+  for(char c : values)
+  {
+    if(c == ',') fields.emplace_back();
+    else if(c != ' ' && c != '\t') fields.back() += c;
+  }
+  if(fields.size() != 3 && fields.size() != 6)
+    throw Usage_error("--metric '" + s + "': expected 6 comma-separated values m00,m01,m02,m11,m12,m22 "
+                      "(or 3, m00,m01,m11, for a planar domain), got " + std::to_string(fields.size()));
+  double v;
+  for(std::size_t i = 0; i < fields.size(); ++i)
+    if(!internal::parse_finite_number(fields[i], v))
+      throw Usage_error("--metric '" + s + "': value " + std::to_string(i + 1) + " is not a finite number: '"
+                        + fields[i] + "'");
 }
 
 inline Metric_spec parse_metric_spec(const std::string& s)
@@ -77,7 +119,11 @@ inline Metric_spec parse_metric_spec(const std::string& s)
     if(m.max_stretch < 1.0)
       throw Usage_error("--metric curvature:max_stretch must be at least 1, got '" + rest.substr(12) + "'");
   }
-  else if(starts("uniform:")) { m.kind = Metric_spec::UNIFORM; m.argument = s.substr(8); }
+  else if(starts("uniform:"))
+  {
+    m.kind = Metric_spec::UNIFORM; m.argument = s.substr(8);
+    check_uniform_metric_syntax(s, m.argument);
+  }
   else if(starts("file:"))
   {
     m.kind = Metric_spec::FILE; m.argument = s.substr(5);
@@ -90,15 +136,51 @@ inline Metric_spec parse_metric_spec(const std::string& s)
   return m;
 }
 
+// The mesh formats CGAL::IO::write_polygon_mesh() writes, by extension (any letter case).
+inline bool is_mesh_output_extension(std::string ext)
+{
+  for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".ts";
+}
+
+// `path` with its extension replaced by `ext`
+inline std::string with_extension(const std::string& path, const std::string& ext)
+{
+  return std::filesystem::path(path).replace_extension(ext).string();
+}
+
+// The end of --help: the metrics, examples and exit codes.
 inline const char* usage_examples()
 {
-  return "Examples:\n"
-         "  anisotropic_remesh                      remesh the built-in ellipsoid (10,1,1), 8000 vertices\n"
+  return "Metrics (--metric):\n"
+         "  isotropic                  the Euclidean metric\n"
+         "  uniform:m00,m01,m02,m11,m12,m22\n"
+         "                             one tensor everywhere (planar: uniform:m00,m01,m11)\n"
+         "  file:PATH                  one tensor per input vertex, a line each:\n"
+         "                             m00 m01 m02 m11 m12 m22 (planar: m00 m01 m11)\n"
+         "  curvature[:max_stretch=R]  Eq. 30 from the principal curvatures, stretch\n"
+         "                             clamped to R (default 10)\n"
+         "  density                    isotropic, graded by the curvature (Eq. 3)\n"
+         "  6d:S                       6D curvature-adaptive embedding (Sec. 4.4):\n"
+         "                             not available yet\n"
+         "\n"
+         "Examples:\n"
+         "  anisotropic_remesh                      remesh the built-in ellipsoid (10,1,1), 8000 vertices,\n"
+         "                                          into ellipsoid_remeshed.off and ellipsoid_remeshed.json\n"
          "  anisotropic_remesh bunny.off -n 5000 --metric curvature:max_stretch=6 -o out.ply --report r.json\n"
          "  anisotropic_remesh square.off --metric uniform:100,0,1 --svg square.svg\n"
          "  anisotropic_remesh head.obj --metric density -n 10000 --histogram angles.svg\n"
          "  anisotropic_remesh part.off --metric file:part_metric.txt --threads 1 --seed 3\n"
-         "Exit codes: 0 success, 2 bad command line, 3 bad input, 4 no valid mesh produced.\n";
+         "\n"
+         "Exit codes: 0 success, 2 bad command line, 3 bad input (unreadable, invalid or unsupported\n"
+         "mesh, bad metric file, impossible request, unwritable output), 4 no valid mesh produced.\n";
+}
+
+// Prints a command-line error on one line of stderr; returns the exit code 2.
+inline int usage_error(const std::string& what)
+{
+  std::cerr << "anisotropic_remesh: error: " << what << " (see anisotropic_remesh --help)" << std::endl;
+  return 2;
 }
 
 // Returns -1 to go on, or the exit code to return (0 after --help, 2 on an error).
@@ -108,29 +190,31 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
   po::options_description desc("Usage: anisotropic_remesh [INPUT] [options]\n\n"
     "Particle-based anisotropic remeshing (Zhong et al. 2013) of a triangulated surface or\n"
     "planar domain (all z = 0) under a Riemannian metric, with a target vertex count.\n"
-    "Without INPUT: the built-in ellipsoid (10,1,1) with its exact curvature metric.\n\nOptions");
-  std::string metric = "curvature";
+    "INPUT: .off .obj .ply .stl .ts; polygons are triangulated (with a warning).\n"
+    "Without INPUT: the built-in ellipsoid (10,1,1) with its exact curvature metric, and the\n"
+    "report is written next to the output mesh unless --report is given.\n\nOptions");
+  std::string metric = "curvature", vertices = "8000", iterations = "100", seed = "0", threads = "0",
+              smoothing = "1";
   desc.add_options()
     ("help,h", "print this help and exit")
-    ("output,o", po::value<std::string>(&opt.output), "output mesh (.off .obj .ply .stl; .ply carries per-face G, G_area); "
+    ("output,o", po::value<std::string>(&opt.output), "output mesh, format by extension (.off .obj .ply .stl .ts; "
+                                                      ".ply carries per-face G, G_area and a color); "
                                                       "default: <input name>_remeshed.off")
-    ("vertices,n", po::value<std::size_t>(&opt.vertices)->default_value(8000), "target number of output vertices")
-    ("metric", po::value<std::string>(&metric)->default_value("curvature"),
-     "isotropic | uniform:m00,m01,m02,m11,m12,m22 (planar: m00,m01,m11) | file:PATH | "
-     "curvature[:max_stretch=R] (default R = 10) | density | 6d:S")
-    ("iterations", po::value<unsigned int>(&opt.iterations)->default_value(100), "maximum number of optimizer iterations")
-    ("seed", po::value<unsigned int>(&opt.seed)->default_value(0), "random seed of the initialization")
-    ("threads", po::value<int>(&opt.threads)->default_value(0), "worker threads (0: all cores)")
+    ("vertices,n", po::value<std::string>(&vertices)->default_value(vertices), "target number of output vertices")
+    ("metric", po::value<std::string>(&metric)->default_value("curvature"), "the metric: see Metrics below")
+    ("iterations", po::value<std::string>(&iterations)->default_value(iterations), "maximum number of optimizer iterations")
+    ("seed", po::value<std::string>(&seed)->default_value(seed), "random seed of the initialization")
+    ("threads", po::value<std::string>(&threads)->default_value(threads), "worker threads (0: all cores)")
     ("report", po::value<std::string>(&opt.report), "write the JSON report to this file")
     ("svg", po::value<std::string>(&opt.svg), "planar domains: SVG picture of the mesh colored by quality")
     ("histogram", po::value<std::string>(&opt.histogram), "SVG plot of the angle histogram")
-    ("quiet", po::bool_switch(&opt.quiet), "no progress display and no summary")
-    ("kernel-width-factor", po::value<double>(&opt.kernel_width_factor)->default_value(0.3),
+    ("quiet", po::bool_switch(&opt.quiet), "no progress display, no warnings and no summary")
+    ("kernel-width-factor", po::value<double>(&opt.kernel_width_factor)->default_value(0.3, "0.3"),
      "c_sigma in sigma = c_sigma sqrt(embedded area / n) (Sec. 4.1)")
     ("force", po::value<std::string>(&opt.force)->default_value("eq21"),
      "eq21 (the paper's force), eq24 (ASPH) or eq25 (Sec. 3.3)")
-    ("smoothing", po::value<unsigned int>(&opt.smoothing)->default_value(0),
-     "guarded metric smoothing steps after the flips (higher minimal angles, less even areas)")
+    ("smoothing", po::value<std::string>(&smoothing)->default_value(smoothing),
+     "guarded metric smoothing steps after the flips (higher G and angles, slightly less even areas)")
     ("no-post-pass", "skip the metric edge flips and smoothing after the dual");
   po::options_description hidden;
   hidden.add_options()("input", po::value<std::string>(&opt.input));
@@ -148,26 +232,36 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
       return 0;
     }
     po::notify(vm);
+    const unsigned long long uint_max = std::numeric_limits<unsigned int>::max();
+    opt.vertices = std::size_t(parse_integer(vertices, "--vertices", 3, std::numeric_limits<std::size_t>::max(),
+                                             "an integer of at least 3"));
+    opt.iterations = static_cast<unsigned int>(parse_integer(iterations, "--iterations", 0, uint_max,
+                                                             "a non-negative integer"));
+    opt.seed = static_cast<unsigned int>(parse_integer(seed, "--seed", 0, uint_max,
+                                                       "an integer between 0 and " + std::to_string(uint_max)));
+    opt.threads = static_cast<int>(parse_integer(threads, "--threads", 0, 1024,
+                                                 "0 (all cores) or a number of threads up to 1024"));
+    opt.smoothing = static_cast<unsigned int>(parse_integer(smoothing, "--smoothing", 0, 1000,
+                                                            "an integer between 0 and 1000"));
     opt.metric = parse_metric_spec(metric);
     opt.post_pass = vm.count("no-post-pass") == 0;
-    if(opt.vertices < 3)
-      throw Usage_error("--vertices must be at least 3, got " + std::to_string(opt.vertices));
-    if(opt.threads < 0)
-      throw Usage_error("--threads must be 0 (all cores) or positive");
     if(!(opt.kernel_width_factor > 0.0) || !std::isfinite(opt.kernel_width_factor))
       throw Usage_error("--kernel-width-factor must be a positive number");
     if(opt.force != "eq21" && opt.force != "eq24" && opt.force != "eq25")
       throw Usage_error("--force must be eq21, eq24 or eq25, got '" + opt.force + "'");
+    if(vm.count("input") && opt.input.empty())
+      throw Usage_error("the input file name is empty");
+    for(const char* o : {"output", "report", "svg", "histogram"})
+      if(vm.count(o) && vm[o].as<std::string>().empty())
+        throw Usage_error(std::string("--") + o + " needs a file name");
   }
   catch(const po::error& e)
   {
-    std::cerr << "anisotropic_remesh: error: " << e.what() << "\n(see anisotropic_remesh --help)" << std::endl;
-    return 2;
+    return usage_error(e.what());
   }
   catch(const Usage_error& e)
   {
-    std::cerr << "anisotropic_remesh: error: " << e.what() << "\n(see anisotropic_remesh --help)" << std::endl;
-    return 2;
+    return usage_error(e.what());
   }
   if(opt.output.empty())
   {
@@ -179,6 +273,22 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     }
     opt.output = stem + "_remeshed.off";
   }
+  const std::string ext = std::filesystem::path(opt.output).extension().string();
+  if(!is_mesh_output_extension(ext))
+    return usage_error("--output '" + opt.output + "': " + (ext.empty() ? std::string("no extension")
+                       : "unknown mesh format '" + ext + "'") + " (use .off, .obj, .ply, .stl or .ts)");
+  if(opt.input.empty() && opt.report.empty()) // the main job says what it did
+    opt.report = with_extension(opt.output, ".json");
+  // two outputs under one name: the later rename would silently replace the former
+  const std::vector<std::pair<const char*, std::string> > outputs = {
+    {"--output", opt.output}, {"--report", opt.report}, {"--svg", opt.svg}, {"--histogram", opt.histogram}};
+  for(std::size_t i = 0; i < outputs.size(); ++i)
+    for(std::size_t j = i + 1; j < outputs.size(); ++j)
+      if(!outputs[i].second.empty() && !outputs[j].second.empty()
+         && std::filesystem::absolute(outputs[i].second).lexically_normal()
+              == std::filesystem::absolute(outputs[j].second).lexically_normal())
+        return usage_error(std::string(outputs[i].first) + " and " + outputs[j].first + " name the same file '"
+                           + outputs[j].second + "'");
   opt.show_progress = !opt.quiet && isatty(STDERR_FILENO);
   return -1;
 }

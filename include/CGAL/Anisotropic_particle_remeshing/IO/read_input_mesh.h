@@ -52,6 +52,7 @@ constexpr std::size_t maximal_number_of_vertices = 20000000;
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 /// Checks a requested number of output vertices.
+/// \param n the requested number
 /// \throws Bad_input_error if `n < 3` or `n > maximal_number_of_vertices`
 inline void check_vertex_count(std::size_t n)
 {
@@ -79,6 +80,11 @@ struct Input_vertex_origin
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 /// Reorders per-file-vertex values (`number_of_file_vertices` of them) into mesh
 /// vertex order: `result[i] = per_file_vertex[origin.file_vertex[i]]`.
+/// \tparam T the value type
+/// \tparam Allocator the allocator of the vectors
+/// \param per_file_vertex one value per vertex of the file, in file order
+/// \param origin as filled by `read_input_mesh()`
+/// \return one value per mesh vertex, in the order of the vertex indices
 template <typename T, typename Allocator>
 std::vector<T, Allocator> to_mesh_vertex_order(const std::vector<T, Allocator>& per_file_vertex,
                                                const Input_vertex_origin& origin)
@@ -140,6 +146,12 @@ void read_input_mesh(const std::string& path,
 /// it to mesh vertex order with `origin` (null: the file order is the mesh order) and
 /// validates it with `validate_metric_tensors()`.  A point that appears several times
 /// in the mesh file takes the tensor of its first occurrence.
+/// \tparam TriangleMesh as for `read_input_mesh()`
+/// \param path the metric file
+/// \param tm the mesh read by `read_input_mesh()`
+/// \param origin as filled by `read_input_mesh()`, or null
+/// \param planar whether `tm` is a planar domain (3 values per line allowed)
+/// \return one tensor per mesh vertex, in the order of the vertex indices
 /// \throws Bad_input_error naming the metric file and the line of the problem
 template <typename TriangleMesh>
 Metric_tensor_vector read_metric_file_for_mesh(const std::string& path,
@@ -382,6 +394,16 @@ inline void diagnose_text_obj(const std::string& path)
   }
 }
 
+// For text OFF and OBJ files: finds the first line that does not follow the format
+// and throws with its number.  Returns if it finds none (or for other formats).
+inline void diagnose_text_file(const std::string& path, const std::string& ext)
+{
+  if(ext == "off")
+    diagnose_text_off(path);
+  if(ext == "obj")
+    diagnose_text_obj(path);
+}
+
 // Reads the soup; throws with the best message available when the reader fails.
 template <typename Point>
 void read_soup(const std::string& path, const std::string& ext, std::vector<Point>& points,
@@ -403,16 +425,15 @@ void read_soup(const std::string& path, const std::string& ext, std::vector<Poin
   }
   if(ok)
     return;
-  if(ext == "off")
-    diagnose_text_off(path);
-  if(ext == "obj")
-    diagnose_text_obj(path);
+  diagnose_text_file(path, ext);
   throw Bad_input_error(path + ": cannot read the file as " + mesh_format_name(ext)
                         + ": malformed, truncated or unsupported content" + reason);
 }
 
+// Checks what CGAL's reader accepted: finite coordinates, face indices in range.  A
+// problem in a text OFF or OBJ file is reported with its line (diagnose_text_file()).
 template <typename Point>
-void check_soup(const std::string& path, const std::vector<Point>& points,
+void check_soup(const std::string& path, const std::string& ext, const std::vector<Point>& points,
                 const std::vector<std::vector<std::size_t> >& polygons)
 {
   for(std::size_t i = 0; i < points.size(); ++i)
@@ -420,15 +441,21 @@ void check_soup(const std::string& path, const std::vector<Point>& points,
     const Point& p = points[i];
     if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y()))
        || !std::isfinite(CGAL::to_double(p.z())))
+    {
+      diagnose_text_file(path, ext);
       throw Bad_input_error(path + ": vertex " + std::to_string(i)
                             + " has a coordinate that is not a finite number");
+    }
   }
   for(std::size_t f = 0; f < polygons.size(); ++f)
     for(std::size_t v : polygons[f])
       if(v >= points.size())
+      {
+        diagnose_text_file(path, ext);
         throw Bad_input_error(path + ": face " + std::to_string(f) + " refers to vertex "
                               + std::to_string(v) + " but the file has "
                               + count_of(points.size(), "vertex"));
+      }
 }
 
 // repair_polygon_soup() returns nothing; its steps (CGAL 5.5.1, repair_polygon_soup.h,
@@ -708,7 +735,7 @@ void read_input_mesh(const std::string& path,
   std::vector<Point> points;
   std::vector<std::vector<std::size_t> > polygons;
   internal::read_soup(path, ext, points, polygons);
-  internal::check_soup(path, points, polygons);
+  internal::check_soup(path, ext, points, polygons);
   const std::size_t file_vertices = points.size(), file_polygons = polygons.size();
   const std::vector<Point> file_points = points;
   const internal::File_vertex_lookup<Point> file_vertex(file_points);

@@ -38,7 +38,7 @@ typedef std::vector<Eigen::Matrix3d, Eigen::aligned_allocator<Eigen::Matrix3d> >
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 /// A tensor is accepted as positive definite in a plane when its smaller eigenvalue
-/// in that plane exceeds this fraction of the larger one (FORMATS.md, section 1).
+/// in that plane exceeds this fraction of the larger one (the format of the user manual, \ref aprSubsecMetricFile).
 constexpr double metric_positivity_tolerance = 1e-12;
 
 namespace internal {
@@ -237,7 +237,7 @@ inline std::size_t count_remaining_tensor_lines(std::istream& in)
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
-/// Reads a per-vertex metric file (FORMATS.md, section 1): one tensor line per vertex,
+/// Reads a per-vertex metric file (the format of the user manual, \ref aprSubsecMetricFile): one tensor line per vertex,
 /// `m00 m01 m02 m11 m12 m22` for surfaces, `m00 m01 m11` for planar domains (lifted to a
 /// 3x3 tensor null along z); values separated by spaces or tabs, in decimal or
 /// scientific notation; empty lines and lines starting with `#` ignored.
@@ -330,6 +330,9 @@ void validate_metric_tensors(const TriangleMesh& tm,
 ///   the plane orthogonal to +z) must be positive definite; the result is that block
 ///   lifted to a tensor null along z (m02, m12, m22 are not used on a planar domain).
 ///
+/// \param spec the specification, e.g. `uniform:4,0,0,1,0,1`
+/// \param planar whether the input is a planar domain
+/// \return the tensor, a symmetric 3x3 matrix
 /// \throws Bad_input_error naming the specification and the problem
 inline Eigen::Matrix3d parse_uniform_metric_spec(const std::string& spec, bool planar);
 
