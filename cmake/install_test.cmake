@@ -47,10 +47,12 @@ endif()
 apr_step(install ${CMAKE_COMMAND} --install ${APR_BUILD_DIR} --prefix ${prefix} ${config_args})
 
 # 2. the installed tree holds the headers and the package configuration
-set(header ${prefix}/include/CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h)
-if(NOT EXISTS ${header})
-  message(FATAL_ERROR "install test: ${header} was not installed")
-endif()
+foreach(header CGAL/Anisotropic_particle_remesher.h
+               CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h)
+  if(NOT EXISTS ${prefix}/include/${header})
+    message(FATAL_ERROR "install test: ${prefix}/include/${header} was not installed")
+  endif()
+endforeach()
 file(GLOB_RECURSE config_files ${prefix}/*/Anisotropic_particle_remeshingConfig.cmake)
 file(GLOB_RECURSE version_files ${prefix}/*/Anisotropic_particle_remeshingConfigVersion.cmake)
 file(GLOB_RECURSE target_files ${prefix}/*/Anisotropic_particle_remeshingTargets.cmake)

@@ -25,6 +25,9 @@ message(STATUS "Anisotropic_particle_remeshing ${Anisotropic_particle_remeshing_
 
 add_executable(apr_find_package_consumer main.cpp)
 target_link_libraries(apr_find_package_consumer PRIVATE CGAL::Anisotropic_particle_remeshing)
+# main.cpp checks that TBB support reached it if the package was built with TBB.
+target_compile_definitions(apr_find_package_consumer PRIVATE
+  APR_EXPECT_TBB=$<BOOL:${APR_LINKED_WITH_TBB}>)
 # A fixed location for single- and multi-configuration generators alike.
 set_target_properties(apr_find_package_consumer PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY $<1:${CMAKE_BINARY_DIR}/bin>)

@@ -3,15 +3,20 @@
 // Author(s)     : Anisotropic_particle_remeshing contributors
 //
 // Consumer of the installed package (see cmake/install_test.cmake).  Compiling proves
-// that the imported target carries the include paths of the package, CGAL and Eigen;
-// running checks a few numbers with known closed-form answers.
-// TODO: switch to CGAL::Anisotropic_particle_remesher once
-// include/CGAL/Anisotropic_particle_remesher.h exists (remesh a small sphere and check
-// the vertex count), keeping the checks below.
+// that the imported target carries the include paths of the package, CGAL, Eigen (and
+// TBB when the package was built with it); running remeshes a small sphere with
+// CGAL::Anisotropic_particle_remesher and checks the vertex count and the topology of
+// the result, then a few numbers with known closed-form answers.
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Anisotropic_particle_remesher.h>
+#include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
+#include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
 
 #include <Eigen/Geometry>
 
@@ -24,9 +29,15 @@
 #ifndef CGAL_EIGEN3_ENABLED
 #error "CGAL_EIGEN3_ENABLED is not defined: CGAL::Eigen3_support did not propagate"
 #endif
+// So must CGAL::TBB_support, if the package was built with TBB (set by CMakeLists.txt).
+#if APR_EXPECT_TBB && !defined(CGAL_LINKED_WITH_TBB)
+#error "CGAL_LINKED_WITH_TBB is not defined: CGAL::TBB_support did not propagate"
+#endif
 
 namespace APR = CGAL::Anisotropic_particle_remeshing;
 typedef CGAL::Simple_cartesian<double> K;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+typedef CGAL::Surface_mesh<Epick::Point_3> Mesh;
 typedef Eigen::Matrix3d Matrix3;
 typedef Eigen::Vector3d Vector3;
 
@@ -40,10 +51,35 @@ void check(bool ok, const char* what, double value)
   if(!ok) ++failures;
 }
 
+// Remeshes the unit sphere (level-3 icosphere, 642 vertices) to 300 vertices with the
+// isotropic metric: the output must have exactly 300 vertices (one per particle, none
+// inserted) and be a closed manifold sphere like the input.
+void remesh_sphere()
+{
+  Mesh sphere;
+  APR::make_icosphere(sphere, 1.0, 3);
+  const APR::Uniform_metric_field metric;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> remesher(sphere, metric);
+  remesher.initialize_particles(300, CGAL::parameters::random_seed(1));
+  const APR::Optimization_result res = remesher.optimize(CGAL::parameters::number_of_iterations(40));
+  check(res.energy_final < res.energy_initial, "optimized energy (lower than the initial one)", res.energy_final);
+  Mesh out;
+  const APR::Extraction_statistics stats = remesher.extract_mesh(out);
+  check(stats.valid, "extraction valid", stats.valid);
+  check(num_vertices(out) == 300, "output vertices (expected 300)", double(num_vertices(out)));
+  const APR::Topology_summary t_in = APR::topology_summary(sphere), t_out = APR::topology_summary(out);
+  check(t_out.manifold && APR::same_topology(t_in, t_out), "same topology as the input", APR::same_topology(t_in, t_out));
+  check(t_out.boundary_loops == 0 && t_out.genus == 0 && t_out.components == 1,
+        "closed sphere: genus (expected 0)", double(t_out.genus));
+  check(num_faces(out) == 2 * 300 - 4, "output faces (expected 2V - 4 = 596)", double(num_faces(out)));
+}
+
 } // namespace
 
 int main()
 {
+  remesh_sphere();
+
   // M = R diag(9, 4, 0) R^T: stretch 3/2 in a tangent plane whose normal is R e_z.
   const Matrix3 R = Eigen::AngleAxisd(0.7, Vector3(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
   const Vector3 n = R.col(2);
