@@ -237,7 +237,7 @@ public:
     f = Vector3::Zero();
     const Vector3& ni = st.normal[i];
     const Vector3& nj = st.normal[j];
-    if(ni.dot(nj) <= 0.0)
+    if(ni.dot(nj) <= thin_part_cosine)
       return 0.0;  // opposite sides of a thin part (PROTOTYPE_LESSONS, lesson 1)
     const Vector3 v = st.x[j] - st.x[i];
     const Matrix3 M = 0.5 * (st.metric[i] + st.metric[j]);

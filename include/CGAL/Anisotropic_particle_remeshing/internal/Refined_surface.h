@@ -291,7 +291,7 @@ public:
   {
     const Vector3& n = face_normal(t);
     const double c = m_site_normal[s].dot(n);
-    if(!(c > 0.0) && n.squaredNorm() > 0.0 && m_site_normal[s].squaredNorm() > 0.0)
+    if(!(c > thin_part_cosine) && n.squaredNorm() > 0.0 && m_site_normal[s].squaredNorm() > 0.0)
       return std::numeric_limits<double>::infinity();
     const Face_data& F = m_fdata[t];
     const Vector3 d = F.c - m_site[s];

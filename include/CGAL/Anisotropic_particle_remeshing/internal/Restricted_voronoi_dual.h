@@ -293,7 +293,7 @@ void post_pass(const SurfaceTraits& surface, const MetricField& metric, const Su
 ///
 /// Cells follow Du and Wang's definition (Eq. 4: metric at the point being classified),
 /// with the guarded metric `P M P + lambda_max n n^T` and particles facing away
-/// (`n_i . n <= 0`) ignored, computed on a refinement of the input by metric longest-edge
+/// (`n_i . n <= thin_part_cosine`) ignored, computed on a refinement of the input by metric longest-edge
 /// bisection (new points are edge midpoints: the geometry is unchanged) and a front
 /// propagation from the particles' own faces, so every cell is connected.  The dual is
 /// read off the region complex: one triangle per refined vertex where three regions meet,

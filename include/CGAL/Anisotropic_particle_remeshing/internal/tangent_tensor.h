@@ -26,6 +26,15 @@ namespace internal {
 typedef Eigen::Matrix3d Matrix3;
 typedef Eigen::Vector3d Vector3;
 
+// Two points of the surface whose normals make more than 120 degrees (n_i . n_j below
+// this cosine) are taken for the two sides of a thin part: they do not interact in the
+// energy and do not claim each other's faces in the restricted Voronoi diagram
+// (PROTOTYPE_LESSONS.md, lesson 1).  Across a sharp crease of 90 degrees (fandisk) they
+// still interact: with a cosine of 0, particles on the two sides of such a crease ignored
+// each other and piled up on it (corpus, fandisk, 4,000 vertices: theta_min 0.0003 deg
+// with 0, 30.3 with -0.5; elephant 4.2 -> 23.8).
+constexpr double thin_part_cosine = -0.5;
+
 /// P = I - n n^T, the projector onto the plane orthogonal to the unit vector `n`.
 inline Matrix3 tangent_projector(const Vector3& n)
 {
