@@ -46,3 +46,13 @@ if(TARGET anisotropic_remesh)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:anisotropic_remesh>)
   set_tests_properties(anisotropic_remesh_cli PROPERTIES TIMEOUT 600)
 endif()
+
+# The corpus of real meshes (CGAL's data set, Debian's libcgal-demo, installed by
+# scripts/setup.sh) through the program: validity, topology and pinned quality floors
+# of every regression case (benchmark/Anisotropic_particle_remeshing/run_corpus.sh).
+if(TARGET anisotropic_remesh)
+  add_test(NAME corpus_regression
+           COMMAND bash ${PROJECT_SOURCE_DIR}/benchmark/Anisotropic_particle_remeshing/run_corpus.sh
+                   $<TARGET_FILE:anisotropic_remesh>)
+  set_tests_properties(corpus_regression PROPERTIES TIMEOUT 1800 LABELS corpus)
+endif()

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -210,7 +211,7 @@ public:
   /// \return the closest point of the surface to `q`, with its location (AABB tree query)
   std::pair<Point_3, Location> project(const Point_3& q) const
   {
-    const auto pp = m_tree->closest_point_and_primitive(q);
+    const auto pp = tree().closest_point_and_primitive(q);
     return std::make_pair(pp.first, clamp(locate_in_face(pp.first, pp.second)));
   }
 
@@ -231,7 +232,7 @@ public:
     if(walk(to_eigen(q), face_index(hint.first), result))
       return result;
     const typename AABB_tree::Point_and_primitive_id h(point(hint), hint.first);
-    const auto pp = m_tree->closest_point_and_primitive(q, h);
+    const auto pp = tree().closest_point_and_primitive(q, h);
     return std::make_pair(pp.first, clamp(locate_in_face(pp.first, pp.second)));
   }
 
@@ -239,7 +240,7 @@ public:
   /// \return the squared distance from `q` to the surface
   double squared_distance(const Point_3& q) const
   {
-    return CGAL::to_double(m_tree->squared_distance(q));
+    return CGAL::to_double(tree().squared_distance(q));
   }
 
   /// removes the component of `v` along the normal at `loc` (Eq.\ 27).
@@ -271,7 +272,7 @@ private:
   bool walk(const Vector3& q, std::size_t f, std::pair<Point_3, Location>& result) const
   {
     std::size_t prev = no_face;
-    for(int step = 0; step < 16; ++step)
+    for(int step = 0; step < 64; ++step)   // long steps cross many faces under strong stretch
     {
       if(m_normals[f].squaredNorm() == 0.0) return false;   // degenerate face
       std::array<double, 3> b = plane_barycentric(q, f);
@@ -366,11 +367,21 @@ private:
                                 + CGAL::square(bb.zmax() - bb.zmin()));
     if(nf == 0)
       return;
-    m_tree = std::make_shared<AABB_tree>(faces(tm).first, faces(tm).second, tm, m_vpm);
-    m_tree->build();
-    // the distance accelerator (a Kd-tree of the mesh points) is built by the tree on
-    // the first query without a hint, under its own mutex; the optimizer's queries all
-    // carry a hint and never need it, which saves its memory on large inputs
+    m_tree = std::make_shared<Lazy_tree>();
+  }
+
+  // The AABB tree is built on the first query that needs it (thread-safe, once): the
+  // optimizer projects by walking from a hint face and falls back to the tree only when
+  // the walk fails, which is rare, so on large inputs its memory (about 70 bytes per
+  // face) is usually never spent.  Likewise the tree builds its distance accelerator (a
+  // Kd-tree of the mesh points) only on the first query without a hint.
+  const AABB_tree& tree() const
+  {
+    std::call_once(m_tree->once, [this]() {
+      m_tree->tree = std::make_unique<AABB_tree>(faces(*m_tm).first, faces(*m_tm).second, *m_tm, m_vpm);
+      m_tree->tree->build();
+    });
+    return *m_tree->tree;
   }
 
 public:
@@ -400,7 +411,12 @@ private:
   std::vector<std::array<std::uint32_t, 3> > m_neighbors;     // across edges (c0c1, c1c2, c2c0)
   double m_total_area = 0.0;
   double m_bbox_diagonal = 0.0;
-  std::shared_ptr<AABB_tree> m_tree;
+  struct Lazy_tree
+  {
+    std::once_flag once;
+    std::unique_ptr<AABB_tree> tree;
+  };
+  std::shared_ptr<Lazy_tree> m_tree;   // shared by the copies of the traits
 };
 
 } // namespace Anisotropic_particle_remeshing
