@@ -29,9 +29,12 @@ namespace internal {
 /// does not exist yet.  Each triangle is measured in the mean metric of its own vertices
 /// (Sec. 4.5), so a flip strictly raises the sorted vector of qualities and the passes
 /// terminate.  The first pass visits every edge, the next ones only the edges near a
-/// flip.  Returns the number of flips.
-inline std::size_t flip_edges(Dual_mesh& m, int passes)
+/// flip.  Edges with an endpoint or an opposite vertex marked in `frozen` (if not empty)
+/// are left alone, and no flip creates an edge between vertices whose normals make more
+/// than the thin-part angle (`thin_part_cosine`).  Returns the number of flips.
+inline std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>& frozen = std::vector<char>())
 {
+  auto is_frozen = [&](int v) { return !frozen.empty() && frozen[std::size_t(v)] != 0; };
   const int nt = int(m.triangles.size());
   std::unordered_map<std::uint64_t, int> tri_of;   // directed edge -> triangle
   tri_of.reserve(4 * m.triangles.size());
@@ -70,6 +73,9 @@ inline std::size_t flip_edges(Dual_mesh& m, int passes)
         const int t2 = it->second, c = third(t1, a, b), d = third(t2, a, b);
         const double old_q = std::min(q[t1], q[t2]) + 1e-9;
         if(c == d) continue;
+        if(is_frozen(a) || is_frozen(b) || is_frozen(c) || is_frozen(d)) continue;
+        // never join the two sides of a thin part (their cells do not meet either)
+        if(!(m.normals[c].dot(m.normals[d]) > thin_part_cosine)) continue;
         const double q1 = signed_quality(m, c, a, d);
         if(!(q1 > 0.0 && q1 > old_q)) continue;
         const double q2 = signed_quality(m, d, b, c);
@@ -114,12 +120,14 @@ inline double metric_area(const Vector3& a, const Vector3& b, const Vector3& c, 
 /// the mean metric area (the sum over the k triangles of the star of (A_t / A_mean - 1)^2
 /// grows by more than k `area_tolerance`): smoothing must not trade the even density of
 /// the particles (G_area, Eq. 29) for shape.
-/// Targets are computed in parallel from the old positions and applied in vertex order
-/// (deterministic).  Updates `locations`.  Returns the number of accepted moves.
+/// Vertices marked in `frozen` (if not empty) do not move.  Targets are computed in
+/// parallel from the old positions and applied in vertex order (deterministic).  Updates
+/// `locations`.  Returns the number of accepted moves.
 template <class ConcurrencyTag, class SurfaceTraits, class MetricField>
 std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const MetricField& metric,
                             std::vector<typename SurfaceTraits::Location>& locations,
-                            int iterations, double step, double area_tolerance)
+                            int iterations, double step, double area_tolerance,
+                            const std::vector<char>& frozen = std::vector<char>())
 {
   typedef typename SurfaceTraits::Point_3 Point_3;
   typedef typename SurfaceTraits::Location Location;
@@ -177,7 +185,7 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
     parallel_for_each_index<ConcurrencyTag>(std::size_t(nv), [&](std::size_t vi) {
       const int v = int(vi);
       has_target[v] = 0;
-      if(fixed[v] || first[v] == first[v + 1]) return;
+      if(fixed[v] || first[v] == first[v + 1] || (!frozen.empty() && frozen[vi])) return;
       Matrix3 A = Matrix3::Zero();
       Vector3 b = Vector3::Zero();
       for(int i = first[v]; i < first[v + 1]; ++i)

@@ -262,7 +262,13 @@ private:
   Region_complex m_rc;
 };
 
-/// the post-pass of RVD_DUAL_NOTES.md, section 4, on a valid dual `dm`; `dm` stays valid
+/// the post-pass of RVD_DUAL_NOTES.md, section 4, on a valid dual `dm`; `dm` stays valid.
+/// Flips and smoothing are checked together by the validation of the raw dual; when it
+/// fails (typically a flip that the closest-point test of a thin part rejects), the
+/// vertices of the offending triangles are frozen and the post-pass is redone from the
+/// raw dual, a few times, so that one bad place does not cancel the post-pass everywhere
+/// (camel, 4,000 vertices: the whole post-pass was undone before).  Without smoothing if
+/// that is what breaks the checks; the raw dual as the last resort.
 template <class ConcurrencyTag, class SurfaceTraits, class MetricField>
 void post_pass(const SurfaceTraits& surface, const MetricField& metric, const Surface_topology& topology,
                const std::vector<int>& site_components, const Dual_options& options, Dual_mesh& dm,
@@ -270,22 +276,44 @@ void post_pass(const SurfaceTraits& surface, const MetricField& metric, const Su
 {
   const Dual_mesh raw = dm;
   const std::vector<typename SurfaceTraits::Location> raw_locations = locations;
-  auto valid = [&]() {
-    return validate_dual<ConcurrencyTag>(dm, topology, site_components, &surface, &locations).empty(); };
-  dm.junction_faces.clear();   // flips and moves break the triangle-junction link
-  const std::size_t first_flips = flip_edges(dm, options.flip_passes);
-  const Dual_mesh flipped = dm;
-  st.smoothing_moves = smooth_vertices<ConcurrencyTag>(dm, surface, metric, locations,
-                                                       options.smoothing_iterations, options.smoothing_step,
-                                                       options.smoothing_area_tolerance);
-  st.flips = first_flips + (st.smoothing_moves > 0 ? flip_edges(dm, options.flip_passes) : 0);
-  if(valid()) return;
-  st.post_pass_reverted = true;   // the smoothing broke a check: keep the first flips only
-  dm = flipped;
+  auto issues = [&]() {
+    return validate_dual<ConcurrencyTag>(dm, topology, site_components, &surface, &locations); };
+  std::vector<char> frozen(raw.points.size(), 0);
+  const int attempts = 4;
+  for(int attempt = 0; attempt < attempts; ++attempt)
+  {
+    dm = raw;
+    dm.junction_faces.clear();   // flips and moves break the triangle-junction link
+    locations = raw_locations;
+    const std::size_t first_flips = flip_edges(dm, options.flip_passes, frozen);
+    const Dual_mesh flipped = dm;
+    st.smoothing_moves = smooth_vertices<ConcurrencyTag>(dm, surface, metric, locations,
+                                                         options.smoothing_iterations, options.smoothing_step,
+                                                         options.smoothing_area_tolerance, frozen);
+    st.flips = first_flips + (st.smoothing_moves > 0 ? flip_edges(dm, options.flip_passes, frozen) : 0);
+    std::vector<Dual_issue> found = issues();
+    if(found.empty()) return;
+    if(st.smoothing_moves > 0)
+    {
+      // keep the first flips only, if they pass
+      dm = flipped;
+      locations = raw_locations;
+      const std::vector<Dual_issue> without_smoothing = issues();
+      if(without_smoothing.empty())
+      {
+        if(attempt + 1 == attempts) { st.post_pass_reverted = true; st.smoothing_moves = 0; st.flips = first_flips; return; }
+      }
+      else
+        found = without_smoothing;
+    }
+    for(const Dual_issue& issue : found)
+      for(int v : issue.blame) frozen[std::size_t(v)] = 1;
+  }
+  st.post_pass_reverted = true;   // the raw dual
+  dm = raw;
   locations = raw_locations;
+  st.flips = 0;
   st.smoothing_moves = 0;
-  st.flips = first_flips;
-  if(first_flips > 0 && !valid()) { dm = raw; st.flips = 0; }
 }
 
 /// Builds the dual of the restricted anisotropic Voronoi diagram of the particles
