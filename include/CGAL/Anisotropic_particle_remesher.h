@@ -60,13 +60,6 @@ struct Default_visitor
 /// for a larger count.
 constexpr std::size_t maximal_number_of_particles = 20000000;
 
-/// \cond SKIP_IN_MANUAL
-// What the mesh extraction did (see `Anisotropic_particle_remesher::extract_mesh()`).
-// Documented as the struct `Extraction_statistics` in
-// doc/Anisotropic_particle_remeshing/Reference/Extraction_statistics.h, since the
-// struct it names lives in internal/, which the documentation does not read.
-typedef internal::Dual_statistics Extraction_statistics;
-/// \endcond
 
 } // namespace Anisotropic_particle_remeshing
 

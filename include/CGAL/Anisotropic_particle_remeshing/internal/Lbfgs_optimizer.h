@@ -5,6 +5,7 @@
 #ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_LBFGS_OPTIMIZER_H
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_LBFGS_OPTIMIZER_H
 
+#include <CGAL/Anisotropic_particle_remeshing/Optimization_result.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
 
 #include <Eigen/Core>
@@ -19,42 +20,6 @@
 
 namespace CGAL {
 namespace Anisotropic_particle_remeshing {
-
-/// \ingroup PkgAnisotropicParticleRemeshingRef
-/// What the optimizer reports after each iteration (see `Default_visitor`).
-struct Iteration_info
-{
-  int iteration = 0;              ///< 1-based iteration number
-  double energy = 0.0;            ///< energy of Eq. 13 after the iteration
-  double gradient_norm = 0.0;     ///< Euclidean norm of the (tangent) force vector, Eq. 22/27
-  double max_displacement = 0.0;  ///< largest particle move, in units of the kernel width sigma
-  double step = 0.0;              ///< accepted line-search step
-  int evaluations = 0;            ///< energy evaluations in this iteration
-  bool restarted = false;         ///< whether the L-BFGS memory was reset
-  double elapsed = 0.0;           ///< seconds since the optimization started
-  /// the particle positions after the iteration (valid during the call only)
-  const std::vector<Eigen::Vector3d>* positions = nullptr;
-};
-
-/// \ingroup PkgAnisotropicParticleRemeshingRef
-/// The outcome of `Anisotropic_particle_remesher::optimize()`.
-struct Optimization_result
-{
-  int iterations = 0;
-  double energy_initial = 0.0;
-  double energy_final = 0.0;
-  double gradient_norm_initial = 0.0;
-  double gradient_norm_final = 0.0;
-  bool converged = false;          ///< a tolerance was met (not only the iteration cap)
-  std::string stop_reason;         ///< "gradient", "displacement", "iterations", "line_search", "visitor"
-  int evaluations = 0;             ///< energy and force evaluations in total
-  int restarts = 0;                ///< L-BFGS memory resets (non-descent directions, failed line searches)
-  std::size_t neighbor_rebuilds = 0;
-  std::size_t separated_particles = 0;  ///< coincident particles moved apart (and relaxed) at the end
-  double candidates_per_particle = 0.0;  ///< neighbour-list entries per particle (last list)
-  double neighbors_per_particle = 0.0;   ///< of those, pairs within the 5 sigma cut-off (last evaluation)
-  double time = 0.0;               ///< seconds
-};
 
 namespace internal {
 

@@ -5,6 +5,7 @@
 #ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_RESTRICTED_VORONOI_DUAL_H
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_RESTRICTED_VORONOI_DUAL_H
 
+#include <CGAL/Anisotropic_particle_remeshing/Extraction_statistics.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Dual_builder.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Dual_mesh.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Dual_post_pass.h>
@@ -68,23 +69,8 @@ struct Dual_options
   std::size_t max_refined_faces = 40000000;
 };
 
-/// What `restricted_voronoi_dual()` did.
-struct Dual_statistics
-{
-  std::size_t inserted_particles = 0;             ///< particles appended by topology control
-  std::size_t junctions_of_degree_4_or_more = 0;  ///< dual polygons with 4 corners or more
-  std::size_t flips = 0, smoothing_moves = 0;     ///< post-pass operations kept
-  std::size_t refined_faces = 0;                  ///< faces of the labelled refinement
-  double time_refinement = 0, time_labelling = 0, time_dual = 0, time_post = 0;   ///< seconds
-  bool valid = false;                             ///< the output passed every check
-  std::string failure;                            ///< why it failed if `!valid`
-  std::size_t topology_repair_rounds = 0;         ///< rounds of particle insertion done
-  std::size_t refinement_rounds = 0;              ///< rounds of local refinement of small regions
-  std::size_t min_faces_per_region = 0;           ///< smallest region, in refined faces
-  double mean_faces_per_region = 0;               ///< refined faces per particle
-  std::size_t triangles = 0;                      ///< triangles of the output
-  bool post_pass_reverted = false;                ///< the smoothing broke a check and was undone
-};
+/// What `restricted_voronoi_dual()` did (the public `Extraction_statistics`).
+typedef Extraction_statistics Dual_statistics;
 
 /// The loop of `restricted_voronoi_dual()` on a labelled refinement: checks the region
 /// complex and the dual, and inserts particles (or refines) where a check fails.

@@ -5,6 +5,7 @@
 #ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_CURVATURE_TENSOR_H
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_CURVATURE_TENSOR_H
 
+#include <CGAL/Anisotropic_particle_remeshing/Principal_curvatures.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
 
 #include <algorithm>
@@ -13,20 +14,6 @@
 
 namespace CGAL {
 namespace Anisotropic_particle_remeshing {
-
-/// \ingroup PkgAnisotropicParticleRemeshingRef
-///
-/// Principal curvatures and directions at a point of a surface.  `k_min` and `k_max`
-/// are ordered by absolute value (`|k_min| <= |k_max|`); `d_min`, `d_max` and `normal`
-/// form an orthonormal frame.
-struct Principal_curvatures
-{
-  double k_min = 0.0;
-  double k_max = 0.0;
-  Eigen::Vector3d d_min = Eigen::Vector3d::UnitX();
-  Eigen::Vector3d d_max = Eigen::Vector3d::UnitY();
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
-};
 
 namespace internal {
 

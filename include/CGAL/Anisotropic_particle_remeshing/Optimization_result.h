@@ -1,9 +1,15 @@
-// Documentation only: this file is read by Doxygen and never compiled.
-//
-// The two structs below are defined in
-// include/CGAL/Anisotropic_particle_remeshing/internal/Lbfgs_optimizer.h, which the
-// documentation does not read (internal/ holds no API promise); their public members are
-// documented here and must be kept in sync with that definition.
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_OPTIMIZATION_RESULT_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_OPTIMIZATION_RESULT_H
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Anisotropic_particle_remeshing {
@@ -93,3 +99,5 @@ struct Optimization_result
 
 } // namespace Anisotropic_particle_remeshing
 } // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_OPTIMIZATION_RESULT_H

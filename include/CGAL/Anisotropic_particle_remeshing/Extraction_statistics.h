@@ -1,9 +1,12 @@
-// Documentation only: this file is read by Doxygen and never compiled.
-//
-// In the code, `Extraction_statistics` is a typedef (in
-// include/CGAL/Anisotropic_particle_remesher.h) of the struct `Dual_statistics` of
-// include/CGAL/Anisotropic_particle_remeshing/internal/Restricted_voronoi_dual.h, which
-// the documentation does not read; keep this page in sync with that definition.
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_EXTRACTION_STATISTICS_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_EXTRACTION_STATISTICS_H
+
+#include <cstddef>
+#include <string>
 
 namespace CGAL {
 namespace Anisotropic_particle_remeshing {
@@ -13,7 +16,6 @@ namespace Anisotropic_particle_remeshing {
 
 What `CGAL::Anisotropic_particle_remesher::extract_mesh()` did: whether it succeeded,
 and the work done by the labelled refinement, the topology control and the post-pass.
-(In the code this is a typedef of an internal struct with these public members.)
 
 \code
 #include <CGAL/Anisotropic_particle_remesher.h>
@@ -40,8 +42,9 @@ struct Extraction_statistics
   std::size_t flips = 0;
   /// vertex moves of the post-pass smoothing that were kept
   std::size_t smoothing_moves = 0;
-  /// whether the smoothing of the post-pass broke a check and was undone (the flips
-  /// are then kept alone, or undone as well if they broke a check)
+  /// whether the post-pass could not be kept whole: after the vertices of failing
+  /// triangles were frozen a few times, the flips are kept alone, or, if they broke a
+  /// check as well, the raw dual is kept
   bool post_pass_reverted = false;
   /// faces of the labelled refinement of the input
   std::size_t refined_faces = 0;
@@ -65,3 +68,5 @@ struct Extraction_statistics
 
 } // namespace Anisotropic_particle_remeshing
 } // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_EXTRACTION_STATISTICS_H

@@ -1,8 +1,11 @@
-// Documentation only: this file is read by Doxygen and never compiled.
-//
-// The struct below is defined in
-// include/CGAL/Anisotropic_particle_remeshing/internal/curvature_tensor.h, which the
-// documentation does not read; keep this page in sync with that definition.
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_PRINCIPAL_CURVATURES_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_PRINCIPAL_CURVATURES_H
+
+#include <Eigen/Core>
 
 namespace CGAL {
 namespace Anisotropic_particle_remeshing {
@@ -22,7 +25,7 @@ normal), the generators of analytic surfaces (`make_ellipsoid()`, ...) the oppos
 only.
 
 \code
-#include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Principal_curvatures.h>
 \endcode
 */
 struct Principal_curvatures
@@ -41,3 +44,5 @@ struct Principal_curvatures
 
 } // namespace Anisotropic_particle_remeshing
 } // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_PRINCIPAL_CURVATURES_H
