@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Regression runs on the test corpus (CGAL testsuite style, through the program): real
 # meshes of CGAL's data set (Debian's libcgal-demo, data/meshes/) and the built-in
-# ellipsoid, with isotropic, curvature and a user-designed anisotropic metric at two
-# vertex counts.  (The analytic corpus -- sphere, torus, open cylinder, planar square
+# ellipsoid, with isotropic, curvature and a user-designed anisotropic metric and the 6D
+# embedding at two vertex counts.  (The analytic corpus -- sphere, torus, open cylinder, planar square
 # and annulus, ellipsoid, Dupin cyclides -- is in test_dual.cpp.)
 #
 # Every run must produce a valid 2-manifold with the input's components, genus and
@@ -130,6 +130,27 @@ double-torus-example 1000 uniform:4,0,0,1,0,1 0.86 23.8
 double-torus-example 4000 isotropic 0.90 23.9
 double-torus-example 4000 curvature:max_stretch=4 0.89 20.7
 double-torus-example 4000 uniform:4,0,0,1,0,1 0.88 19.9
+# the 6D mode (Sec. 4.4), S = 0.03 times the bounding-box diagonal; quality measured in 6D
+ellipsoid 1000 6d:0.61 0.91 28.0
+ellipsoid 4000 6d:0.61 0.92 27.6
+sphere 1000 6d:0.052 0.91 28.4
+sphere 4000 6d:0.052 0.92 27.9
+bunny00 1000 6d:0.048 0.87 27.5
+bunny00 4000 6d:0.048 0.89 24.9
+elephant 1000 6d:0.041 0.85 21.2
+elephant 4000 6d:0.041 0.87 25.2
+fandisk 1000 6d:0.044 0.85 20.4
+fandisk 4000 6d:0.044 0.86 22.7
+knot2 1000 6d:0.04 0.85 21.9
+knot2 4000 6d:0.04 0.86 22.8
+camel 1000 6d:0.043 0.85 14.0
+camel 4000 6d:0.043 0.85 10 known-failure
+dino 1000 6d:0.18 0.84 11.4
+dino 4000 6d:0.18 0.85 2.1
+blade 1000 6d:3.9 0.89 26.0
+blade 4000 6d:3.9 0.90 25.3
+double-torus-example 1000 6d:0.39 0.86 16.5
+double-torus-example 4000 6d:0.39 0.87 11.7
 CASES
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

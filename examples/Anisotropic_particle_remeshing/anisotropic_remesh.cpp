@@ -18,6 +18,7 @@
 #include <CGAL/Anisotropic_particle_remesher.h>
 #include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
 #include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Embedding_6d_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_input_mesh.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
@@ -28,6 +29,7 @@
 #include "cli/progress.h"
 
 #include <chrono>
+#include <type_traits>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -92,13 +94,17 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
     throw APR::Meshing_failure("the restricted Voronoi dual is not a valid mesh of the input's topology: "
                                + stats.failure);
 
-  // quality in the metric (Sec. 4.5), with the metric at the output vertices
+  // quality in the metric (Sec. 4.5), with the metric at the output vertices; the 6D
+  // mode measures the triangles of R^6 spanned by the images of the vertices
   progress.stage("quality");
   const auto& points = remesher.particle_points();
   const auto& locations = remesher.particle_locations();
-  auto vertex_metric = [&](Mesh::Vertex_index v) -> Eigen::Matrix3d
-  { return metric(locations[std::size_t(v)], points[std::size_t(v)]); };
-  report.quality = APR::compute_mesh_quality(output, vertex_metric);
+  if constexpr(std::is_same<Metric, APR::Embedding_6d_metric_field<Mesh> >::value)
+    report.quality = APR::compute_mesh_quality_6d(output, [&](Mesh::Vertex_index v)
+    { return metric.embedding(locations[std::size_t(v)], points[std::size_t(v)]); });
+  else
+    report.quality = APR::compute_mesh_quality(output, [&](Mesh::Vertex_index v) -> Eigen::Matrix3d
+    { return metric(locations[std::size_t(v)], points[std::size_t(v)]); });
   report.topology_input = APR::topology_summary(input);
   report.topology_output = APR::topology_summary(output);
   APR::Hausdorff_options ho;
@@ -190,8 +196,8 @@ int run(const CLI::Options& opt)
     break;
   }
   case CLI::Metric_spec::SIX_D:
-    throw APR::Bad_input_error("--metric 6d:S: the 6D curvature-adaptive mode is not available in this "
-                               "version of the program");
+    timed(APR::Embedding_6d_metric_field<Mesh>(input, spec.six_d_scale));
+    break;
   }
   report.timing["total"] = seconds_since(t_start);
   progress.finish(); // the summary goes to stdout, maybe the same terminal

@@ -299,7 +299,8 @@ fails 3 "metric specification 'uniform:1,0,0,0,0,0': the tensor must be positive
         cylinder.off --metric uniform:1,0,0,0,0,0 "${O[@]}"
 fails 3 "metric specification 'uniform:1,0,1': expected 6 comma-separated values" \
         cylinder.off --metric uniform:1,0,1 "${O[@]}"
-fails 3 "--metric 6d:S: the 6D curvature-adaptive mode is not available" cylinder.off --metric 6d:1 "${O[@]}"
+fails 2 "--metric 6d:S must be a positive number, got '0'"      cylinder.off --metric 6d:0 "${O[@]}"
+fails 2 "--metric 6d:S must be a positive number, got '-1'"     cylinder.off --metric 6d:-1 "${O[@]}"
 
 # impossible requests
 fails 3 "the number of vertices must be between 3 and 20000000, got 30000000" square.off -n 30000000 "${O[@]}"
@@ -790,7 +791,7 @@ assert 0.7 < ratio['density'] < 1.4, ratio                    # isotropic (const
 assert ratio['file_cyl_z100_txt'] < 0.25, ratio               # 10 times shorter along z
 assert ratio['file_cyl_rank2_txt'] < 0.8, ratio               # rank 2 (null along the normal): 2 times
 EOF
-for m in isotropic curvature curvature:max_stretch=1 density; do
+for m in isotropic curvature curvature:max_stretch=1 density 6d:2; do
   tag="$(echo "$m" | tr ':=.' '___')"
   remesh --metric "$m" -n 400 --iterations 30 -o "el_$tag.off" --report "el_$tag.json" --quiet \
     || bad "--metric $m on the built-in ellipsoid failed: exit $?"
@@ -798,7 +799,7 @@ done
 pycheck "--metric on the built-in ellipsoid: curvature elongates along x, density refines the tips" <<'EOF'
 import check as c
 ratio, tips = {}, {}
-for tag in ('isotropic', 'curvature', 'curvature_max_stretch_1', 'density'):
+for tag in ('isotropic', 'curvature', 'curvature_max_stretch_1', 'density', '6d_2'):
     c.report('el_%s.json' % tag)
     V, F = c.read_off('el_%s.off' % tag)
     assert len(V) == 400
@@ -808,6 +809,13 @@ assert 0.7 < ratio['isotropic'] < 1.4 and 0.7 < ratio['curvature_max_stretch_1']
 assert ratio['curvature'] > 5, ratio       # K_min = 0.01, K_max = 1 at the middle: stretch 10
 assert 0.7 < ratio['density'] < 1.4, ratio
 assert tips['density'] > 1.4 * tips['isotropic'], tips   # more vertices where the curvature is high
+# 6D with S = 2: the metric I + S^2 (dn/dx)^2 is 1 along x and 1 + S^2 = 5 around it at the
+# middle (stretch sqrt 5), and the tips (curvature up to 10) get more vertices
+assert 1.7 < ratio['6d_2'] < 3.0, ratio
+assert tips['6d_2'] > 1.4 * tips['isotropic'], tips
+r = c.report('el_6d_2.json')
+assert r['parameters']['metric'] == '6d:2'
+assert r['quality']['G_avg'] > 0.85 and r['quality']['theta_min_deg'] > 20, r['quality']   # measured in 6D
 EOF
 
 # other documented options: --kernel-width-factor, --force, --smoothing, --no-post-pass

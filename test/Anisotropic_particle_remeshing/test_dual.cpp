@@ -13,12 +13,14 @@
 #include <CGAL/Anisotropic_particle_remesher.h>
 #include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
 #include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Embedding_6d_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Function_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Per_vertex_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Triangle_mesh_surface_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Restricted_voronoi_dual.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/curvature_tensor.h>
+#include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
 
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
@@ -724,3 +726,71 @@ TEST(Dual, CyclideWithCloseSheets)
 }
 
 } // namespace
+
+// ------------------------------------------------------------------ 6D mode (Sec. 4.4)
+
+// On a sphere of radius R, phi = [x, s n] is the sphere scaled by sqrt(1 + s^2 / R^2): the
+// 6D mode must reach the quality of the isotropic case, measured in 6D, and a valid mesh.
+TEST(Embedding6d, SphereIsMeshedAsWellAsIsotropically)
+{
+  Mesh in;
+  APR::make_icosphere(in, 1.0, 5);
+  const APR::Embedding_6d_metric_field<Mesh> field(in, 1.0);
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Embedding_6d_metric_field<Mesh> > r(in, field);
+  r.initialize_particles(2000, CGAL::parameters::random_seed(1));
+  EXPECT_NEAR(r.embedded_area(), 4.0 * CGAL_PI * 2.0, 0.002 * 8.0 * CGAL_PI);   // |phi(S^2)| = 4 pi (1 + s^2)
+  r.optimize(CGAL::parameters::number_of_iterations(50));
+  Mesh out;
+  const APR::Extraction_statistics st = r.extract_mesh(out);
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(in, r.surface(), out, 2000);
+  const auto& loc = r.particle_locations();
+  const auto pts = r.particle_points();
+  const APR::Mesh_quality q = APR::compute_mesh_quality_6d(out, [&](Mesh::Vertex_index v)
+  { return field.embedding(loc[std::size_t(v)], pts[std::size_t(v)]); });
+  EXPECT_GT(q.G_avg, 0.92);   // 0.939 measured (isotropic sphere: 0.95)
+  EXPECT_GT(q.theta_min_deg, 30.0);
+  EXPECT_EQ(q.percent_min_angle_below_30, 0.0);
+}
+
+// On a torus (R = 3, r = 1) the 6D metric is I + s^2 S^2, S the shape operator with the
+// curvatures 1/r around the tube and cos v / (R + r cos v) along the parallels: the inner
+// half bends more and must get more vertices than the isotropic density gives it.  The
+// share of vertices on the outer half (cos v > 0) is the integral of sqrt(det M) there.
+TEST(Embedding6d, TorusDensityFollowsTheEmbeddedArea)
+{
+  const double R = 3.0, rr = 1.0, s = 3.0;
+  auto outer_share = [&](double scale)
+  {
+    double outer = 0.0, all = 0.0;
+    for(int k = 0; k < 20000; ++k)
+    {
+      const double v = 2.0 * CGAL_PI * (k + 0.5) / 20000.0;
+      const double k2 = std::cos(v) / (R + rr * std::cos(v));
+      const double w = std::sqrt((1.0 + scale * scale / (rr * rr)) * (1.0 + scale * scale * k2 * k2))
+                     * (R + rr * std::cos(v));
+      all += w;
+      if(std::cos(v) > 0.0) outer += w;
+    }
+    return outer / all;
+  };
+  const double expected = outer_share(s), isotropic = outer_share(0.0);
+  ASSERT_GT(isotropic - expected, 0.03);   // 0.606 against 0.560: the test can tell them apart
+  Mesh in;
+  APR::make_torus(in, R, rr, 240, 80);
+  const APR::Embedding_6d_metric_field<Mesh> field(in, s);
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Embedding_6d_metric_field<Mesh> > r(in, field);
+  r.initialize_particles(3000, CGAL::parameters::random_seed(2));
+  r.optimize(CGAL::parameters::number_of_iterations(50));
+  Mesh out;
+  const APR::Extraction_statistics st = r.extract_mesh(out);
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(in, r.surface(), out, num_vertices(out));
+  std::size_t outer = 0;
+  for(auto v : vertices(out))
+  {
+    const Point& p = out.point(v);
+    if(std::sqrt(p.x() * p.x() + p.y() * p.y()) > R) ++outer;
+  }
+  EXPECT_NEAR(double(outer) / double(num_vertices(out)), expected, 0.01);
+}

@@ -1,13 +1,17 @@
 // Tests of the tensor helpers, the pair energy (Eq. 12), the forces (Eq. 21, 24, 25),
-// the embedded area (Eq. 26) and the kernel width (Sec. 4.1).
+// the embedded area (Eq. 26), the kernel width (Sec. 4.1) and the 6D embedding (Sec. 4.4,
+// energy Eq. 7 and force Eq. 8).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Anisotropic_particle_remesher.h>
 #include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
+#include <CGAL/Anisotropic_particle_remeshing/Embedding_6d_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Function_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -46,8 +50,8 @@ typename System::State make_state(const Surface& surface, const System& sys, con
     const auto proj = surface.project(K::Point_3(pts[i][0], pts[i][1], pts[i][2]));
     st.location[i] = proj.second;
     st.x[i] = pts[i];
-    sys.update_metric(st, i);
   }
+  sys.update_all_metrics(st);
   return st;
 }
 
@@ -211,4 +215,142 @@ TEST(KernelWidth, EmbeddedAreaOfStretchedSquare)
   CGAL::Anisotropic_particle_remesher<Mesh, decltype(metric)> r(m, metric);
   r.initialize_particles(100);
   EXPECT_NEAR(r.embedded_area(), 1.5, 1e-12);
+}
+
+// ------------------------------------------------------------------ 6D embedding (Sec. 4.4)
+
+namespace {
+
+// random interior locations of a mesh (face, barycentric coordinates away from the edges)
+std::vector<Surface::Location> random_locations(const Surface& surface, std::size_t n, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.1, 0.8);
+  std::vector<Surface::Location> result;
+  for(std::size_t k = 0; k < n; ++k)
+  {
+    const double a = u(rng), b = u(rng) * (1.0 - a);
+    result.emplace_back(surface.face(rng() % surface.number_of_faces()), std::array<double, 3>{{a, b, 1.0 - a - b}});
+  }
+  return result;
+}
+
+Vector3 point_at(const Surface& surface, const Surface::Location& loc)
+{
+  const K::Point_3 p = surface.point(loc);
+  return Vector3(p.x(), p.y(), p.z());
+}
+
+} // namespace
+
+// phi(x) = [x, s n(x)] with n the barycentric interpolation of the vertex normals: the
+// Jacobian must match central differences of phi along the face (exact up to rounding:
+// phi is affine on a face), be [P; s dn/dx] with both blocks null along the face normal,
+// and the metric must be J^T J.
+TEST(Embedding6d, JacobianIsTheDerivativeOfTheEmbedding)
+{
+  Mesh m;
+  APR::make_ellipsoid(m, 3.0, 2.0, 1.0, 3);
+  const Surface surface(m);
+  const double s = 0.7;
+  const APR::Embedding_6d_metric_field<Mesh> field(m, s);
+  const double h = 1e-5;
+  for(const auto& loc : random_locations(surface, 200, 3))
+  {
+    const std::size_t f = surface.face_index(loc.first);
+    const K::Point_3 p = surface.point(loc);
+    const auto J = field.embedding_jacobian(loc, p);
+    const Vector3 nf = surface.face_normal(f);
+    EXPECT_LT((J * nf).norm(), 1e-12);
+    EXPECT_LT((J.topRows<3>() - APR::internal::tangent_projector(nf)).norm(), 1e-12);
+    EXPECT_LT((Matrix3(field(loc, p)) - Matrix3(J.transpose() * J)).norm(), 1e-12);
+    const Vector3 n = field.interpolated_normal(loc);
+    EXPECT_GT(n.norm(), 0.9);   // vertex normals of a fine convex mesh are close
+    EXPECT_LE(n.norm(), 1.0 + 1e-12);
+    EXPECT_LT((field.embedding(loc, p).tail<3>() - s * n).norm(), 1e-12);
+    for(const std::array<double, 3>& db : {std::array<double, 3>{{1.0, -1.0, 0.0}}, std::array<double, 3>{{0.3, 0.4, -0.7}}})
+    {
+      Surface::Location lp = loc, lm = loc;
+      for(int k = 0; k < 3; ++k) { lp.second[k] += h * db[k]; lm.second[k] -= h * db[k]; }
+      const Vector3 dx = (point_at(surface, lp) - point_at(surface, lm)) / (2.0 * h);
+      const APR::internal::Vector6 fd = (field.embedding(lp, surface.point(lp)) - field.embedding(lm, surface.point(lm))) / (2.0 * h);
+      EXPECT_LT((fd - J * dx).norm(), 1e-8 * std::max(1.0, fd.norm()));
+    }
+  }
+}
+
+// With an explicit embedding the energy is Eq. 7 itself and the force Eq. 8: the gradient
+// the optimizer gets is exact.  Mapped back to positions (by Q_i for embedding steps) it
+// must equal central differences of the total energy along the face plane.
+TEST(Embedding6d, ForcesAreExactGradientsOfEq7)
+{
+  Mesh m;
+  APR::make_icosphere(m, 1.0, 3);
+  const Surface surface(m);
+  const APR::Embedding_6d_metric_field<Mesh> field(m, 0.8);
+  typedef APR::Embedding_6d_metric_field<Mesh> Field;
+  // particles within a few sigma of each other near the north pole (a vertex of the
+  // icosphere: the centre is moved off it, so that every particle is inside a face)
+  std::vector<Vector3> pts;
+  for(int k = 0; k < 7; ++k)
+  {
+    const double a = 0.9 * k, r = k == 0 ? 0.0 : 0.12;
+    pts.push_back(Vector3(0.013 + r * std::cos(a), 0.021 + r * std::sin(a), 1.0).normalized());
+  }
+  auto emb = make_system<APR::Embedding_space_force, Field>(surface, field, 0.05);
+  auto asph = make_system<APR::ASPH_force, Field>(surface, field, 0.05);
+  const auto st = make_state(surface, emb, pts);
+  std::vector<Vector3> g_emb, g_asph;
+  emb.evaluate(st, g_emb);
+  asph.evaluate(st, g_asph);
+  const double h = 1e-6;
+  std::size_t checked = 0;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+  {
+    const Vector3 nf = st.normal[i];
+    const Vector3 t1 = nf.unitOrthogonal(), t2 = nf.cross(t1);
+    for(const Vector3& t : {t1, t2})
+    {
+      auto sp = st, sm = st;
+      for(auto* q : {&sp, &sm})
+      {
+        const double sign = (q == &sp) ? 1.0 : -1.0;
+        const Vector3 x = st.x[i] + sign * h * t;
+        const auto proj = surface.project(K::Point_3(x[0], x[1], x[2]), st.location[i]);
+        ASSERT_EQ(proj.second.first, st.location[i].first);   // still in the face plane
+        q->x[i] = x;
+        q->location[i] = proj.second;
+        emb.update_metric(*q, i);
+      }
+      std::vector<Vector3> dummy;
+      const double fd = (emb.evaluate(sp, dummy) - emb.evaluate(sm, dummy)) / (2.0 * h);
+      const double from_emb = (st.root(i) * g_emb[i]).dot(t);
+      EXPECT_NEAR(from_emb, fd, 1e-5 * std::max(1.0, std::abs(fd))) << "particle " << i;
+      EXPECT_NEAR(g_asph[i].dot(t), fd, 1e-5 * std::max(1.0, std::abs(fd))) << "particle " << i;
+      if(std::abs(fd) > 1.0) ++checked;
+    }
+  }
+  EXPECT_GE(checked, 7u);   // the particles do interact
+}
+
+// On a sphere of radius R with radial vertex normals, phi maps each face, affinely, to
+// the face scaled by sqrt(1 + s^2 / R^2): the embedded area is the mesh's area times
+// 1 + s^2 / R^2, and sigma = 0.3 sqrt(area / n) (Sec. 4.1).
+TEST(Embedding6d, EmbeddedAreaOfSphere)
+{
+  Mesh m;
+  APR::make_icosphere(m, 2.0, 4);
+  double area = 0.0;
+  for(auto f : faces(m)) area += CGAL::Polygon_mesh_processing::face_area(f, m);
+  for(double s : {0.5, 2.0, 8.0})
+  {
+    const APR::Embedding_6d_metric_field<Mesh> field(m, s);
+    CGAL::Anisotropic_particle_remesher<Mesh, APR::Embedding_6d_metric_field<Mesh> > r(m, field);
+    r.initialize_particles(1000, CGAL::parameters::random_seed(1));
+    // within the deviation of the vertex normals of PMP from the radial directions
+    EXPECT_NEAR(r.embedded_area() / (area * (1.0 + s * s / 4.0)), 1.0, 0.002) << "s = " << s;
+    EXPECT_NEAR(r.kernel_width(), 0.3 * std::sqrt(r.embedded_area() / 1000.0), 1e-12);
+  }
+  EXPECT_THROW(APR::Embedding_6d_metric_field<Mesh>(m, 0.0), APR::Bad_input_error);
+  EXPECT_THROW(APR::Embedding_6d_metric_field<Mesh>(m, std::nan("")), APR::Bad_input_error);
 }

@@ -35,6 +35,7 @@ No nested type is required; the models of the package define `Tensor` as
 \cgalHasModel `CGAL::Anisotropic_particle_remeshing::Uniform_metric_field`
 \cgalHasModel `CGAL::Anisotropic_particle_remeshing::Function_metric_field`
 \cgalHasModel `CGAL::Anisotropic_particle_remeshing::Per_vertex_metric_field`
+\cgalHasModel `CGAL::Anisotropic_particle_remeshing::Embedding_6d_metric_field`
 
 \sa `AnisotropicRemeshingSurfaceTraits`
 */
@@ -85,6 +86,46 @@ public:
   */
   template <typename Location, typename Point_3>
   unspecified_type root(const Location& loc, const Point_3& p) const;
+
+  /*!
+  <b>Optional</b>, together with `embedding_jacobian()`: returns the image
+  \f$ \phi(\mathbf{x}) \f$ of `p` by an explicit embedding of the surface into
+  \f$ \mathbb{R}^6 \f$ (Sec.\ 4.4, Eq.\ 28), whose first fundamental form
+  \f$ \mathbf{J}^T\mathbf{J} \f$ is what `operator()` must return.
+
+  Both members are detected at compile time (and take precedence over `root()`).  When
+  they exist the optimizer uses the exact energy of Eq.\ 7,
+  \f$ e^{-|\phi(\mathbf{x}_i) - \phi(\mathbf{x}_j)|^2/(4\sigma^2)} \f$, and its exact
+  gradient: the force of Eq.\ 8 mapped back by \f$ \mathbf{J}_i^T \f$ (and by
+  \f$ \mathbf{Q}_i^{-1} \f$ with \f$ \mathbf{Q}_i = (\mathbf{J}_i^T\mathbf{J}_i)^{1/2} \f$ to
+  the embedding steps); neighbours are searched in a Euclidean ball of the cut-off radius,
+  which holds them all since \f$ |\phi(\mathbf{x}) - \phi(\mathbf{y})| \ge |\mathbf{x} - \mathbf{y}| \f$
+  is required.  The mesh extraction classifies points by
+  \f$ |\phi(\mathbf{y}) - \phi(\mathbf{x}_i)| \f$, refines by the lengths of the chords of
+  \f$ \phi \f$ and measures the triangles of its post-pass in \f$ \mathbb{R}^6 \f$.
+
+  \tparam Location `AnisotropicRemeshingSurfaceTraits::Location`
+  \tparam Point_3 `AnisotropicRemeshingSurfaceTraits::Point_3`
+  \param loc the location of `p`
+  \param p the point
+  \return an `Eigen::Matrix<double, 6, 1>`, of which the first three coordinates are those of `p`
+  */
+  template <typename Location, typename Point_3>
+  unspecified_type embedding(const Location& loc, const Point_3& p) const;
+
+  /*!
+  <b>Optional</b>, together with `embedding()`: returns the Jacobian \f$ \mathbf{J} \f$ of
+  the embedding at `p`, acting on displacements in the tangent plane (the plane of the
+  face of `loc`).
+
+  \tparam Location `AnisotropicRemeshingSurfaceTraits::Location`
+  \tparam Point_3 `AnisotropicRemeshingSurfaceTraits::Point_3`
+  \param loc the location of `p`
+  \param p the point
+  \return an `Eigen::Matrix<double, 6, 3>`
+  */
+  template <typename Location, typename Point_3>
+  unspecified_type embedding_jacobian(const Location& loc, const Point_3& p) const;
 
   /// @}
 };

@@ -127,8 +127,6 @@ struct Hausdorff_options
 
 namespace internal {
 
-typedef Eigen::Matrix<double, 6, 1> Vector6;
-
 // Reads a per-vertex value from a callable `f(v)` or from a readable property map `get(f, v)`.
 template <typename ValueOfVertex, typename Key>
 auto value_of_vertex(const ValueOfVertex& f, const Key& k)
@@ -176,19 +174,6 @@ inline Triangle_measures measure_triangle(double g_uu, double g_uv, double g_vv,
   if(twice_area > 0. && p * h > 0.)
     m.G = 2. * std::sqrt(3.) * m.area / (p * h);
   return m;
-}
-
-// |u ^ v| in R^6 by Lagrange's identity, sum_{i<j} (u_i v_j - u_j v_i)^2.
-inline double twice_area_6d(const Vector6& u, const Vector6& v)
-{
-  double s = 0.;
-  for(int i = 0; i < 6; ++i)
-    for(int j = i + 1; j < 6; ++j)
-    {
-      const double c = u[i] * v[j] - u[j] * v[i];
-      s += c * c;
-    }
-  return std::sqrt(s);
 }
 
 // The triangle (a, b, c) of R^3 mapped by Q'_T = sqrt(M_T) restricted to its plane (Sec. 4.5):

@@ -69,7 +69,7 @@ CGAL_APR_ADD_NAMED_PARAMETER(initial_points_t, initial_points)
 
 /// whether the mesh extraction runs the metric flips and smoothing post-pass; default true
 CGAL_APR_ADD_NAMED_PARAMETER(post_pass_t, post_pass)
-/// rounds of particle insertion that topology control may use; default 20
+/// rounds of particle insertion that topology control may use; default 60
 CGAL_APR_ADD_NAMED_PARAMETER(topology_repairs_t, topology_repairs)
 
 /// \endcond

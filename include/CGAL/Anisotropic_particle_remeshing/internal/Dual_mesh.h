@@ -29,6 +29,7 @@ struct Dual_mesh
   std::vector<Vector3> points;     // the particles
   std::vector<Vector3> normals;    // input normal at each particle
   std::vector<Matrix3> metrics;    // guarded metric at each particle
+  std::vector<Vector6> phi;        // its image by an explicit embedding (Sec. 4.4), or empty
   std::vector<std::array<int, 3> > triangles;
   // per triangle, a refined face at the junction it is dual to (where its regions meet),
   // or empty once the triangles no longer follow the junctions (post-pass)
@@ -53,12 +54,23 @@ inline double metric_quality(const Vector3& a, const Vector3& b, const Vector3& 
   return p > 0.0 && h > 0.0 ? 2.0 * std::sqrt(3.0) * s / (p * h) : 0.0;
 }
 
-/// quality of a triangle of `m` in the mean metric of its vertices; negative (-1) when its
-/// normal disagrees with the input normals at its vertices
+/// the quality G of the triangle (a, b, c) of R^6 (the 6D mode measures its triangles there)
+inline double embedded_quality(const Vector6& a, const Vector6& b, const Vector6& c)
+{
+  const double r1 = (b - a).norm(), r2 = (c - a).norm(), r3 = (c - b).norm();
+  const double s = 0.5 * twice_area_6d(b - a, c - a);
+  const double p = 0.5 * (r1 + r2 + r3), h = std::max({r1, r2, r3});
+  return p > 0.0 && h > 0.0 ? 2.0 * std::sqrt(3.0) * s / (p * h) : 0.0;
+}
+
+/// quality of a triangle of `m` in the mean metric of its vertices (in R^6 with an explicit
+/// embedding); negative (-1) when its normal disagrees with the input normals at its vertices
 inline double signed_quality(const Dual_mesh& m, int a, int b, int c)
 {
   const Vector3 n = (m.points[b] - m.points[a]).cross(m.points[c] - m.points[a]);
   if(!(n.dot(m.normals[a] + m.normals[b] + m.normals[c]) > 0.0)) return -1.0;
+  if(!m.phi.empty())
+    return embedded_quality(m.phi[a], m.phi[b], m.phi[c]);
   return metric_quality(m.points[a], m.points[b], m.points[c], (m.metrics[a] + m.metrics[b] + m.metrics[c]) / 3.0);
 }
 

@@ -155,6 +155,8 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
   parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), [&](std::size_t t) {
     q[t] = signed_quality(m, m.triangles[t][0], m.triangles[t][1], m.triangles[t][2]); });
   auto area_of = [&](const std::array<int, 3>& t) {
+    if(!m.phi.empty())
+      return 0.5 * twice_area_6d(m.phi[t[1]] - m.phi[t[0]], m.phi[t[2]] - m.phi[t[0]]);
     return metric_area(m.points[t[0]], m.points[t[1]], m.points[t[2]],
                        (m.metrics[t[0]] + m.metrics[t[1]] + m.metrics[t[2]]) / 3.0); };
   double mean_area = 0.0;
@@ -178,6 +180,7 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
   std::size_t moves = 0;
   std::vector<Vector3> target(nv), target_normal(nv);
   std::vector<Matrix3> target_metric(nv);
+  std::vector<Vector6> target_phi(m.phi.empty() ? 0 : nv);
   std::vector<Location> target_loc(nv);
   std::vector<char> has_target(nv);
   for(int it = 0; it < iterations; ++it)
@@ -203,6 +206,8 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
       target_loc[v] = pl.second;
       target_normal[v] = surface.normal(pl.second);
       target_metric[v] = guarded_metric(Matrix3(metric(pl.second, pl.first)), target_normal[v]);
+      if constexpr(Has_embedding<MetricField, Location, Point_3>::value)
+        if(!m.phi.empty()) target_phi[v] = metric.embedding(pl.second, pl.first);
       has_target[v] = 1;
     });
     std::size_t moved = 0;
@@ -212,9 +217,11 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
       const double before = star_quality(v, false), spread_before = spread;
       const Vector3 p = m.points[v], n = m.normals[v];
       const Matrix3 M = m.metrics[v];
+      const Vector6 phi = m.phi.empty() ? Vector6::Zero() : m.phi[v];
       m.points[v] = target[v];
       m.normals[v] = target_normal[v];
       m.metrics[v] = target_metric[v];
+      if(!m.phi.empty()) m.phi[v] = target_phi[v];
       const double after = star_quality(v, true);
       if(after > 0.0 && after >= before && spread <= spread_before + area_tolerance * double(first[v + 1] - first[v]))
       {
@@ -222,7 +229,11 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
         for(int i = first[v]; i < first[v + 1]; ++i) q[inc[i]] = qn[std::size_t(i - first[v])];
         ++moved;
       }
-      else { m.points[v] = p; m.normals[v] = n; m.metrics[v] = M; }
+      else
+      {
+        m.points[v] = p; m.normals[v] = n; m.metrics[v] = M;
+        if(!m.phi.empty()) m.phi[v] = phi;
+      }
     }
     moves += moved;
     if(moved == 0) break;

@@ -6,7 +6,9 @@
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_PARTICLE_SYSTEM_H
 
 #include <CGAL/Anisotropic_particle_remeshing/errors.h>
+#include <CGAL/assertions.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Neighbor_lists.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/metric_field_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tensor_checks.h>
@@ -42,12 +44,18 @@ struct Particle_state
   // used only when the metric field has root(); otherwise Q_i = sqrt(M_i)
   bool with_given_root = false;
   std::vector<Matrix3> given_root;
+  // the image phi(x_i) and Jacobian J_i of an explicit embedding into R^6 (Sec. 4.4),
+  // used only when the metric field has embedding(); then metric = J^T J
+  bool with_embedding = false;
+  std::vector<Vector6> phi;
+  std::vector<Matrix63> jacobian;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n)
   {
     x.resize(n); location.resize(n); normal.resize(n); metric.resize(n);
     if(with_given_root) given_root.resize(n);
+    if(with_embedding) { phi.resize(n); jacobian.resize(n); }
   }
   Matrix3 root(std::size_t i) const
   {
@@ -63,15 +71,6 @@ struct Particle_state
   }
 };
 
-// Whether a metric field provides root(location, point) (Q = S R, Sec. 2.1).
-template <typename Field, typename Location, typename Point, typename = void>
-struct Has_root : std::false_type {};
-template <typename Field, typename Location, typename Point>
-struct Has_root<Field, Location, Point,
-                std::void_t<decltype(std::declval<const Field&>().root(std::declval<const Location&>(),
-                                                                       std::declval<const Point&>()))> >
-  : std::true_type {};
-
 // Evaluates the energy of Eq. 12/13 and the force of Eq. 21 (or a variant, see
 // force_policies.h) over the neighbour lists, and moves particles on the surface.
 template <typename SurfaceTraits, typename MetricField, typename ForcePolicy, typename ConcurrencyTag>
@@ -81,7 +80,11 @@ public:
   typedef Particle_state<SurfaceTraits>       State;
   typedef typename SurfaceTraits::Point_3     Point_3;
   typedef typename SurfaceTraits::Location    Location;
-  static constexpr bool with_root = Has_root<MetricField, Location, Point_3>::value;
+  static constexpr bool with_embedding = Has_embedding<MetricField, Location, Point_3>::value;
+  static constexpr bool with_root = !with_embedding && Has_root<MetricField, Location, Point_3>::value;
+  // what a pair contributes to the gradient of its first particle: a vector of the
+  // embedding space R^6 (Eq. 8) with an explicit embedding, else of the step space
+  typedef std::conditional_t<with_embedding, Vector6, Vector3> Pair_force;
 
   struct Settings
   {
@@ -112,13 +115,25 @@ public:
     return k;
   }
 
-  // fills the metric data of particle i from its location (throws on a bad tensor)
+  // fills the metric data of particle i from its location (throws on a bad tensor);
+  // `st` must have been prepared by update_all_metrics() or move()
   void update_metric(State& st, std::size_t i) const
   {
+    CGAL_precondition(st.with_embedding == with_embedding && st.with_given_root == with_root);
     const Point_3 p(st.x[i][0], st.x[i][1], st.x[i][2]);
     const Vector3& n = m_surface.normal(st.location[i]);
     st.normal[i] = n;
-    if constexpr(with_root)
+    if constexpr(with_embedding)
+    {
+      // the first fundamental form of the embedding, M = J^T J (Eq. 9)
+      const Matrix63 J = m_metric.embedding_jacobian(st.location[i], p);
+      const Matrix3 M = J.transpose() * J;
+      check_tensor(M, n, p);
+      st.metric[i] = restrict_to_tangent(M, n);
+      st.jacobian[i] = J;
+      st.phi[i] = m_metric.embedding(st.location[i], p);
+    }
+    else if constexpr(with_root)
     {
       // the designed root restricted to the tangent plane, and M = Q^T Q
       const Matrix3 P = tangent_projector(n);
@@ -139,6 +154,7 @@ public:
   void update_all_metrics(State& st) const
   {
     st.with_given_root = with_root;
+    st.with_embedding = with_embedding;
     st.resize(st.size());
     parallel_for_each_index<ConcurrencyTag>(st.size(), [&](std::size_t i) { update_metric(st, i); });
   }
@@ -149,6 +165,7 @@ public:
   void move(const State& base, const std::vector<Vector3>& d, double alpha, State& out) const
   {
     out.with_given_root = base.with_given_root;
+    out.with_embedding = base.with_embedding;
     out.resize(base.size());
     parallel_for_each_index<ConcurrencyTag>(base.size(), [&](std::size_t i)
     {
@@ -172,10 +189,13 @@ public:
     // the pair terms are recomputed after a rebuild: release them first, which keeps
     // them from adding to the memory peak of the rebuild
     std::vector<double>().swap(m_pair_energy);
-    std::vector<Vector3>().swap(m_pair_force);
+    std::vector<Pair_force>().swap(m_pair_force);
     const std::size_t n = st.size();
     m_query_tensors.resize(n);
-    std::vector<double> r(n, m_s.cutoff * m_s.sigma * (m_s.metric_variation + m_s.skin));
+    // an embedding into R^6 only lengthens distances, |phi_j - phi_i| >= |x_j - x_i|:
+    // a Euclidean ball of the cut-off radius holds every interacting pair
+    const double variation = with_embedding ? 1.0 : m_s.metric_variation;
+    std::vector<double> r(n, m_s.cutoff * m_s.sigma * (variation + m_s.skin));
     for(std::size_t i = 0; i < n; ++i)
       m_query_tensors[i] = query_tensor(st, i);
     m_lists.template build<ConcurrencyTag>(st.x, m_query_tensors, r);
@@ -200,7 +220,7 @@ public:
     m_particle_energy.resize(n);
     parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t i)
     {
-      Vector3 g = Vector3::Zero();
+      Pair_force g = Pair_force::Zero();
       double e = 0.0;
       for(std::size_t k = m_lists.offset(i); k < m_lists.offset(i + 1); ++k)
       {
@@ -208,8 +228,9 @@ public:
         e += m_pair_energy[p];
         if(m_lists.entry_is_first(k)) g += m_pair_force[p]; else g -= m_pair_force[p];
       }
+      const Vector3 gi = step_gradient(st, i, g);
       const Vector3& ni = st.normal[i];
-      gradient[i] = g - g.dot(ni) * ni;   // Eq. 27
+      gradient[i] = gi - gi.dot(ni) * ni;   // Eq. 27
       m_particle_energy[i] = e;
     });
     double E = 0.0;
@@ -221,9 +242,24 @@ public:
   // the pair terms of particle i with neighbour j (adds to e and g; for tests)
   void accumulate_pair(const State& st, std::size_t i, std::size_t j, double& e, Vector3& g) const
   {
-    Vector3 f;
+    Pair_force f;
     e += pair_terms(st, i, j, f);
-    g += f;
+    g += step_gradient(st, i, f);
+  }
+
+  // the gradient with respect to the step variables of particle i from the sum g of its
+  // pair terms: g itself, or with an explicit embedding the chain rule J_i^T g in
+  // position coordinates, which Q_i^-1 = (J_i^T J_i)^-1/2 maps to the embedding steps
+  // (the component of the 6D force of Eq. 8 in the tangent plane of phi(Omega))
+  static Vector3 step_gradient(const State& st, std::size_t i, const Pair_force& g)
+  {
+    if constexpr(with_embedding)
+    {
+      const Vector3 gx = st.jacobian[i].transpose() * g;
+      return ForcePolicy::embedding_step ? Vector3(st.inverse_root(i) * gx) : gx;
+    }
+    else
+      return g;
   }
 
   // The pair energy of Eq. 12, shifted to vanish at the cut-off so that the energy is
@@ -232,13 +268,36 @@ public:
   // 1 / (2 sigma^2)).  The pair metric is the mean of the two particles' tensors (the
   // metric at the midpoint of a linearly interpolated field) restricted to the mean
   // tangent plane; its root applied to v is (T v + s P v) / t (see tangent_sqrt()).
-  double pair_terms(const State& st, std::size_t i, std::size_t j, Vector3& f) const
+  double pair_terms(const State& st, std::size_t i, std::size_t j, Pair_force& f) const
   {
-    f = Vector3::Zero();
+    f = Pair_force::Zero();
     const Vector3& ni = st.normal[i];
     const Vector3& nj = st.normal[j];
     if(ni.dot(nj) <= thin_part_cosine)
       return 0.0;  // opposite sides of a thin part (PROTOTYPE_LESSONS, lesson 1)
+    if constexpr(with_embedding)
+      return embedding_pair_terms(st, i, j, f);
+    else
+      return metric_pair_terms(st, i, j, f);
+  }
+
+  // Eq. 7 with the embedding itself: w = exp(-|phi_j - phi_i|^2 / (4 sigma^2)) and, as
+  // the gradient with respect to phi_i, (w / sigma^2)(phi_j - phi_i) (Eq. 8, doubly counted)
+  double embedding_pair_terms(const State& st, std::size_t i, std::size_t j, Vector6& f) const
+  {
+    const Vector6 v = st.phi[j] - st.phi[i];
+    const double d2 = v.squaredNorm();
+    if(d2 >= m_cutoff2)
+      return 0.0;
+    const double w = std::exp(-d2 * m_inv4s2);
+    f = (w * m_inv_s2) * v;
+    return w - m_energy_shift;
+  }
+
+  double metric_pair_terms(const State& st, std::size_t i, std::size_t j, Vector3& f) const
+  {
+    const Vector3& ni = st.normal[i];
+    const Vector3& nj = st.normal[j];
     const Vector3 v = st.x[j] - st.x[i];
     const Matrix3 M = 0.5 * (st.metric[i] + st.metric[j]);
     // cheap rejection of pairs far beyond the cut-off: M differs from its restriction T
@@ -307,6 +366,8 @@ public:
   // semi-axis in that direction, so that a curved neighbourhood is not cut off)
   static Matrix3 query_tensor(const State& st, std::size_t i)
   {
+    if constexpr(with_embedding)
+      return Matrix3::Identity();   // a Euclidean ball (see ensure_neighbors())
     const double lmin = tangent_eigenvalues(st.metric[i]).first;
     return st.metric[i] + lmin * st.normal[i] * st.normal[i].transpose();
   }
@@ -340,7 +401,7 @@ private:
   std::vector<Matrix3> m_query_tensors;
   std::vector<double> m_particle_energy;
   std::vector<double> m_pair_energy;
-  std::vector<Vector3> m_pair_force;
+  std::vector<Pair_force> m_pair_force;
 };
 
 } // namespace internal

@@ -6,6 +6,7 @@
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_REFINED_SURFACE_H
 
 #include <CGAL/use.h>   // before parallel.h, which uses CGAL_USE without including it
+#include <CGAL/Anisotropic_particle_remeshing/internal/metric_field_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
 
@@ -80,6 +81,8 @@ public:
   typedef typename SurfaceTraits::Location Location;
   typedef typename SurfaceTraits::face_descriptor face_descriptor;
   typedef std::array<int, 3> Triple;
+  // with an explicit embedding phi = [x, s n] the cells are those of |phi(y) - phi(x_i)|
+  static constexpr bool with_embedding = Has_embedding<MetricField, Location, Point_3>::value;
 
   Refined_surface(const SurfaceTraits& surface, const MetricField& metric)
     : m_surface(surface), m_metric(metric)
@@ -102,6 +105,13 @@ public:
   const Vector3& site(int s) const { return m_site[s]; }
   const Vector3& site_normal(int s) const { return m_site_normal[s]; }
   const Matrix3& site_metric(int s) const { return m_site_metric[s]; }
+  /// the image of site `s` by the explicit embedding (only `with_embedding`)
+  Vector6 site_embedding(int s) const
+  {
+    Vector6 phi;
+    phi << m_site_data[s].c, m_site_data[s].g_or_sn();
+    return phi;
+  }
   const Location& site_location(int s) const { return m_site_location[s]; }
   int site_face(int s) const { return m_site_face[s]; }
   bool holds_a_site(int t) const { return m_face_site[t] >= 0; }
@@ -167,10 +177,13 @@ public:
     return true;
   }
 
-  /// the area of triangle `t` in the mean metric of its vertices (Eq. 26)
+  /// the area of triangle `t` in the mean metric of its vertices (Eq. 26); with an
+  /// explicit embedding, the area of the triangle of R^6 spanned by their images
   double metric_area(int t) const
   {
     const Triple& v = m_tv[t];
+    if constexpr(with_embedding)
+      return 0.5 * twice_area_6d(m_vphi[v[1]] - m_vphi[v[0]], m_vphi[v[2]] - m_vphi[v[0]]);
     const Matrix3 M = (m_vmetric[v[0]] + m_vmetric[v[1]] + m_vmetric[v[2]]) / 3.0;
     const double area = 0.5 * (m_points[v[1]] - m_points[v[0]]).cross(m_points[v[2]] - m_points[v[0]]).norm();
     return std::sqrt(std::max(0.0, plane_determinant(M, face_normal(t)))) * area;
@@ -188,10 +201,16 @@ public:
 
   // ------------------------------------------------------------ refinement
   /// squared metric length of the edge (a, b), with the mean of the two vertex metrics;
-  /// symmetric bit for bit, so that both sides of an edge agree (LEPP terminates)
+  /// symmetric bit for bit, so that both sides of an edge agree (LEPP terminates).  With
+  /// an explicit embedding, the squared chord |phi(b) - phi(a)|^2 in R^6: the metric
+  /// J^T J of such a field depends on the face a vertex is evaluated in (the normal is
+  /// only C0), and with face-dependent vertex metrics a median can be longer than the
+  /// edge it splits, so that a longest-edge path never ends (fandisk, 6D)
   double edge_length2(int a, int b) const
   {
     if(a > b) std::swap(a, b);
+    if constexpr(with_embedding)
+      return (m_vphi[b] - m_vphi[a]).squaredNorm();
     const Vector3 e = m_points[b] - m_points[a];
     return 0.5 * (e.dot(m_vmetric[a] * e) + e.dot(m_vmetric[b] * e));
   }
@@ -250,6 +269,7 @@ public:
     m_face_site.assign(m_tv.size(), -1);
     m_site_next.clear();
     m_site.clear(); m_site_normal.clear(); m_site_metric.clear(); m_site_face.clear(); m_site_location.clear();
+    m_site_data.clear();
     for(std::size_t s = 0; s < sites.size(); ++s)
       add_site(to_eigen(sites[s]), locations[s], int(m_surface.face_index(locations[s].first)));
   }
@@ -285,8 +305,9 @@ public:
   }
 
   /// the Du-Wang distance (Eq. 4) from the centroid of `t` to site `s`, with the guarded
-  /// metric of `t`; +infinity when the site faces the other way (n_s . n <= 0, unless one
-  /// of the two normals is null: degenerate face)
+  /// metric of `t` (with an explicit embedding: the squared distance in R^6 of their
+  /// images); +infinity when the site faces the other way (n_s . n at most
+  /// `thin_part_cosine`, unless one of the two normals is null: degenerate face)
   double distance(int t, int s) const
   {
     const Vector3& n = face_normal(t);
@@ -295,6 +316,11 @@ public:
       return std::numeric_limits<double>::infinity();
     const Face_data& F = m_fdata[t];
     const Vector3 d = F.c - m_site[s];
+    if constexpr(with_embedding)
+    {
+      const Face_data& S = m_site_data[s];
+      return d.squaredNorm() + (F.g_or_sn() - S.g_or_sn()).squaredNorm();
+    }
     const double* g = F.g;
     return g[0] * d[0] * d[0] + g[3] * d[1] * d[1] + g[5] * d[2] * d[2]
            + 2.0 * (g[1] * d[0] * d[1] + g[2] * d[0] * d[2] + g[4] * d[1] * d[2]);
@@ -377,13 +403,15 @@ protected:
     for(std::size_t t = 0; t < m_tv.size(); ++t)
       for(int k = 0; k < 3; ++k)
         if(corner[m_tv[t][k]] < 0) corner[m_tv[t][k]] = int(3 * t + k);
-    m_vmetric.assign(m_points.size(), Matrix3::Zero());
+    if constexpr(with_embedding) m_vphi.assign(m_points.size(), Vector6::Zero());
+    else m_vmetric.assign(m_points.size(), Matrix3::Zero());
     parallel_for_each_index<ConcurrencyTag>(m_points.size(), [&](std::size_t v) {
       if(corner[v] < 0) return;
       typename Location::second_type b = {{0.0, 0.0, 0.0}};
       b[corner[v] % 3] = 1.0;
       const Location loc(m_surface.face(corner[v] / 3), b);
-      m_vmetric[v] = Matrix3(m_metric(loc, to_point(m_points[v])));
+      if constexpr(with_embedding) m_vphi[v] = m_metric.embedding(loc, to_point(m_points[v]));
+      else m_vmetric[v] = Matrix3(m_metric(loc, to_point(m_points[v])));
     });
   }
 
@@ -516,7 +544,8 @@ protected:
   {
     const Vector3 p = 0.5 * (m_points[a] + m_points[b]);
     m_points.push_back(p);
-    m_vmetric.push_back(Matrix3(m_metric(locate(p, parent_face), to_point(p))));
+    if constexpr(with_embedding) m_vphi.push_back(m_metric.embedding(locate(p, parent_face), to_point(p)));
+    else m_vmetric.push_back(Matrix3(m_metric(locate(p, parent_face), to_point(p))));
     return int(m_points.size()) - 1;
   }
 
@@ -607,9 +636,14 @@ protected:
     typename Location::second_type third = {{1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0}};
     const Location loc = std::size_t(t) < m_unsplit.size() && m_unsplit[t] ? Location(m_surface.face(f), third)
                                                                            : locate(c, int(f));
-    const Matrix3 G = guarded_metric(Matrix3(m_metric(loc, to_point(c))), face_normal(t));
     Face_data& F = m_fdata[t];
     F.c = c;
+    if constexpr(with_embedding)
+    {
+      F.set_sn(m_metric.embedding(loc, to_point(c)));
+      return;
+    }
+    const Matrix3 G = guarded_metric(Matrix3(m_metric(loc, to_point(c))), face_normal(t));
     F.g[0] = G(0,0); F.g[1] = 0.5 * (G(0,1) + G(1,0)); F.g[2] = 0.5 * (G(0,2) + G(2,0));
     F.g[3] = G(1,1); F.g[4] = 0.5 * (G(1,2) + G(2,1)); F.g[5] = G(2,2);
   }
@@ -622,6 +656,12 @@ protected:
     const Vector3 n = m_surface.normal(loc);
     m_site_normal.push_back(n);
     m_site_metric.push_back(guarded_metric(Matrix3(m_metric(loc, to_point(p))), n));
+    if constexpr(with_embedding)
+    {
+      m_site_data.emplace_back();
+      m_site_data.back().c = p;
+      m_site_data.back().set_sn(m_metric.embedding(loc, to_point(p)));
+    }
     m_site_face.push_back(-1);
     m_site_next.push_back(-1);
     if(m_face_site.empty()) m_face_site.assign(m_tv.size(), -1);
@@ -642,12 +682,21 @@ protected:
   // refined mesh
   std::vector<Vector3> m_points;
   std::vector<Matrix3> m_vmetric;          // metric at the vertices (edge lengths)
+  std::vector<Vector6> m_vphi;             // or their images, with an explicit embedding
   std::vector<Triple> m_tv, m_tn;
   std::vector<int> m_parent;
   // what classifying a small face needs, contiguous: its centroid and the upper triangle
-  // (00 01 02 11 12 22) of its guarded metric at the centroid
-  struct Face_data { Vector3 c = Vector3::Zero(); double g[6] = {0, 0, 0, 0, 0, 0}; };
+  // (00 01 02 11 12 22) of its guarded metric at the centroid, or with an explicit
+  // embedding the last three coordinates s n of phi (in g[0..2])
+  struct Face_data
+  {
+    Vector3 c = Vector3::Zero();
+    double g[6] = {0, 0, 0, 0, 0, 0};
+    Eigen::Map<const Vector3> g_or_sn() const { return Eigen::Map<const Vector3>(g); }
+    template <class Phi> void set_sn(const Phi& phi) { g[0] = phi[3]; g[1] = phi[4]; g[2] = phi[5]; }
+  };
   std::vector<Face_data> m_fdata;
+  std::vector<Face_data> m_site_data;      // phi of the sites (explicit embedding only)
   std::vector<char> m_unsplit;             // input faces never split (centroid at (1/3, 1/3, 1/3))
   bool m_data_ready = false;
   bool m_degenerate = false;               // a bisection did not end (degenerate geometry)

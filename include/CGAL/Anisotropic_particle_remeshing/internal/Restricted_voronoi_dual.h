@@ -230,6 +230,11 @@ private:
       dm.normals[s] = m_lr.site_normal(int(s));
       dm.metrics[s] = m_lr.site_metric(int(s));
     }
+    if constexpr(Refinement::with_embedding)
+    {
+      dm.phi.resize(ns);
+      for(std::size_t s = 0; s < ns; ++s) dm.phi[s] = m_lr.site_embedding(int(s));
+    }
     std::size_t j4 = 0;
     triangulate_polygons(m_rc, dm, j4);
     m_st.junctions_of_degree_4_or_more = j4;

@@ -25,6 +25,8 @@ namespace internal {
 
 typedef Eigen::Matrix3d Matrix3;
 typedef Eigen::Vector3d Vector3;
+typedef Eigen::Matrix<double, 6, 1> Vector6;   // a point of the 6D embedding (Sec. 4.4)
+typedef Eigen::Matrix<double, 6, 3> Matrix63;  // the Jacobian of an embedding into R^6
 
 // Two points of the surface whose normals make more than 120 degrees (n_i . n_j below
 // this cosine) are taken for the two sides of a thin part: they do not interact in the
@@ -89,6 +91,19 @@ inline std::pair<double, double> tangent_eigenvalues(const Matrix3& T)
   const double d = tangent_determinant(T);
   const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - d));
   return std::make_pair(0.5 * tr - disc, 0.5 * tr + disc);
+}
+
+// |u ^ v| in R^6 by Lagrange's identity, sum_{i<j} (u_i v_j - u_j v_i)^2.
+inline double twice_area_6d(const Vector6& u, const Vector6& v)
+{
+  double s = 0.;
+  for(int i = 0; i < 6; ++i)
+    for(int j = i + 1; j < 6; ++j)
+    {
+      const double c = u[i] * v[j] - u[j] * v[i];
+      s += c * c;
+    }
+  return std::sqrt(s);
 }
 
 /// Lifts a 2x2 planar metric (m00, m01, m11) to a 3x3 tensor null along z.
