@@ -2,12 +2,13 @@
 //
 //   optimizer_benchmark [--surface cyclide|ellipsoid] [--grid G] [--level L]
 //                       [--vertices N] [--iterations K] [--threads T] [--extract]
-//                       [--smoothing S]
+//                       [--smoothing S] [--six-d SCALE]
 //
 // Builds the input (the Dupin cyclide as a G x G grid with its exact curvature metric,
 // stretch up to about 18 for G = 360; or the ellipsoid (10,1,1) as a level-L
 // icosphere), places N particles and runs K iterations, then prints one
-// machine-readable line:
+// machine-readable line.  With --six-d the metric is the 6D embedding [x, SCALE n] of
+// Sec. 4.4 instead (exact energy Eq. 7, quality measured in 6D):
 //   surface=... input_vertices=... input_faces=... particles=... iterations=...
 //   evaluations=... neighbor_rebuilds=... init_s=... optimize_s=... ms_per_iteration=...
 //   [extract_s=... total_s=... output_vertices=... output_faces=... valid=...
@@ -24,6 +25,7 @@
 #include <CGAL/Anisotropic_particle_remesher.h>
 #include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
 #include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Embedding_6d_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
 
 #include <boost/program_options.hpp>
@@ -34,6 +36,7 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <type_traits>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3>                      Mesh;
@@ -51,26 +54,86 @@ static double peak_rss_mb()
   return double(u.ru_maxrss) / 1024.0;   // ru_maxrss is in KiB on Linux
 }
 
-int main(int argc, char** argv)
+struct Settings
 {
-  namespace po = boost::program_options;
-  std::string surface = "cyclide";
-  std::size_t grid = 360, level = 6, n = 8000;
-  unsigned int iterations = 50;
+  std::string surface;
+  std::size_t n = 8000;
+  int iterations = 50;
   int threads = 0;
   bool extract = false;
   unsigned int smoothing = 1;   // the library default
+};
+
+// quality in the metric at the output vertices (the particles), as the program reports it;
+// in 6D for the 6D embedding
+template <typename Remesher, typename Metric>
+APR::Mesh_quality output_quality(const Remesher& remesher, const Metric& metric, const Mesh& out)
+{
+  const auto& points = remesher.particle_points();
+  const auto& locations = remesher.particle_locations();
+  if constexpr(std::is_same<Metric, APR::Embedding_6d_metric_field<Mesh> >::value)
+    return APR::compute_mesh_quality_6d(out, [&](Mesh::Vertex_index v)
+    { return metric.embedding(locations[std::size_t(v)], points[std::size_t(v)]); });
+  else
+    return APR::compute_mesh_quality(out, [&](Mesh::Vertex_index v) -> Eigen::Matrix3d
+    { return metric(locations[std::size_t(v)], points[std::size_t(v)]); });
+}
+
+template <typename Metric>
+void run_case(const Mesh& mesh, const Metric& metric, const Settings& set)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  CGAL::Anisotropic_particle_remesher<Mesh, Metric> remesher(mesh, metric);
+  remesher.initialize_particles(set.n, APR::parameters::number_of_threads(set.threads));
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto res = remesher.optimize(APR::parameters::number_of_threads(set.threads,
+                                       CGAL::parameters::number_of_iterations(set.iterations)));
+  const auto t2 = std::chrono::steady_clock::now();
+
+  std::printf("surface=%s input_vertices=%zu input_faces=%zu particles=%zu iterations=%d evaluations=%d "
+              "neighbor_rebuilds=%zu candidates_per_particle=%.1f neighbors_per_particle=%.1f "
+              "init_s=%.4f optimize_s=%.4f ms_per_iteration=%.3f",
+              set.surface.c_str(), std::size_t(num_vertices(mesh)), std::size_t(num_faces(mesh)), set.n,
+              res.iterations, res.evaluations, res.neighbor_rebuilds, res.candidates_per_particle,
+              res.neighbors_per_particle, seconds(t0, t1), seconds(t1, t2),
+              1000.0 * seconds(t1, t2) / std::max(1, res.iterations));
+  if(set.extract)
+  {
+    Mesh out;
+    const auto t3 = std::chrono::steady_clock::now();
+    const auto stats = remesher.extract_mesh(out, APR::parameters::number_of_threads(set.threads,
+                                               CGAL::parameters::number_of_relaxation_steps(set.smoothing)));
+    const auto t4 = std::chrono::steady_clock::now();
+    std::printf(" extract_s=%.4f total_s=%.4f output_vertices=%zu output_faces=%zu valid=%d",
+                seconds(t3, t4), seconds(t0, t4), std::size_t(num_vertices(out)),
+                std::size_t(num_faces(out)), int(stats.valid));
+    const APR::Mesh_quality q = output_quality(remesher, metric, out);
+    std::printf(" G_min=%.4f G_avg=%.4f theta_min=%.2f theta_avg=%.2f pct_below_30=%.4f G_area_std=%.4f",
+                q.G_min, q.G_avg, q.theta_min_deg, q.theta_avg_deg, q.percent_min_angle_below_30,
+                q.G_area_std);
+  }
+  std::printf(" peak_rss_mb=%.1f\n", peak_rss_mb());
+}
+
+int main(int argc, char** argv)
+{
+  namespace po = boost::program_options;
+  Settings set;
+  set.surface = "cyclide";
+  std::size_t grid = 360, level = 6;
+  double six_d = 0.0;
   po::options_description desc("optimizer_benchmark options");
   desc.add_options()
     ("help,h", "help")
-    ("surface", po::value(&surface), "cyclide or ellipsoid")
+    ("surface", po::value(&set.surface), "cyclide or ellipsoid")
     ("grid", po::value(&grid), "cyclide grid size G (G x G vertices)")
     ("level", po::value(&level), "ellipsoid subdivision level")
-    ("vertices", po::value(&n), "number of particles")
-    ("iterations", po::value(&iterations), "optimizer iterations")
-    ("threads", po::value(&threads), "threads (0: all)")
-    ("extract", po::bool_switch(&extract), "also extract the mesh and measure its quality (Sec. 4.5)")
-    ("smoothing", po::value(&smoothing), "smoothing steps of the extraction's post-pass (default 1)");
+    ("vertices", po::value(&set.n), "number of particles")
+    ("iterations", po::value(&set.iterations), "optimizer iterations")
+    ("threads", po::value(&set.threads), "threads (0: all)")
+    ("extract", po::bool_switch(&set.extract), "also extract the mesh and measure its quality (Sec. 4.5)")
+    ("smoothing", po::value(&set.smoothing), "smoothing steps of the extraction's post-pass (default 1)")
+    ("six-d", po::value(&six_d), "the 6D embedding [x, S n] of Sec. 4.4 with this S instead of the curvature metric");
   po::variables_map vm;
   try { po::store(po::parse_command_line(argc, argv, desc), vm); po::notify(vm); }
   catch(const po::error& e) { std::cerr << e.what() << "\n" << desc; return 2; }
@@ -78,12 +141,18 @@ int main(int argc, char** argv)
 
   Mesh mesh;
   std::vector<APR::Principal_curvatures> curvatures;
-  if(surface == "cyclide")
+  if(set.surface == "cyclide")
     curvatures = APR::make_dupin_cyclide(mesh, APR::dupin_cyclide_default_parameters(), grid, grid);
-  else if(surface == "ellipsoid")
+  else if(set.surface == "ellipsoid")
     curvatures = APR::make_ellipsoid(mesh, 10.0, 1.0, 1.0, level);
-  else { std::cerr << "unknown surface " << surface << "\n"; return 2; }
+  else { std::cerr << "unknown surface " << set.surface << "\n"; return 2; }
 
+  if(six_d > 0.0)
+  {
+    std::vector<APR::Principal_curvatures>().swap(curvatures);
+    run_case(mesh, APR::Embedding_6d_metric_field<Mesh>(mesh, six_d), set);
+    return 0;
+  }
   // the exact curvature metric of Eq. 30 (s1 = sqrt|k_min|, s2 = sqrt|k_max|), no clamp,
   // no floor, no smoothing: the paper's setting
   APR::Curvature_metric_options co;
@@ -92,43 +161,6 @@ int main(int argc, char** argv)
   co.smoothing_iterations = 0;
   const auto metric = APR::make_curvature_metric_field(mesh, curvatures, co);
   std::vector<APR::Principal_curvatures>().swap(curvatures);   // not needed any more
-  typedef std::remove_const_t<decltype(metric)> Metric;
-
-  const auto t0 = std::chrono::steady_clock::now();
-  CGAL::Anisotropic_particle_remesher<Mesh, Metric> remesher(mesh, metric);
-  remesher.initialize_particles(n, APR::parameters::number_of_threads(threads));
-  const auto t1 = std::chrono::steady_clock::now();
-  const auto res = remesher.optimize(APR::parameters::number_of_threads(threads,
-                                       CGAL::parameters::number_of_iterations(iterations)));
-  const auto t2 = std::chrono::steady_clock::now();
-
-  std::printf("surface=%s input_vertices=%zu input_faces=%zu particles=%zu iterations=%d evaluations=%d "
-              "neighbor_rebuilds=%zu candidates_per_particle=%.1f neighbors_per_particle=%.1f "
-              "init_s=%.4f optimize_s=%.4f ms_per_iteration=%.3f",
-              surface.c_str(), std::size_t(num_vertices(mesh)), std::size_t(num_faces(mesh)), n,
-              res.iterations, res.evaluations, res.neighbor_rebuilds, res.candidates_per_particle,
-              res.neighbors_per_particle, seconds(t0, t1), seconds(t1, t2),
-              1000.0 * seconds(t1, t2) / std::max(1, res.iterations));
-  if(extract)
-  {
-    Mesh out;
-    const auto t3 = std::chrono::steady_clock::now();
-    const auto stats = remesher.extract_mesh(out, APR::parameters::number_of_threads(threads,
-                                               CGAL::parameters::number_of_relaxation_steps(smoothing)));
-    const auto t4 = std::chrono::steady_clock::now();
-    std::printf(" extract_s=%.4f total_s=%.4f output_vertices=%zu output_faces=%zu valid=%d",
-                seconds(t3, t4), seconds(t0, t4), std::size_t(num_vertices(out)),
-                std::size_t(num_faces(out)), int(stats.valid));
-    // quality in the metric at the output vertices (the particles), as the program reports it
-    const auto& points = remesher.particle_points();
-    const auto& locations = remesher.particle_locations();
-    auto vertex_metric = [&](Mesh::Vertex_index v) -> Eigen::Matrix3d
-    { return metric(locations[std::size_t(v)], points[std::size_t(v)]); };
-    const APR::Mesh_quality q = APR::compute_mesh_quality(out, vertex_metric);
-    std::printf(" G_min=%.4f G_avg=%.4f theta_min=%.2f theta_avg=%.2f pct_below_30=%.4f G_area_std=%.4f",
-                q.G_min, q.G_avg, q.theta_min_deg, q.theta_avg_deg, q.percent_min_angle_below_30,
-                q.G_area_std);
-  }
-  std::printf(" peak_rss_mb=%.1f\n", peak_rss_mb());
+  run_case(mesh, metric, set);
   return 0;
 }

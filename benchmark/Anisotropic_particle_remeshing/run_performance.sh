@@ -15,3 +15,7 @@ echo "# 3. memory: 128,000 particles on a 1,036,800-triangle cyclide (720x720), 
 "$bin" --surface cyclide --grid 720 --vertices 128000 --iterations 20
 echo "# 4. ellipsoid (10,1,1), level 6 (40,962 vertices), 8,000 particles, 50 iterations, with extraction"
 "$bin" --surface ellipsoid --level 6 --vertices 8000 --iterations 50 --extract
+echo "# 5. the 6D mode (Sec. 4.4): cyclide 360x360, S = 0.15 (3 % of the diagonal), 8,000 particles, 50 iterations, with extraction"
+"$bin" --surface cyclide --grid 360 --vertices 8000 --iterations 50 --extract --six-d 0.15
+echo "# 6. the 6D mode at the scale of the paper's Sec. 5.3: 50,000 particles on the 1,036,800-triangle cyclide, 100 iterations"
+"$bin" --surface cyclide --grid 720 --vertices 50000 --iterations 100 --extract --six-d 0.15

@@ -125,9 +125,12 @@ public:
   /// \return the scale \f$ s \f$ of the normals
   double scale() const { return m_s; }
 
-  /// returns the first fundamental form \f$ \mathbf{J}^T\mathbf{J} \f$ of the embedding at `loc`.
+  /// returns the first fundamental form of the embedding at `loc`.
   /// \tparam Location `AnisotropicRemeshingSurfaceTraits::Location`, whose face is a face of `tm`
   /// \tparam Point `AnisotropicRemeshingSurfaceTraits::Point_3`
+  /// \param loc the location: a face of `tm` and barycentric coordinates
+  /// \param p the point at `loc`
+  /// \return \f$ \mathbf{J}^T\mathbf{J} \f$, constant on the face and null along its normal
   template <typename Location, typename Point>
   Tensor operator()(const Location& loc, const Point& p) const
   {
@@ -135,7 +138,12 @@ public:
     return J.transpose() * J;
   }
 
-  /// \return \f$ \phi(\mathbf{x}) = [\mathbf{x}, s\,\mathbf{n}(\mathbf{x})] \f$ (Eq.\ 28) at `p`, located at `loc`
+  /// the image of a point by the embedding.
+  /// \tparam Location `AnisotropicRemeshingSurfaceTraits::Location`, whose face is a face of `tm`
+  /// \tparam Point `AnisotropicRemeshingSurfaceTraits::Point_3`
+  /// \param loc the location of `p`
+  /// \param p the point
+  /// \return \f$ \phi(\mathbf{x}) = [\mathbf{x}, s\,\mathbf{n}(\mathbf{x})] \f$ (Eq.\ 28)
   template <typename Location, typename Point>
   Vector_6 embedding(const Location& loc, const Point& p) const
   {
@@ -145,6 +153,10 @@ public:
     return phi;
   }
 
+  /// the derivative of the embedding.
+  /// \tparam Location `AnisotropicRemeshingSurfaceTraits::Location`, whose face is a face of `tm`
+  /// \tparam Point `AnisotropicRemeshingSurfaceTraits::Point_3`
+  /// \param loc the location
   /// \return the Jacobian \f$ [\mathbf{P}; s\,d\mathbf{n}/d\mathbf{x}] \f$ of \f$ \phi \f$ at
   ///         `loc` on displacements in the plane of its face (null along the face normal)
   template <typename Location, typename Point>
@@ -161,8 +173,11 @@ public:
     return J;
   }
 
+  /// the normal part of the embedding, divided by \f$ s \f$.
+  /// \tparam Location `AnisotropicRemeshingSurfaceTraits::Location`, whose face is a face of `tm`
+  /// \param loc the location
   /// \return the interpolated normal \f$ \mathbf{n} = \sum_k b_k \mathbf{n}_k \f$ at `loc`
-  ///         (of length at most 1)
+  ///         (of length at most 1), with the smoothed unit vertex normals \f$ \mathbf{n}_k \f$
   template <typename Location>
   internal::Vector3 interpolated_normal(const Location& loc) const
   {
