@@ -13,6 +13,10 @@
 # features and thin parts below the particle spacing (fandisk, blade, camel, dino) do
 # not reach the quality of smooth ones yet (see the README's limitations).
 #
+# Inputs that self-intersect (man: 848 pairs of faces, where hands and arms go through
+# the body) cannot be remeshed with their topology and orientation: those lines expect
+# exit code 4 with one line on stderr that says so, and no output file ("exit4").
+#
 # Usage: run_corpus.sh PROGRAM [--all] [DATA_TARBALL]
 #   default: the regression cases (CTest `corpus_regression`);
 #   --all:   also the cases marked "known failure" (exit 4 today), which fail.
@@ -65,12 +69,27 @@ EOF
   fi
 }
 
-# name vertices metric min_G_avg min_theta_min [known failure]
+# rejects NAME VERTICES METRIC INPUT: exit 4, one line naming the self-intersections, no output
+rejects() {
+  local name="$1" n="$2" metric="$3" input="$4" rc=0
+  rm -f "$work/out.off" "$work/report.json"
+  "$prog" $input -n "$n" --metric "$metric" --iterations 60 -o "$work/out.off" --report "$work/report.json" \
+    --quiet 2> err.txt || rc=$?
+  if [ "$rc" -eq 4 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "note: the input self-intersects ([0-9]* pairs of faces" err.txt \
+     && [ ! -e "$work/out.off" ] && [ ! -e "$work/report.json" ]; then
+    pass=$((pass + 1)); echo "ok: $name n=$n $metric: rejected (exit 4, self-intersections named)"
+  else
+    fail=$((fail + 1)); echo "FAILED: $name n=$n $metric: expected exit 4 naming the self-intersections, got exit $rc: $(cat err.txt)"
+  fi
+}
+
+# name vertices metric min_G_avg min_theta_min [known-failure | exit4]
 while read -r name n metric gavg tmin known; do
   [ -z "$name" ] || [ "${name#\#}" != "$name" ] && continue
-  if [ -n "$known" ] && [ "$all" -eq 0 ]; then continue; fi
   input=""
   [ "$name" = ellipsoid ] || input="data/meshes/$name.off"
+  if [ "$known" = exit4 ]; then rejects "$name" "$n" "$metric" "$input"; continue; fi
+  if [ -n "$known" ] && [ "$all" -eq 0 ]; then continue; fi
   run "$name" "$n" "$metric" "$gavg" "$tmin" "$input"
 done <<'CASES'
 ellipsoid 2000 curvature 0.92 27.2
@@ -112,12 +131,12 @@ dino 1000 uniform:4,0,0,1,0,1 0.81 5.7
 dino 4000 isotropic 0.85 2.6
 dino 4000 curvature:max_stretch=4 0.84 7.9
 dino 4000 uniform:4,0,0,1,0,1 0.85 8.1
-man 1000 isotropic 0.80 10 known-failure
-man 1000 curvature:max_stretch=4 0.80 10 known-failure
-man 1000 uniform:4,0,0,1,0,1 0.80 10 known-failure
-man 4000 isotropic 0.80 10 known-failure
-man 4000 curvature:max_stretch=4 0.80 10 known-failure
-man 4000 uniform:4,0,0,1,0,1 0.80 10 known-failure
+man 1000 isotropic 0.80 10 exit4
+man 1000 curvature:max_stretch=4 0.80 10 exit4
+man 1000 uniform:4,0,0,1,0,1 0.80 10 exit4
+man 4000 isotropic 0.80 10 exit4
+man 4000 curvature:max_stretch=4 0.80 10 exit4
+man 4000 uniform:4,0,0,1,0,1 0.80 10 exit4
 blade 1000 isotropic 0.76 0.2
 blade 1000 curvature:max_stretch=4 0.59 5.5
 blade 1000 uniform:4,0,0,1,0,1 0.77 0.7

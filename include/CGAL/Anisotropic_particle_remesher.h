@@ -13,6 +13,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/internal/Lbfgs_optimizer.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Particle_system.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Restricted_voronoi_dual.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/input_defects.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Named_function_parameters.h>
@@ -423,6 +424,11 @@ public:
     {
       stats = APR::internal::restricted_voronoi_dual<Surface_traits, MetricField, OutputMesh, ConcurrencyTag>(
                 *m_surface, *m_metric, sites, locations, out, options);
+      if(!stats.valid)
+      {
+        const std::string note = APR::internal::self_intersection_note<ConcurrencyTag>(*m_surface);
+        if(!note.empty()) stats.failure += "; " + note;
+      }
       State st;
       st.resize(sites.size());
       for(std::size_t i = 0; i < sites.size(); ++i)

@@ -20,6 +20,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Restricted_voronoi_dual.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/curvature_tensor.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/input_defects.h>
 #include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
 
 #include <CGAL/Polygon_mesh_processing/border.h>
@@ -793,4 +794,18 @@ TEST(Embedding6d, TorusDensityFollowsTheEmbeddedArea)
     if(std::sqrt(p.x() * p.x() + p.y() * p.y()) > R) ++outer;
   }
   EXPECT_NEAR(double(outer) / double(num_vertices(out)), expected, 0.01);
+}
+
+// ------------------------------------------------------------------ input defects
+
+// A failed extraction names the self-intersections of the input (CGAL's man fails there):
+// two triangles piercing each other make one pair, a clean sphere none.
+TEST(InputDefects, SelfIntersectionsAreNamed)
+{
+  const Mesh crossing = soup_to_mesh({Point(0, 0, 0), Point(2, 0, 0), Point(0, 2, 0),
+                                      Point(0.5, 0.5, -1), Point(0.5, 0.5, 1), Point(1.5, -0.5, 0)},
+                                     {{{0, 1, 2}}, {{3, 5, 4}}});
+  const std::string note = APR::internal::self_intersection_note<CGAL::Sequential_tag>(Traits(crossing));
+  EXPECT_NE(note.find("the input self-intersects (1 pairs of faces, one near ("), std::string::npos) << note;
+  EXPECT_EQ(APR::internal::self_intersection_note<CGAL::Parallel_if_available_tag>(Traits(make_icosphere(3))), "");
 }
