@@ -27,7 +27,9 @@ struct Extraction_statistics
   /// triangle, orientation agreeing with the input, components, Euler characteristics
   /// and boundary loops equal to the input's); the output mesh must not be used otherwise
   bool valid = false;
-  /// why the extraction failed if `!valid`, empty otherwise
+  /// why the extraction failed if `!valid`, empty otherwise; when the input
+  /// self-intersects, `Anisotropic_particle_remesher::extract_mesh()` appends a note
+  /// that says where (near a self-intersection no valid output exists)
   std::string failure;
   /// particles appended by the topology control (the output has that many more
   /// vertices than there were particles)
