@@ -15,7 +15,8 @@ set(APR_EXAMPLES
   remesh_lambda_metric
   remesh_per_vertex_metric_file
   remesh_planar_domain
-  remesh_with_visitor)
+  remesh_with_visitor
+  remesh_6d_embedding)
 foreach(example ${APR_EXAMPLES})
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL::Anisotropic_particle_remeshing)
