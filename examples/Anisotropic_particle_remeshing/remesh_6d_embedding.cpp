@@ -121,12 +121,12 @@ int main(int argc, char* argv[])
     if(builtin)
     {
       // the built-in cyclide, measured: G_avg 0.945, theta_min 40.3 (in 6D), Hausdorff
-      // distance 0.103 % of the diagonal against 0.150 % for the isotropic mesh
+      // distance 0.102 % of the diagonal against 0.145 % for the isotropic mesh
       auto check = [&ok](bool condition, const char* what)
       { if(!condition) { std::cerr << "Check failed: " << what << std::endl; ok = false; } };
       check(num_vertices(output) == n, "exactly the requested vertex count");
       check(q.G_avg > 0.9 && q.theta_min_deg > 30.0, "6D quality: G_avg > 0.9, theta_min > 30 degrees");
-      check(h6 < 0.9 * h_iso, "the 6D mesh approximates the surface better than the isotropic one");
+      check(h6 < 0.8 * h_iso, "the 6D mesh approximates the surface better than the isotropic one");
     }
     return ok ? EXIT_SUCCESS : EXIT_FAILURE;
   }

@@ -716,6 +716,7 @@ a, b, s = c.report('a.json'), c.report('b.json'), c.report('c.json')
 assert (a['parameters']['seed'], b['parameters']['seed'], s['parameters']['seed']) == (5, 5, 6)
 assert (a['parameters']['threads'], b['parameters']['threads']) == (1, 2)
 assert a['quality'] == b['quality'] and a['quality'] != s['quality']
+assert a['hausdorff_percent_bbox_diagonal'] == b['hausdorff_percent_bbox_diagonal']   # seeded sampling only
 t1, t2 = c.report('t1.json'), c.report('t2.json')
 assert (t1['parameters']['threads'], t2['parameters']['threads']) == (1, 2)
 for k in ('quality', 'topology', 'hausdorff_percent_bbox_diagonal'):

@@ -489,3 +489,22 @@ TEST(Quality, HausdorffIsReproducible)
   EXPECT_GT(d1, 0.0);
   EXPECT_LE(d1, 100 * (1 - r_in) / diag);
 }
+
+TEST(Quality, HausdorffDoesNotDependOnEarlierCalls)
+{
+  // CGAL 5.5 draws the points inside the sampled faces and edges from its default
+  // generator, not from the seed, so successive calls used to differ where those points
+  // decide the distance (the example remesh_6d_embedding: 0.1040 then 0.1073 %).  Here the
+  // vertices decide it, so this case only guards the determinism of the other paths.
+  const Mesh a = icosphere(1), b = icosphere(4);
+  APR::Hausdorff_options o;
+  o.random_seed = 3;
+  o.number_of_samples = 50;
+  const double d1 = APR::hausdorff_percent_bbox_diagonal<CGAL::Sequential_tag>(a, b, o);
+  CGAL::get_default_random().get_double();   // someone else draws from the generator
+  const double d2 = APR::hausdorff_percent_bbox_diagonal<CGAL::Sequential_tag>(a, b, o);
+  const double d3 = APR::hausdorff_percent_bbox_diagonal<CGAL::Parallel_if_available_tag>(a, b, o);
+  EXPECT_EQ(d1, d2);
+  EXPECT_EQ(d1, d3);
+  EXPECT_GT(d1, 0.0);
+}

@@ -14,6 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Random.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/tags.h>
 
@@ -464,7 +465,12 @@ inline bool same_topology(const Topology_summary& a, const Topology_summary& b)
 ///
 /// Uses `PMP::approximate_symmetric_Hausdorff_distance()` (random uniform sampling of
 /// vertices, edges and faces, then exact closest points in an AABB tree) with a fixed
-/// seed, so the result is reproducible and a lower bound of the true distance.
+/// seed, so the result is reproducible and a lower bound of the true distance.  \cgal 5.5
+/// uses the seed only to choose the sampled faces and draws the points inside the faces
+/// and edges from `CGAL::get_default_random()`: this function reseeds that (thread-local)
+/// generator with the same seed first, without which the distance depended on what had
+/// used the generator before (cyclide, 2,000 vertices: 0.1027 to 0.1088 % from run to
+/// run, and different on every call in one process).
 /// `PMP::bounded_error_symmetric_Hausdorff_distance()` was measured too slow to be the
 /// default: on a 40,962-vertex icosphere against an 8,066-vertex UV sphere it took 5 s
 /// with an error bound of 1e-3 of the diagonal (and returned the bound, 0.1 %, not the
@@ -494,6 +500,7 @@ double hausdorff_percent_bbox_diagonal(const TriangleMesh& a, const TriangleMesh
                                   + CGAL::square(box.zmax() - box.zmin()));
   if(!(diagonal > 0.))
     return 0.;
+  CGAL::get_default_random() = CGAL::Random(options.random_seed);
   const auto np = CGAL::parameters::random_seed(options.random_seed)
                     .number_of_points_on_faces(options.number_of_samples)
                     .number_of_points_on_edges(options.number_of_samples);
