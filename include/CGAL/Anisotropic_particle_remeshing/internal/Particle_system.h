@@ -6,12 +6,13 @@
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_PARTICLE_SYSTEM_H
 
 #include <CGAL/Anisotropic_particle_remeshing/errors.h>
-#include <CGAL/assertions.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Neighbor_lists.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/metric_field_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tensor_checks.h>
+
+#include <CGAL/assertions.h>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
