@@ -9,6 +9,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/subdivision_method_3.h>
 
@@ -492,11 +493,22 @@ TEST(Quality, HausdorffIsReproducible)
 
 TEST(Quality, HausdorffDoesNotDependOnEarlierCalls)
 {
-  // CGAL 5.5 draws the points inside the sampled faces and edges from its default
-  // generator, not from the seed, so successive calls used to differ where those points
-  // decide the distance (the example remesh_6d_embedding: 0.1040 then 0.1073 %).  Here the
-  // vertices decide it, so this case only guards the determinism of the other paths.
-  const Mesh a = icosphere(1), b = icosphere(4);
+  // a: the unit square (two triangles); b: the frame [0,1]^2 minus [0.1,0.9]^2 in the same
+  // plane.  b lies on a, and the point of a farthest from b is the centre, inside a's faces
+  // and on its diagonal: the distance is decided by the random points drawn inside faces
+  // and edges, which CGAL 5.5 draws from its default generator whatever the seed (the
+  // function reseeds it).  Without the reseed the two calls below differ.
+  typedef Mesh::Point P;
+  auto mesh = [](const std::vector<P>& pts, const std::vector<std::vector<std::size_t> >& faces)
+  {
+    Mesh m;
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, faces, m);
+    return m;
+  };
+  const Mesh a = mesh({P(0, 0, 0), P(1, 0, 0), P(1, 1, 0), P(0, 1, 0)}, {{0, 1, 2}, {0, 2, 3}});
+  const Mesh b = mesh({P(0, 0, 0), P(1, 0, 0), P(1, 1, 0), P(0, 1, 0),
+                       P(0.1, 0.1, 0), P(0.9, 0.1, 0), P(0.9, 0.9, 0), P(0.1, 0.9, 0)},
+                      {{0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}});
   APR::Hausdorff_options o;
   o.random_seed = 3;
   o.number_of_samples = 50;
@@ -506,5 +518,7 @@ TEST(Quality, HausdorffDoesNotDependOnEarlierCalls)
   const double d3 = APR::hausdorff_percent_bbox_diagonal<CGAL::Parallel_if_available_tag>(a, b, o);
   EXPECT_EQ(d1, d2);
   EXPECT_EQ(d1, d3);
+  // at most the distance 0.4 of the centre to the frame, in percent of the diagonal sqrt 2
   EXPECT_GT(d1, 0.0);
+  EXPECT_LE(d1, 100.0 * 0.4 / std::sqrt(2.0) + 1e-9);
 }
