@@ -106,12 +106,7 @@ public:
   const Vector3& site_normal(int s) const { return m_site_normal[s]; }
   const Matrix3& site_metric(int s) const { return m_site_metric[s]; }
   /// the image of site `s` by the explicit embedding (only `with_embedding`)
-  Vector6 site_embedding(int s) const
-  {
-    Vector6 phi;
-    phi << m_site_data[s].c, m_site_data[s].g_or_sn();
-    return phi;
-  }
+  const Vector6& site_embedding(int s) const { return m_site_phi[s]; }
   const Location& site_location(int s) const { return m_site_location[s]; }
   int site_face(int s) const { return m_site_face[s]; }
   bool holds_a_site(int t) const { return m_face_site[t] >= 0; }
@@ -269,7 +264,7 @@ public:
     m_face_site.assign(m_tv.size(), -1);
     m_site_next.clear();
     m_site.clear(); m_site_normal.clear(); m_site_metric.clear(); m_site_face.clear(); m_site_location.clear();
-    m_site_data.clear();
+    m_site_phi.clear();
     for(std::size_t s = 0; s < sites.size(); ++s)
       add_site(to_eigen(sites[s]), locations[s], int(m_surface.face_index(locations[s].first)));
   }
@@ -314,13 +309,10 @@ public:
     const double c = m_site_normal[s].dot(n);
     if(!(c > thin_part_cosine) && n.squaredNorm() > 0.0 && m_site_normal[s].squaredNorm() > 0.0)
       return std::numeric_limits<double>::infinity();
+    if constexpr(with_embedding)
+      return (m_fphi[t] - m_site_phi[s]).squaredNorm();
     const Face_data& F = m_fdata[t];
     const Vector3 d = F.c - m_site[s];
-    if constexpr(with_embedding)
-    {
-      const Face_data& S = m_site_data[s];
-      return d.squaredNorm() + (F.g_or_sn() - S.g_or_sn()).squaredNorm();
-    }
     const double* g = F.g;
     return g[0] * d[0] * d[0] + g[3] * d[1] * d[1] + g[5] * d[2] * d[2]
            + 2.0 * (g[1] * d[0] * d[1] + g[2] * d[0] * d[2] + g[4] * d[1] * d[2]);
@@ -330,6 +322,7 @@ public:
   void compute_classification_data()
   {
     m_fdata.resize(m_tv.size());
+    if constexpr(with_embedding) m_fphi.resize(m_tv.size());
     parallel_for_each_index<ConcurrencyTag>(m_tv.size(), [&](std::size_t t) { compute_data(int(t)); });
     m_data_ready = true;
   }
@@ -556,6 +549,7 @@ protected:
     m_parent.push_back(parent_face);
     if(!m_face_site.empty()) m_face_site.push_back(-1);
     if(m_data_ready) m_fdata.push_back(Face_data());
+    if(m_data_ready && with_embedding) m_fphi.push_back(Vector6::Zero());
     if(m_labels_ready) { m_label.push_back(-1); m_dist.push_back(std::numeric_limits<double>::infinity()); }
     return int(m_tv.size()) - 1;
   }
@@ -640,7 +634,7 @@ protected:
     F.c = c;
     if constexpr(with_embedding)
     {
-      F.set_sn(m_metric.embedding(loc, to_point(c)));
+      m_fphi[t] = m_metric.embedding(loc, to_point(c));
       return;
     }
     const Matrix3 G = guarded_metric(Matrix3(m_metric(loc, to_point(c))), face_normal(t));
@@ -657,11 +651,7 @@ protected:
     m_site_normal.push_back(n);
     m_site_metric.push_back(guarded_metric(Matrix3(m_metric(loc, to_point(p))), n));
     if constexpr(with_embedding)
-    {
-      m_site_data.emplace_back();
-      m_site_data.back().c = p;
-      m_site_data.back().set_sn(m_metric.embedding(loc, to_point(p)));
-    }
+      m_site_phi.push_back(m_metric.embedding(loc, to_point(p)));
     m_site_face.push_back(-1);
     m_site_next.push_back(-1);
     if(m_face_site.empty()) m_face_site.assign(m_tv.size(), -1);
@@ -686,17 +676,12 @@ protected:
   std::vector<Triple> m_tv, m_tn;
   std::vector<int> m_parent;
   // what classifying a small face needs, contiguous: its centroid and the upper triangle
-  // (00 01 02 11 12 22) of its guarded metric at the centroid, or with an explicit
-  // embedding the last three coordinates s n of phi (in g[0..2])
-  struct Face_data
-  {
-    Vector3 c = Vector3::Zero();
-    double g[6] = {0, 0, 0, 0, 0, 0};
-    Eigen::Map<const Vector3> g_or_sn() const { return Eigen::Map<const Vector3>(g); }
-    template <class Phi> void set_sn(const Phi& phi) { g[0] = phi[3]; g[1] = phi[4]; g[2] = phi[5]; }
-  };
+  // (00 01 02 11 12 22) of its guarded metric at the centroid (the metric stays zero
+  // with an explicit embedding, which classifies by phi instead)
+  struct Face_data { Vector3 c = Vector3::Zero(); double g[6] = {0, 0, 0, 0, 0, 0}; };
   std::vector<Face_data> m_fdata;
-  std::vector<Face_data> m_site_data;      // phi of the sites (explicit embedding only)
+  std::vector<Vector6> m_fphi;             // phi of the centroids (explicit embedding only)
+  std::vector<Vector6> m_site_phi;         // phi of the sites (explicit embedding only)
   std::vector<char> m_unsplit;             // input faces never split (centroid at (1/3, 1/3, 1/3))
   bool m_data_ready = false;
   bool m_degenerate = false;               // a bisection did not end (degenerate geometry)
