@@ -1,18 +1,20 @@
 // Performance of the particle optimizer (issue: core optimizer, item 8).
 //
-//   optimizer_benchmark [--surface cyclide|ellipsoid] [--grid G] [--level L]
+//   optimizer_benchmark [--surface cyclide|ellipsoid|sphere] [--grid G] [--level L]
 //                       [--vertices N] [--iterations K] [--threads T] [--extract]
-//                       [--smoothing S] [--six-d SCALE]
+//                       [--smoothing S] [--six-d SCALE] [--hausdorff]
 //
 // Builds the input (the Dupin cyclide as a G x G grid with its exact curvature metric,
-// stretch up to about 18 for G = 360; or the ellipsoid (10,1,1) as a level-L
-// icosphere), places N particles and runs K iterations, then prints one
+// stretch up to about 18 for G = 360; the ellipsoid (10,1,1) as a level-L icosphere with
+// its exact curvature metric; or the unit sphere as a level-L icosphere with the
+// isotropic metric), places N particles and runs K iterations, then prints one
 // machine-readable line.  With --six-d the metric is the 6D embedding [x, SCALE n] of
 // Sec. 4.4 instead (exact energy Eq. 7, quality measured in 6D):
 //   surface=... input_vertices=... input_faces=... particles=... iterations=...
 //   evaluations=... neighbor_rebuilds=... init_s=... optimize_s=... ms_per_iteration=...
 //   [extract_s=... total_s=... output_vertices=... output_faces=... valid=...
-//    G_min=... G_avg=... theta_min=... theta_avg=... pct_below_30=... G_area_std=...]
+//    G_min=... G_avg=... theta_min=... theta_avg=... pct_below_30=... G_area_std=...
+//    [hausdorff_pct=... hausdorff_s=...]]
 //   peak_rss_mb=...
 // total_s counts initialization, optimization and extraction (not the input and its
 // metric, which the paper's timings do not count either).
@@ -26,6 +28,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
 #include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Embedding_6d_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
 
 #include <boost/program_options.hpp>
@@ -61,6 +64,7 @@ struct Settings
   int iterations = 50;
   int threads = 0;
   bool extract = false;
+  bool hausdorff = false;       // also the two-sided Hausdorff distance (timed apart)
   unsigned int smoothing = 1;   // the library default
 };
 
@@ -111,6 +115,12 @@ void run_case(const Mesh& mesh, const Metric& metric, const Settings& set)
     std::printf(" G_min=%.4f G_avg=%.4f theta_min=%.2f theta_avg=%.2f pct_below_30=%.4f G_area_std=%.4f",
                 q.G_min, q.G_avg, q.theta_min_deg, q.theta_avg_deg, q.percent_min_angle_below_30,
                 q.G_area_std);
+    if(set.hausdorff)
+    {
+      const auto t5 = std::chrono::steady_clock::now();
+      const double h = APR::hausdorff_percent_bbox_diagonal(out, mesh);
+      std::printf(" hausdorff_pct=%.5f hausdorff_s=%.4f", h, seconds(t5, std::chrono::steady_clock::now()));
+    }
   }
   std::printf(" peak_rss_mb=%.1f\n", peak_rss_mb());
 }
@@ -125,7 +135,7 @@ int main(int argc, char** argv)
   po::options_description desc("optimizer_benchmark options");
   desc.add_options()
     ("help,h", "help")
-    ("surface", po::value(&set.surface), "cyclide or ellipsoid")
+    ("surface", po::value(&set.surface), "cyclide, ellipsoid or sphere")
     ("grid", po::value(&grid), "cyclide grid size G (G x G vertices)")
     ("level", po::value(&level), "ellipsoid subdivision level")
     ("vertices", po::value(&set.n), "number of particles")
@@ -133,6 +143,7 @@ int main(int argc, char** argv)
     ("threads", po::value(&set.threads), "threads (0: all)")
     ("extract", po::bool_switch(&set.extract), "also extract the mesh and measure its quality (Sec. 4.5)")
     ("smoothing", po::value(&set.smoothing), "smoothing steps of the extraction's post-pass (default 1)")
+    ("hausdorff", po::bool_switch(&set.hausdorff), "with --extract: also the Hausdorff distance to the input")
     ("six-d", po::value(&six_d), "the 6D embedding [x, S n] of Sec. 4.4 with this S instead of the curvature metric");
   po::variables_map vm;
   try { po::store(po::parse_command_line(argc, argv, desc), vm); po::notify(vm); }
@@ -145,6 +156,12 @@ int main(int argc, char** argv)
     curvatures = APR::make_dupin_cyclide(mesh, APR::dupin_cyclide_default_parameters(), grid, grid);
   else if(set.surface == "ellipsoid")
     curvatures = APR::make_ellipsoid(mesh, 10.0, 1.0, 1.0, level);
+  else if(set.surface == "sphere")
+  {
+    APR::make_icosphere(mesh, 1.0, level);
+    run_case(mesh, APR::Uniform_metric_field(), set);
+    return 0;
+  }
   else { std::cerr << "unknown surface " << set.surface << "\n"; return 2; }
 
   if(six_d > 0.0)

@@ -97,6 +97,7 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
   // quality in the metric (Sec. 4.5), with the metric at the output vertices; the 6D
   // mode measures the triangles of R^6 spanned by the images of the vertices
   progress.stage("quality");
+  t = Clock::now();
   const auto& points = remesher.particle_points();
   const auto& locations = remesher.particle_locations();
   if constexpr(std::is_same<Metric, APR::Embedding_6d_metric_field<Mesh> >::value)
@@ -110,6 +111,7 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
   APR::Hausdorff_options ho;
   ho.random_seed = opt.seed;
   report.hausdorff = APR::hausdorff_percent_bbox_diagonal(output, input, ho);
+  report.timing["measures"] = seconds_since(t);   // quality, topology, Hausdorff distance
   if(!APR::same_topology(report.topology_input, report.topology_output))
     throw APR::Meshing_failure("the output's topology differs from the input's");
 

@@ -465,7 +465,8 @@ SCHEMA = {
     'output': {'path': STR, 'vertices': INT, 'faces': INT},
     'optimization': {'iterations': INT, 'energy_initial': NUM, 'energy_final': NUM,
                      'gradient_norm_final': NUM, 'converged': BOOL},
-    'timing': {k: NUM for k in ('load', 'metric', 'initialization', 'optimization', 'extraction', 'total')},
+    'timing': {k: NUM for k in ('load', 'metric', 'initialization', 'optimization', 'extraction', 'measures',
+                                'remeshing', 'total')},
     'quality': {'G_min': NUM, 'G_avg': NUM, 'theta_min_deg': NUM, 'theta_avg_deg': NUM,
                 'percent_min_angle_below_30': NUM, 'G_area_min': NUM, 'G_area_avg': NUM, 'G_area_max': NUM,
                 'angle_histogram': {'bin_width_deg': NUM, 'counts': [INT]}},
@@ -502,7 +503,10 @@ def report(path):
     assert h['bin_width_deg'] == 1 and len(h['counts']) == 180, h['bin_width_deg']
     assert sum(h['counts']) == 3 * r['output']['faces'], 'histogram total'
     assert all(v >= 0 for v in t.values()), t
-    assert t['total'] >= max(t.values()) - 1e-9 and t['total'] + 1e-3 >= sum(t.values()) - t['total'], t
+    assert t['total'] >= max(t.values()) - 1e-9, t
+    stages = ('load', 'metric', 'initialization', 'optimization', 'extraction', 'measures')
+    assert t['total'] + 1e-3 >= sum(t[k] for k in stages), t
+    assert abs(t['remeshing'] - t['initialization'] - t['optimization'] - t['extraction']) < 1e-9, t
     assert r['optimization']['iterations'] <= r['parameters']['max_iterations']
     assert r['hausdorff_percent_bbox_diagonal'] >= 0
     topo = r['topology']

@@ -154,6 +154,13 @@ struct Report
   std::size_t input_vertices = 0, input_faces = 0, output_vertices = 0, output_faces = 0;
   double kernel_width = 0, embedded_area = 0, hausdorff = 0;
   std::map<std::string, double> timing;
+  double remeshing_seconds() const
+  {
+    double s = 0.0;
+    for(const char* k : {"initialization", "optimization", "extraction"})
+      if(timing.count(k)) s += timing.at(k);
+    return s;
+  }
   nlohmann::json optimization = nlohmann::json::object(), extraction = nlohmann::json::object();
   Mesh_quality quality;
   Topology_summary topology_input, topology_output;
@@ -195,8 +202,10 @@ struct Report
     j["optimization"] = optimization;
     j["extraction"] = extraction;
     j["timing"] = nlohmann::json::object();
-    for(const char* k : {"load", "metric", "initialization", "optimization", "extraction", "total"})
+    for(const char* k : {"load", "metric", "initialization", "optimization", "extraction", "measures", "total"})
       j["timing"][k] = timing.count(k) ? timing.at(k) : 0.0;
+    // what the paper's timings count: initialization, optimization and extraction
+    j["timing"]["remeshing"] = remeshing_seconds();
     j["quality"] = {{"G_min", quality.G_min}, {"G_avg", quality.G_avg},
                     {"theta_min_deg", quality.theta_min_deg}, {"theta_avg_deg", quality.theta_avg_deg},
                     {"percent_min_angle_below_30", quality.percent_min_angle_below_30},
@@ -283,8 +292,9 @@ inline void finish(Report& report, const Options& opt)
               "G_area std %.4f  Hausdorff %.5f%% of bbox diagonal\n",
               q.G_min, q.G_avg, q.theta_min_deg, q.theta_avg_deg, q.percent_min_angle_below_30,
               q.G_area_std, report.hausdorff);
-  std::printf("time:    %.3f s (optimization %.3f s, extraction %.3f s)\n", report.timing["total"],
-              report.timing["optimization"], report.timing["extraction"]);
+  std::printf("time:    %.3f s (remeshing %.3f s: optimization %.3f s, extraction %.3f s; measures %.3f s)\n",
+              report.timing["total"], report.remeshing_seconds(), report.timing["optimization"],
+              report.timing["extraction"], report.timing["measures"]);
   std::fflush(stdout);
 }
 
