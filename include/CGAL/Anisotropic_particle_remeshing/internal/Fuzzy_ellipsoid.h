@@ -43,6 +43,14 @@ public:
 
   bool contains(const Point_d& i) const { return inside(m_access(i)); }
 
+  // used by a tree with a points cache: the coordinates of a point, contiguous
+  template <typename Coord_iterator>
+  bool contains_point_given_as_coordinates(Coord_iterator begin, Coord_iterator /* end */) const
+  {
+    const Eigen::Vector3d p(begin[0], begin[1], begin[2]);
+    return inside(p);
+  }
+
   template <typename Box>
   bool inner_range_intersects(const Box& b) const
   {
@@ -55,6 +63,9 @@ public:
   template <typename Box>
   bool outer_range_contains(const Box& b) const
   {
+    for(int i = 0; i < 3; ++i)   // a box not inside the bounding box is not inside
+      if(b.min_coord(i) < m_c[i] - m_half[i] || b.max_coord(i) > m_c[i] + m_half[i])
+        return false;
     for(int k = 0; k < 8; ++k)
     {
       const Eigen::Vector3d q((k & 1) ? b.max_coord(0) : b.min_coord(0),

@@ -40,7 +40,8 @@ class Neighbor_lists
   typedef SC::Point_3                                                 Tree_point;
   typedef CGAL::Pointer_property_map<Tree_point>::const_type          Tree_point_map;
   typedef CGAL::Search_traits_adapter<std::size_t, Tree_point_map, CGAL::Search_traits_3<SC> > Tree_traits;
-  typedef CGAL::Kd_tree<Tree_traits>                                  Tree;
+  // with the points cache, leaves test contiguous coordinates, not points behind indices
+  typedef CGAL::Kd_tree<Tree_traits, CGAL::Sliding_midpoint<Tree_traits>, CGAL::Tag_true, CGAL::Tag_true> Tree;
 
   struct Access
   {
