@@ -68,21 +68,6 @@ struct Settings
   unsigned int smoothing = 1;   // the library default
 };
 
-// quality in the metric at the output vertices (the particles), as the program reports it;
-// in 6D for the 6D embedding
-template <typename Remesher, typename Metric>
-APR::Mesh_quality output_quality(const Remesher& remesher, const Metric& metric, const Mesh& out)
-{
-  const auto& points = remesher.particle_points();
-  const auto& locations = remesher.particle_locations();
-  if constexpr(std::is_same<Metric, APR::Embedding_6d_metric_field<Mesh> >::value)
-    return APR::compute_mesh_quality_6d(out, [&](Mesh::Vertex_index v)
-    { return metric.embedding(locations[std::size_t(v)], points[std::size_t(v)]); });
-  else
-    return APR::compute_mesh_quality(out, [&](Mesh::Vertex_index v) -> Eigen::Matrix3d
-    { return metric(locations[std::size_t(v)], points[std::size_t(v)]); });
-}
-
 template <typename Metric>
 void run_case(const Mesh& mesh, const Metric& metric, const Settings& set)
 {
@@ -111,7 +96,7 @@ void run_case(const Mesh& mesh, const Metric& metric, const Settings& set)
     std::printf(" extract_s=%.4f total_s=%.4f output_vertices=%zu output_faces=%zu valid=%d",
                 seconds(t3, t4), seconds(t0, t4), std::size_t(num_vertices(out)),
                 std::size_t(num_faces(out)), int(stats.valid));
-    const APR::Mesh_quality q = output_quality(remesher, metric, out);
+    const APR::Mesh_quality q = APR::compute_output_quality(out, remesher);
     std::printf(" G_min=%.4f G_avg=%.4f theta_min=%.2f theta_avg=%.2f pct_below_30=%.4f G_area_std=%.4f",
                 q.G_min, q.G_avg, q.theta_min_deg, q.theta_avg_deg, q.percent_min_angle_below_30,
                 q.G_area_std);

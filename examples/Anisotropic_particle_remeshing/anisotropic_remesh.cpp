@@ -98,14 +98,7 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
   // mode measures the triangles of R^6 spanned by the images of the vertices
   progress.stage("quality");
   t = Clock::now();
-  const auto& points = remesher.particle_points();
-  const auto& locations = remesher.particle_locations();
-  if constexpr(std::is_same<Metric, APR::Embedding_6d_metric_field<Mesh> >::value)
-    report.quality = APR::compute_mesh_quality_6d(output, [&](Mesh::Vertex_index v)
-    { return metric.embedding(locations[std::size_t(v)], points[std::size_t(v)]); });
-  else
-    report.quality = APR::compute_mesh_quality(output, [&](Mesh::Vertex_index v) -> Eigen::Matrix3d
-    { return metric(locations[std::size_t(v)], points[std::size_t(v)]); });
+  report.quality = APR::compute_output_quality(output, remesher);
   report.topology_input = APR::topology_summary(input);
   report.topology_output = APR::topology_summary(output);
   APR::Hausdorff_options ho;

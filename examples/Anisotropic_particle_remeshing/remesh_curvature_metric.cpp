@@ -87,11 +87,7 @@ int main(int argc, char* argv[])
   }
 
   // quality in the metric (Sec. 4.5): output vertex i is particle i
-  const std::vector<K::Point_3> points = remesher.particle_points();
-  const std::vector<Remesher::Location>& locations = remesher.particle_locations();
-  auto metric_at_vertex = [&](Mesh::Vertex_index v)
-  { return metric(locations[std::size_t(v)], points[std::size_t(v)]); };
-  const APR::Mesh_quality q = APR::compute_mesh_quality(output, metric_at_vertex);
+  const APR::Mesh_quality q = APR::compute_output_quality(output, remesher);
   const APR::Topology_summary t_in = APR::topology_summary(input);
   const APR::Topology_summary t_out = APR::topology_summary(output);
   const double hausdorff = APR::hausdorff_percent_bbox_diagonal(output, input);

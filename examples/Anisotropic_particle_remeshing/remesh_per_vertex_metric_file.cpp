@@ -120,9 +120,7 @@ int main(int argc, char* argv[])
     return EXIT_FAILURE;
   }
 
-  const auto& locations = remesher.particle_locations();
-  const APR::Mesh_quality q = APR::compute_mesh_quality(output, [&](Mesh::Vertex_index v)
-  { return metric(locations[std::size_t(v)], output.point(v)); });
+  const APR::Mesh_quality q = APR::compute_output_quality(output, remesher);
   const APR::Topology_summary t_in = APR::topology_summary(input), t_out = APR::topology_summary(output);
   std::cout << "output: " << num_vertices(output) << " vertices, " << num_faces(output) << " faces, "
             << t_out.boundary_loops << " boundary loops, written to " << output_file << "\n"

@@ -51,9 +51,7 @@ bool remesh_domain(const std::string& name, const Mesh& input, const Metric& met
   }
   CGAL::IO::write_polygon_mesh(file, output, CGAL::parameters::stream_precision(17));
 
-  const auto& locations = remesher.particle_locations();
-  const APR::Mesh_quality q = APR::compute_mesh_quality(output, [&](Mesh::Vertex_index v)
-  { return metric(locations[std::size_t(v)], output.point(v)); });
+  const APR::Mesh_quality q = APR::compute_output_quality(output, remesher);
   const APR::Topology_summary t_in = APR::topology_summary(input), t_out = APR::topology_summary(output);
   const double area_in = PMP::area(input), area_out = PMP::area(output);
   bool planar = true;

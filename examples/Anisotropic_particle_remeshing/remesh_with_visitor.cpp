@@ -76,9 +76,7 @@ int main()
 
   Mesh output;
   const APR::Extraction_statistics extraction = remesher.extract_mesh(output);
-  const auto& locations = remesher.particle_locations();
-  const APR::Mesh_quality q = APR::compute_mesh_quality(output, [&](Mesh::Vertex_index v)
-  { return metric(locations[std::size_t(v)], output.point(v)); });
+  const APR::Mesh_quality q = APR::compute_output_quality(output, remesher);
   std::cout << "output: " << num_vertices(output) << " vertices, G_min " << q.G_min << ", G_avg " << q.G_avg
             << ", theta_min " << q.theta_min_deg << std::endl;
 

@@ -752,6 +752,37 @@ TEST(Embedding6d, SphereIsMeshedAsWellAsIsotropically)
   EXPECT_GT(q.G_avg, 0.92);   // 0.939 measured (isotropic sphere: 0.95)
   EXPECT_GT(q.theta_min_deg, 30.0);
   EXPECT_EQ(q.percent_min_angle_below_30, 0.0);
+  // the public helper measures in 6D for this field
+  const APR::Mesh_quality q_helper = APR::compute_output_quality(out, r);
+  EXPECT_EQ(q_helper.G, q.G);
+  EXPECT_EQ(q_helper.G_area, q.G_area);
+}
+
+// compute_output_quality() measures each triangle in the remesher's metric at its vertices
+// (here strongly anisotropic: the quality in the identity metric differs)
+TEST(Quality, OutputQualityUsesTheRemeshersMetric)
+{
+  const Mesh in = make_icosphere(4, 10.0);      // semi-axes (10, 1, 1)
+  APR::Per_vertex_metric_field<Mesh>::Tensor_vector tensors;
+  for(auto v : vertices(in)) tensors.push_back(spheroid_metric(10.0, 1.0, in.point(v)));
+  const APR::Per_vertex_metric_field<Mesh> metric(in, tensors);
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Per_vertex_metric_field<Mesh> > r(in, metric);
+  r.initialize_particles(500, CGAL::parameters::random_seed(1));
+  r.optimize(CGAL::parameters::number_of_iterations(20));
+  Mesh out;
+  const APR::Extraction_statistics st = r.extract_mesh(out);
+  ASSERT_TRUE(st.valid) << st.failure;
+  const auto& loc = r.particle_locations();
+  const auto pts = r.particle_points();
+  const APR::Mesh_quality q = APR::compute_mesh_quality(out, [&](Mesh::Vertex_index v)
+  { return metric(loc[std::size_t(v)], pts[std::size_t(v)]); });
+  const APR::Mesh_quality q_helper = APR::compute_output_quality(out, r);
+  EXPECT_EQ(q_helper.G, q.G);
+  EXPECT_EQ(q_helper.G_area, q.G_area);
+  EXPECT_EQ(q_helper.theta_min_deg, q.theta_min_deg);
+  const APR::Mesh_quality q_euclidean = APR::compute_mesh_quality(out, [](Mesh::Vertex_index)
+  { return Eigen::Matrix3d::Identity(); });
+  EXPECT_GT(std::abs(q_euclidean.G_avg - q.G_avg), 0.1);
 }
 
 // On a torus (R = 3, r = 1) the 6D metric is I + s^2 S^2, S the shape operator with the

@@ -5,6 +5,7 @@
 #ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_MESH_QUALITY_H
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_MESH_QUALITY_H
 
+#include <CGAL/Anisotropic_particle_remeshing/internal/metric_field_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -358,6 +359,46 @@ Mesh_quality compute_mesh_quality_6d(const TriangleMesh& out, VertexPoint6Map ph
                                            internal::value_of_vertex(phi_of_vertex, b),
                                            internal::value_of_vertex(phi_of_vertex, c));
     });
+}
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// computes the quality measures of Sec.\ 4.5 of a mesh written by
+/// `Anisotropic_particle_remesher::extract_mesh()`, in the remesher's own metric: each
+/// triangle in the mean of the metric field at its three vertices (`compute_mesh_quality()`),
+/// or, when the field provides an explicit embedding (the optional `embedding()` of the
+/// `MetricField` concept, as `Embedding_6d_metric_field` does), the triangle of
+/// \f$ \mathbb{R}^6 \f$ spanned by the images of its vertices (`compute_mesh_quality_6d()`).
+/// This is what the program `anisotropic_remesh` reports.
+///
+/// \tparam TriangleMesh as for `compute_mesh_quality()`, with an initialized vertex index map
+/// \tparam Remesher an `Anisotropic_particle_remesher`
+/// \param out the mesh last written by `remesher.extract_mesh()`, unchanged since (its
+///        vertex of index `i` is particle `i`)
+/// \param remesher the remesher that wrote it
+/// \param options the histogram bin width
+/// \return the per-face measures and their statistics
+template <typename TriangleMesh, typename Remesher>
+Mesh_quality compute_output_quality(const TriangleMesh& out, const Remesher& remesher,
+                                    const Quality_options& options = Quality_options())
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename Remesher::Metric_field Metric_field;
+  typedef typename Remesher::Location Location;
+  typedef typename Remesher::Point_3 Point_3;
+  const std::vector<Point_3> points = remesher.particle_points();
+  const std::vector<Location>& locations = remesher.particle_locations();
+  const Metric_field& metric = remesher.metric();
+  const auto vim = CGAL::get_initialized_vertex_index_map(out);
+  CGAL_precondition(num_vertices(out) == points.size());
+  if constexpr(internal::Has_embedding<Metric_field, Location, Point_3>::value)
+    return compute_mesh_quality_6d(out, [&](vertex_descriptor v) {
+      const std::size_t i = get(vim, v);
+      return metric.embedding(locations[i], points[i]); }, options);
+  else
+    return compute_mesh_quality(out, [&](vertex_descriptor v) -> internal::Matrix3 {
+      const std::size_t i = get(vim, v);
+      return metric(locations[i], points[i]); }, options);
 }
 
 namespace internal {
