@@ -145,6 +145,18 @@ public:
     : m_surface(&surface), m_metric(&metric)
   {}
 
+  /// \cond SKIP_IN_MANUAL
+  // The remesher keeps references: a temporary metric field, mesh or surface would be
+  // destroyed at the end of the declaration (`remesher(tm, Uniform_metric_field())` read
+  // freed memory), so these do not compile.
+  Anisotropic_particle_remesher(const TriangleMesh&, const MetricField&&) = delete;
+  Anisotropic_particle_remesher(const TriangleMesh&&, const MetricField&) = delete;
+  Anisotropic_particle_remesher(const TriangleMesh&&, const MetricField&&) = delete;
+  Anisotropic_particle_remesher(const Surface_traits&, const MetricField&&) = delete;
+  Anisotropic_particle_remesher(const Surface_traits&&, const MetricField&) = delete;
+  Anisotropic_particle_remesher(const Surface_traits&&, const MetricField&&) = delete;
+  /// \endcond
+
   /// @}
 
   /// \name Stages

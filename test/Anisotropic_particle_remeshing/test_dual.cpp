@@ -669,6 +669,30 @@ TEST(Dual, ThinPartIsNotCrossed)
   EXPECT_EQ(crossing, 0u);
 }
 
+// A lens, the ellipsoid (10, 10, 0.1): its rim has a radius of 0.001 under a spacing of
+// about 0.6, like the blade of CGAL's data set.  Particles sit on the rim, where the
+// normal of a particle is that of whichever rim face it lies on: the vertex normals called
+// good flips there flipped, and the dual kept caps of 0.3 degrees.  The post-pass now asks
+// the input normal at the closest point of such triangles (before: theta_min 0.30,
+// 2.69 % below 30 degrees; now 9.11 and 1.45 %).
+TEST(Dual, LensRimIsFlippedWithTheInputNormals)
+{
+  Mesh in;
+  APR::make_ellipsoid(in, 10.0, 10.0, 0.1, 6);
+  const APR::Uniform_metric_field metric;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(in, metric);
+  r.initialize_particles(2000, CGAL::parameters::random_seed(1));
+  r.optimize(CGAL::parameters::number_of_iterations(50));
+  Mesh out;
+  const APR::Extraction_statistics st = r.extract_mesh(out);
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(in, r.surface(), out, 2000 + st.inserted_particles);
+  const APR::Mesh_quality q = APR::compute_output_quality(out, r);
+  EXPECT_GT(q.theta_min_deg, 4.0);
+  EXPECT_LT(q.percent_min_angle_below_30, 2.0);
+}
+
+
 // The benchmark input: the 360 x 360 Dupin cyclide (259,200 triangles) with 8000
 // sites, here an isotropic metric and a staggered parameter lattice (the optimizer is
 // tested elsewhere); target 0.5 s on 2 idle cores.

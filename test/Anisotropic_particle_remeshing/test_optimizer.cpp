@@ -20,6 +20,7 @@
 #include <map>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -237,6 +238,17 @@ TEST(Optimizer, DeterministicAndThreadIndependent)
 }
 
 // Bad input gives a clear error.
+// The remesher keeps references to its mesh and metric field: temporaries, which would
+// be destroyed at the end of the declaration, are refused at compile time.
+typedef CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> Uniform_remesher;
+static_assert(std::is_constructible<Uniform_remesher, const Mesh&, const APR::Uniform_metric_field&>::value, "");
+static_assert(!std::is_constructible<Uniform_remesher, const Mesh&, APR::Uniform_metric_field&&>::value,
+              "a temporary metric field must not bind");
+static_assert(!std::is_constructible<Uniform_remesher, Mesh&&, const APR::Uniform_metric_field&>::value,
+              "a temporary mesh must not bind");
+static_assert(!std::is_constructible<Uniform_remesher, const Uniform_remesher::Surface_traits&,
+                                     APR::Uniform_metric_field&&>::value, "a temporary metric field must not bind");
+
 TEST(Optimizer, BadInputErrors)
 {
   const Mesh m = planar_rectangle(1.0, 1.0, 4, 4);

@@ -63,15 +63,69 @@ inline double embedded_quality(const Vector6& a, const Vector6& b, const Vector6
   return p > 0.0 && h > 0.0 ? 2.0 * std::sqrt(3.0) * s / (p * h) : 0.0;
 }
 
+/// quality of the triangle (a, b, c) of `m` in the mean metric of its vertices (in R^6
+/// with an explicit embedding), whatever its orientation
+inline double triangle_quality(const Dual_mesh& m, int a, int b, int c)
+{
+  if(!m.phi.empty())
+    return embedded_quality(m.phi[a], m.phi[b], m.phi[c]);
+  return metric_quality(m.points[a], m.points[b], m.points[c], (m.metrics[a] + m.metrics[b] + m.metrics[c]) / 3.0);
+}
+
 /// quality of a triangle of `m` in the mean metric of its vertices (in R^6 with an explicit
 /// embedding); negative (-1) when its normal disagrees with the input normals at its vertices
 inline double signed_quality(const Dual_mesh& m, int a, int b, int c)
 {
   const Vector3 n = (m.points[b] - m.points[a]).cross(m.points[c] - m.points[a]);
   if(!(n.dot(m.normals[a] + m.normals[b] + m.normals[c]) > 0.0)) return -1.0;
-  if(!m.phi.empty())
-    return embedded_quality(m.phi[a], m.phi[b], m.phi[c]);
-  return metric_quality(m.points[a], m.points[b], m.points[c], (m.metrics[a] + m.metrics[b] + m.metrics[c]) / 3.0);
+  return triangle_quality(m, a, b, c);
+}
+
+/// whether the input normals at the vertices of (a, b, c) are more than 60 degrees apart
+/// (`crease_cosine`): the triangle spans a sharp rim, where the normal of a particle is
+/// that of whichever small face of the rim it sits on, and says little about the triangle
+inline bool spans_rim(const Dual_mesh& m, int a, int b, int c)
+{
+  return !(m.normals[a].dot(m.normals[b]) > crease_cosine && m.normals[b].dot(m.normals[c]) > crease_cosine
+           && m.normals[c].dot(m.normals[a]) > crease_cosine);
+}
+
+/// How the triangle (a, b, c) of `m` agrees with the input: 0 it does, 1 it is degenerate,
+/// 2 its normal disagrees with the input normal at the closest point of its centroid.
+/// That point is first sought by walking from the locations of the three vertices
+/// (`locations`); unless the three walks agree with the triangle and land within 5 % of
+/// its longest edge from the centroid, the AABB tree gives the global closest point,
+/// which decides (a triangle straddling a sharp rim reaches both sides).
+template <class SurfaceTraits>
+int input_agreement(const Dual_mesh& m, const SurfaceTraits& surface,
+                    const std::vector<typename SurfaceTraits::Location>& locations, int ia, int ib, int ic)
+{
+  const Vector3 &a = m.points[ia], &b = m.points[ib], &c = m.points[ic];
+  const Vector3 n = (b - a).cross(c - a);
+  const double l2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  if(!(n.norm() > 1e-12 * l2)) return 1;
+  typedef typename SurfaceTraits::Point_3 P;
+  const Vector3 g = (a + b + c) / 3.0;
+  const P q(g.x(), g.y(), g.z());
+  bool sure = true;
+  for(int v : {ia, ib, ic})
+  {
+    const auto pl = surface.project(q, locations[v]);
+    const double dl = (g - Vector3(pl.first.x(), pl.first.y(), pl.first.z())).squaredNorm();
+    sure = n.dot(surface.normal(pl.second)) > 0.0 && dl <= 0.0025 * l2;
+    if(!sure) break;
+  }
+  if(!sure && !(n.dot(surface.normal(surface.project(q).second)) > 0.0))
+  {
+#ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
+    const auto pl = surface.project(q);
+    std::fprintf(stderr, "flipped: centroid %g %g %g  cos %g  dist/l %g  l %g\n", g.x(), g.y(), g.z(),
+                 n.normalized().dot(surface.normal(pl.second)),
+                 std::sqrt((g - Vector3(pl.first.x(), pl.first.y(), pl.first.z())).squaredNorm() / l2), std::sqrt(l2));
+#endif
+    return 2;
+  }
+  return 0;
 }
 
 /// a problem of the dual, with the particles (dual vertices) whose regions are to blame
@@ -148,11 +202,8 @@ inline Dual_components dual_components(const Dual_mesh& m, const std::vector<std
 /// no duplicate triangle, one fan around every vertex, and the same components, Euler
 /// characteristics and boundary loops as the input (`site_component`: input component of
 /// each particle).  With `surface`, also no degenerate triangle and no triangle whose
-/// normal disagrees with the input normal at the closest point of its centroid.  That
-/// point is first sought by walking from the locations of the three vertices
-/// (`locations`); unless the three walks agree with the triangle and land within 5 % of
-/// its longest edge from the centroid, the AABB tree gives the global closest point,
-/// which decides (a triangle straddling a sharp rim reaches both sides).
+/// normal disagrees with the input normal at the closest point of its centroid
+/// (`input_agreement()`).
 /// Returns at most `max_issues` problems (empty: valid).
 template <class ConcurrencyTag, class SurfaceTraits>
 std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology& input,
@@ -231,30 +282,7 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
     std::vector<char> bad(m.triangles.size(), 0);
     parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), [&](std::size_t i) {
       const auto& t = m.triangles[i];
-      const Vector3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
-      const Vector3 n = (b - a).cross(c - a);
-      const double l2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-      if(!(n.norm() > 1e-12 * l2)) { bad[i] = 1; return; }
-      typedef typename SurfaceTraits::Point_3 P;
-      const Vector3 g = (a + b + c) / 3.0;
-      const P q(g.x(), g.y(), g.z());
-      bool sure = true;
-      for(int k = 0; k < 3 && sure; ++k)
-      {
-        const auto pl = surface->project(q, (*locations)[t[k]]);
-        const double dl = (g - Vector3(pl.first.x(), pl.first.y(), pl.first.z())).squaredNorm();
-        sure = n.dot(surface->normal(pl.second)) > 0.0 && dl <= 0.0025 * l2;
-      }
-      if(!sure && !(n.dot(surface->normal(surface->project(q).second)) > 0.0)) bad[i] = 2;
-#ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
-      if(bad[i] == 2)
-      {
-        const auto pl = surface->project(q);
-        std::fprintf(stderr, "flipped: centroid %g %g %g  cos %g  dist/l %g  l %g\n", g.x(), g.y(), g.z(),
-                     n.normalized().dot(surface->normal(pl.second)),
-                     std::sqrt((g - Vector3(pl.first.x(), pl.first.y(), pl.first.z())).squaredNorm() / l2), std::sqrt(l2));
-      }
-#endif
+      bad[i] = char(input_agreement(m, *surface, *locations, t[0], t[1], t[2]));
     });
     for(std::size_t i = 0; i < bad.size(); ++i)
       if(bad[i])

@@ -24,6 +24,52 @@ namespace internal {
 // The post-pass of RVD_DUAL_NOTES.md, section 4: metric edge flips and guarded
 // metric-weighted smoothing.  Neither changes the vertex count or the topology.
 
+/// the flips of the unit tests: the vertex normals alone decide
+struct No_flip_guard
+{
+  static constexpr bool active = false;
+  bool agrees(int, int, int) const { return true; }
+  bool joins_sheets(int, int) const { return true; }
+};
+
+/// the flips of the extraction: at sharp rims, the input decides (see `flip_edges()`)
+template <class SurfaceTraits>
+struct Surface_flip_guard
+{
+  static constexpr bool active = true;
+  const Dual_mesh& m;
+  const SurfaceTraits& surface;
+  const std::vector<typename SurfaceTraits::Location>& locations;
+
+  /// the triangle agrees with the input normal at the closest point of its centroid
+  bool agrees(int a, int b, int c) const { return input_agreement(m, surface, locations, a, b, c) == 0; }
+
+  /// the edge (c, d) leaves the surface: its midpoint is farther from the surface than
+  /// 5 % of its length.  A chord of length L of a surface of curvature kappa stays within
+  /// its sagitta L^2 kappa / 8 of it, under 5 % of L while L kappa < 0.4; an edge through a
+  /// thin part of thickness t, offset h along it, is t / (2 sqrt(t^2 + h^2)) of its length
+  /// away (16 % for the flattened sphere of the test ThinPartIsNotCrossed)
+  bool joins_sheets(int c, int d) const
+  {
+    typedef typename SurfaceTraits::Point_3 P;
+    const Vector3 mid = 0.5 * (m.points[c] + m.points[d]);
+    const double d2 = surface.squared_distance(P(mid.x(), mid.y(), mid.z()));
+    return d2 > 0.0025 * (m.points[d] - m.points[c]).squaredNorm();
+  }
+};
+
+/// the quality of (a, b, c) if it is oriented like the input, else -1: the vertex normals
+/// decide (`signed_quality()`), unless the triangle spans a sharp rim and the guard is
+/// active, when the input normal at its closest point does
+template <class Guard>
+double guarded_quality(const Dual_mesh& m, const Guard& guard, int a, int b, int c)
+{
+  if constexpr(Guard::active)
+    if(spans_rim(m, a, b, c))
+      return guard.agrees(a, b, c) ? triangle_quality(m, a, b, c) : -1.0;
+  return signed_quality(m, a, b, c);
+}
+
 /// Flips an interior edge when the smaller metric quality G of its two triangles grows,
 /// both new triangles keep their orientation against the input normals and the new edge
 /// does not exist yet.  Each triangle is measured in the mean metric of its own vertices
@@ -31,10 +77,19 @@ namespace internal {
 /// terminate.  The first pass visits every edge, the next ones only the edges near a
 /// flip.  Edges with an endpoint or an opposite vertex marked in `frozen` (if not empty)
 /// are left alone, and no flip creates an edge between vertices whose normals make more
-/// than the thin-part angle (`thin_part_cosine`).  Returns the number of flips.
-inline std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>& frozen = std::vector<char>())
+/// than the thin-part angle (`thin_part_cosine`).
+///
+/// With an active `guard` (`Surface_flip_guard`), the input decides where the vertex
+/// normals cannot: the orientation of a triangle that spans a sharp rim (`spans_rim()`) is
+/// that of `guard.agrees(a, b, c)`, and an edge between vertices of opposite normals is
+/// created unless `guard.joins_sheets(c, d)` (on a rim, the normals of two particles can be
+/// opposite while the edge between them lies on the surface).  Returns the number of flips.
+template <class Guard = No_flip_guard>
+std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>& frozen = std::vector<char>(),
+                       const Guard& guard = Guard())
 {
   auto is_frozen = [&](int v) { return !frozen.empty() && frozen[std::size_t(v)] != 0; };
+  auto quality = [&](int a, int b, int c) { return guarded_quality(m, guard, a, b, c); };
   const int nt = int(m.triangles.size());
   std::unordered_map<std::uint64_t, int> tri_of;   // directed edge -> triangle
   tri_of.reserve(4 * m.triangles.size());
@@ -42,7 +97,7 @@ inline std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>&
   for(int t = 0; t < nt; ++t)
   {
     const auto& v = m.triangles[t];
-    q[t] = signed_quality(m, v[0], v[1], v[2]);
+    q[t] = quality(v[0], v[1], v[2]);
     for(int k = 0; k < 3; ++k) tri_of[edge_key(v[k], v[(k + 1) % 3])] = t;
   }
   auto third = [&](int t, int a, int b) {
@@ -75,10 +130,14 @@ inline std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>&
         if(c == d) continue;
         if(is_frozen(a) || is_frozen(b) || is_frozen(c) || is_frozen(d)) continue;
         // never join the two sides of a thin part (their cells do not meet either)
-        if(!(m.normals[c].dot(m.normals[d]) > thin_part_cosine)) continue;
-        const double q1 = signed_quality(m, c, a, d);
+        if(!(m.normals[c].dot(m.normals[d]) > thin_part_cosine))
+        {
+          if constexpr(Guard::active) { if(guard.joins_sheets(c, d)) continue; }
+          else continue;
+        }
+        const double q1 = quality(c, a, d);
         if(!(q1 > 0.0 && q1 > old_q)) continue;
-        const double q2 = signed_quality(m, d, b, c);
+        const double q2 = quality(d, b, c);
         if(!(q2 > 0.0 && q2 > old_q)) continue;
         if(tri_of.count(edge_key(c, d)) || tri_of.count(edge_key(d, c))) continue;
         for(int j = 0; j < 3; ++j)
@@ -120,14 +179,16 @@ inline double metric_area(const Vector3& a, const Vector3& b, const Vector3& c, 
 /// the mean metric area (the sum over the k triangles of the star of (A_t / A_mean - 1)^2
 /// grows by more than k `area_tolerance`): smoothing must not trade the even density of
 /// the particles (G_area, Eq. 29) for shape.
-/// Vertices marked in `frozen` (if not empty) do not move.  Targets are computed in
-/// parallel from the old positions and applied in vertex order (deterministic).  Updates
-/// `locations`.  Returns the number of accepted moves.
-template <class ConcurrencyTag, class SurfaceTraits, class MetricField>
+/// Vertices marked in `frozen` (if not empty) do not move.  Orientations are those of
+/// `guarded_quality()` with `guard` (so that a triangle across a sharp rim, which the
+/// vertex normals call flipped, neither blocks its star nor lets any move through).
+/// Targets are computed in parallel from the old positions and applied in vertex order
+/// (deterministic).  Updates `locations`.  Returns the number of accepted moves.
+template <class ConcurrencyTag, class SurfaceTraits, class MetricField, class Guard = No_flip_guard>
 std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const MetricField& metric,
                             std::vector<typename SurfaceTraits::Location>& locations,
                             int iterations, double step, double area_tolerance,
-                            const std::vector<char>& frozen = std::vector<char>())
+                            const std::vector<char>& frozen = std::vector<char>(), const Guard& guard = Guard())
 {
   typedef typename SurfaceTraits::Point_3 Point_3;
   typedef typename SurfaceTraits::Location Location;
@@ -153,7 +214,7 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
         fixed[t[k]] = fixed[t[(k + 1) % 3]] = 1;
   std::vector<double> q(m.triangles.size());
   parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), [&](std::size_t t) {
-    q[t] = signed_quality(m, m.triangles[t][0], m.triangles[t][1], m.triangles[t][2]); });
+    q[t] = guarded_quality(m, guard, m.triangles[t][0], m.triangles[t][1], m.triangles[t][2]); });
   auto area_of = [&](const std::array<int, 3>& t) {
     if(!m.phi.empty())
       return 0.5 * twice_area_6d(m.phi[t[1]] - m.phi[t[0]], m.phi[t[2]] - m.phi[t[0]]);
@@ -171,7 +232,7 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
     for(int i = first[v]; i < first[v + 1]; ++i)
     {
       const auto& t = m.triangles[inc[i]];
-      qn.push_back(recompute ? signed_quality(m, t[0], t[1], t[2]) : q[inc[i]]);
+      qn.push_back(recompute ? guarded_quality(m, guard, t[0], t[1], t[2]) : q[inc[i]]);
       r = std::min(r, qn.back());
       const double d = area_of(t) / mean_area - 1.0;
       spread += d * d;

@@ -276,12 +276,13 @@ void post_pass(const SurfaceTraits& surface, const MetricField& metric, const Su
     dm = raw;
     dm.junction_faces.clear();   // flips and moves break the triangle-junction link
     locations = raw_locations;
-    const std::size_t first_flips = flip_edges(dm, options.flip_passes, frozen);
+    const Surface_flip_guard<SurfaceTraits> guard{dm, surface, locations};
+    const std::size_t first_flips = flip_edges(dm, options.flip_passes, frozen, guard);
     const Dual_mesh flipped = dm;
     st.smoothing_moves = smooth_vertices<ConcurrencyTag>(dm, surface, metric, locations,
                                                          options.smoothing_iterations, options.smoothing_step,
-                                                         options.smoothing_area_tolerance, frozen);
-    st.flips = first_flips + (st.smoothing_moves > 0 ? flip_edges(dm, options.flip_passes, frozen) : 0);
+                                                         options.smoothing_area_tolerance, frozen, guard);
+    st.flips = first_flips + (st.smoothing_moves > 0 ? flip_edges(dm, options.flip_passes, frozen, guard) : 0);
     std::vector<Dual_issue> found = issues();
     if(found.empty()) return;
     if(st.smoothing_moves > 0)

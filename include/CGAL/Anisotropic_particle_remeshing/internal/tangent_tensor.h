@@ -37,6 +37,12 @@ typedef Eigen::Matrix<double, 6, 3> Matrix63;  // the Jacobian of an embedding i
 // with 0, 30.3 with -0.5; elephant 4.2 -> 23.8).
 constexpr double thin_part_cosine = -0.5;
 
+// Input normals more than 60 degrees apart at the vertices of an output triangle: the
+// triangle spans a sharp rim (blade: rims of radius 0.03 under a spacing of 0.9), where
+// a particle's normal is that of the small rim face it sits on and does not tell how the
+// triangle is oriented; the input normal at the closest point of the triangle does.
+constexpr double crease_cosine = 0.5;
+
 /// P = I - n n^T, the projector onto the plane orthogonal to the unit vector `n`.
 inline Matrix3 tangent_projector(const Vector3& n)
 {
