@@ -119,30 +119,30 @@ knot2 1000 uniform:4,0,0,1,0,1 0.82 18.9
 knot2 4000 isotropic 0.88 26.3
 knot2 4000 curvature:max_stretch=4 0.86 21.1
 knot2 4000 uniform:4,0,0,1,0,1 0.85 20.3
-camel 1000 isotropic 0.83 2.4
-camel 1000 curvature:max_stretch=4 0.80 7.1
-camel 1000 uniform:4,0,0,1,0,1 0.81 4.9
-camel 4000 isotropic 0.86 3.9
-camel 4000 curvature:max_stretch=4 0.84 3.9
-camel 4000 uniform:4,0,0,1,0,1 0.85 2.3
-dino 1000 isotropic 0.82 5.6
-dino 1000 curvature:max_stretch=4 0.81 4.6
-dino 1000 uniform:4,0,0,1,0,1 0.81 5.7
-dino 4000 isotropic 0.85 2.6
-dino 4000 curvature:max_stretch=4 0.84 7.9
-dino 4000 uniform:4,0,0,1,0,1 0.85 8.1
+camel 1000 isotropic 0.84 2.8
+camel 1000 curvature:max_stretch=4 0.81 8.1
+camel 1000 uniform:4,0,0,1,0,1 0.82 6.7
+camel 4000 isotropic 0.87 11.6
+camel 4000 curvature:max_stretch=4 0.85 8.8
+camel 4000 uniform:4,0,0,1,0,1 0.86 5.3
+dino 1000 isotropic 0.83 7.4
+dino 1000 curvature:max_stretch=4 0.82 5.3
+dino 1000 uniform:4,0,0,1,0,1 0.82 6.5
+dino 4000 isotropic 0.86 3.0
+dino 4000 curvature:max_stretch=4 0.85 12.6
+dino 4000 uniform:4,0,0,1,0,1 0.86 9.5
 man 1000 isotropic 0.80 10 exit4
 man 1000 curvature:max_stretch=4 0.80 10 exit4
 man 1000 uniform:4,0,0,1,0,1 0.80 10 exit4
 man 4000 isotropic 0.80 10 exit4
 man 4000 curvature:max_stretch=4 0.80 10 exit4
 man 4000 uniform:4,0,0,1,0,1 0.80 10 exit4
-blade 1000 isotropic 0.76 0.2
-blade 1000 curvature:max_stretch=4 0.59 5.5
-blade 1000 uniform:4,0,0,1,0,1 0.77 0.7
-blade 4000 isotropic 0.81 0.0
-blade 4000 curvature:max_stretch=4 0.75 7.2
-blade 4000 uniform:4,0,0,1,0,1 0.82 0.0
+blade 1000 isotropic 0.80 2.0
+blade 1000 curvature:max_stretch=4 0.60 5.5
+blade 1000 uniform:4,0,0,1,0,1 0.80 5.9
+blade 4000 isotropic 0.83 7.1
+blade 4000 curvature:max_stretch=4 0.76 9.8
+blade 4000 uniform:4,0,0,1,0,1 0.83 6.8
 double-torus-example 1000 isotropic 0.88 26.6
 double-torus-example 1000 curvature:max_stretch=4 0.88 24.6
 double-torus-example 1000 uniform:4,0,0,1,0,1 0.86 23.8
@@ -162,12 +162,12 @@ fandisk 1000 6d:0.044 0.85 20.4
 fandisk 4000 6d:0.044 0.86 22.7
 knot2 1000 6d:0.04 0.85 21.9
 knot2 4000 6d:0.04 0.86 22.8
-camel 1000 6d:0.043 0.85 14.0
+camel 1000 6d:0.043 0.86 16.0
 camel 4000 6d:0.043 0.85 10 known-failure
-dino 1000 6d:0.18 0.84 11.4
-dino 4000 6d:0.18 0.85 2.1
-blade 1000 6d:3.9 0.89 26.0
-blade 4000 6d:3.9 0.90 25.3
+dino 1000 6d:0.18 0.85 13.5
+dino 4000 6d:0.18 0.86 2.4
+blade 1000 6d:3.9 0.90 29.7
+blade 4000 6d:3.9 0.91 28.9
 double-torus-example 1000 6d:0.39 0.86 16.5
 double-torus-example 4000 6d:0.39 0.87 11.7
 CASES

@@ -674,7 +674,7 @@ TEST(Dual, ThinPartIsNotCrossed)
 // normal of a particle is that of whichever rim face it lies on: the vertex normals called
 // good flips there flipped, and the dual kept caps of 0.3 degrees.  The post-pass now asks
 // the input normal at the closest point of such triangles (before: theta_min 0.30,
-// 2.69 % below 30 degrees; now 9.11 and 1.45 %).
+// 2.69 % below 30 degrees; now 9.11 and 1.40 %).
 TEST(Dual, LensRimIsFlippedWithTheInputNormals)
 {
   Mesh in;

@@ -45,16 +45,19 @@ struct Surface_flip_guard
   bool agrees(int a, int b, int c) const { return input_agreement(m, surface, locations, a, b, c) == 0; }
 
   /// the edge (c, d) leaves the surface: its midpoint is farther from the surface than
-  /// 5 % of its length.  A chord of length L of a surface of curvature kappa stays within
-  /// its sagitta L^2 kappa / 8 of it, under 5 % of L while L kappa < 0.4; an edge through a
-  /// thin part of thickness t, offset h along it, is t / (2 sqrt(t^2 + h^2)) of its length
-  /// away (16 % for the flattened sphere of the test ThinPartIsNotCrossed)
+  /// 10 % of its length.  A chord of length L of a surface of curvature kappa stays within
+  /// its sagitta L^2 kappa / 8 of it, under 10 % of L while L kappa < 0.8, and an edge
+  /// around a sharp rim stays close to the rim; an edge through a thin part of thickness t,
+  /// offset h along it, is t / (2 sqrt(t^2 + h^2)) of its length away (16 % for the
+  /// flattened sphere of the test ThinPartIsNotCrossed).  With 5 %, blade (4,000 vertices)
+  /// lost the flips around its rims (theta_min 2.6 isotropic, 0.1 anisotropic, against 8.9
+  /// and 8.6 with 10 %).
   bool joins_sheets(int c, int d) const
   {
     typedef typename SurfaceTraits::Point_3 P;
     const Vector3 mid = 0.5 * (m.points[c] + m.points[d]);
     const double d2 = surface.squared_distance(P(mid.x(), mid.y(), mid.z()));
-    return d2 > 0.0025 * (m.points[d] - m.points[c]).squaredNorm();
+    return d2 > 0.01 * (m.points[d] - m.points[c]).squaredNorm();
   }
 };
 
