@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -310,19 +311,21 @@ public:
     if(!(c > thin_part_cosine) && n.squaredNorm() > 0.0 && m_site_normal[s].squaredNorm() > 0.0)
       return std::numeric_limits<double>::infinity();
     if constexpr(with_embedding)
-      return (m_fphi[t] - m_site_phi[s]).squaredNorm();
-    const Face_data& F = m_fdata[t];
-    const Vector3 d = F.c - m_site[s];
-    const double* g = F.g;
-    return g[0] * d[0] * d[0] + g[3] * d[1] * d[1] + g[5] * d[2] * d[2]
-           + 2.0 * (g[1] * d[0] * d[1] + g[2] * d[0] * d[2] + g[4] * d[1] * d[2]);
+      return (m_fdata[t].phi - m_site_phi[s]).squaredNorm();
+    else
+    {
+      const Face_data& F = m_fdata[t];
+      const Vector3 d = F.c - m_site[s];
+      const double* g = F.g;
+      return g[0] * d[0] * d[0] + g[3] * d[1] * d[1] + g[5] * d[2] * d[2]
+             + 2.0 * (g[1] * d[0] * d[1] + g[2] * d[0] * d[2] + g[4] * d[1] * d[2]);
+    }
   }
 
   /// centroids and classification metrics of all triangles (parallel)
   void compute_classification_data()
   {
     m_fdata.resize(m_tv.size());
-    if constexpr(with_embedding) m_fphi.resize(m_tv.size());
     parallel_for_each_index<ConcurrencyTag>(m_tv.size(), [&](std::size_t t) { compute_data(int(t)); });
     m_data_ready = true;
   }
@@ -549,7 +552,6 @@ protected:
     m_parent.push_back(parent_face);
     if(!m_face_site.empty()) m_face_site.push_back(-1);
     if(m_data_ready) m_fdata.push_back(Face_data());
-    if(m_data_ready && with_embedding) m_fphi.push_back(Vector6::Zero());
     if(m_labels_ready) { m_label.push_back(-1); m_dist.push_back(std::numeric_limits<double>::infinity()); }
     return int(m_tv.size()) - 1;
   }
@@ -633,13 +635,13 @@ protected:
     Face_data& F = m_fdata[t];
     F.c = c;
     if constexpr(with_embedding)
+      F.phi = m_metric.embedding(loc, to_point(c));
+    else
     {
-      m_fphi[t] = m_metric.embedding(loc, to_point(c));
-      return;
+      const Matrix3 G = guarded_metric(Matrix3(m_metric(loc, to_point(c))), face_normal(t));
+      F.g[0] = G(0,0); F.g[1] = 0.5 * (G(0,1) + G(1,0)); F.g[2] = 0.5 * (G(0,2) + G(2,0));
+      F.g[3] = G(1,1); F.g[4] = 0.5 * (G(1,2) + G(2,1)); F.g[5] = G(2,2);
     }
-    const Matrix3 G = guarded_metric(Matrix3(m_metric(loc, to_point(c))), face_normal(t));
-    F.g[0] = G(0,0); F.g[1] = 0.5 * (G(0,1) + G(1,0)); F.g[2] = 0.5 * (G(0,2) + G(2,0));
-    F.g[3] = G(1,1); F.g[4] = 0.5 * (G(1,2) + G(2,1)); F.g[5] = G(2,2);
   }
 
   int add_site(const Vector3& p, const Location& loc, int t)
@@ -676,11 +678,17 @@ protected:
   std::vector<Triple> m_tv, m_tn;
   std::vector<int> m_parent;
   // what classifying a small face needs, contiguous: its centroid and the upper triangle
-  // (00 01 02 11 12 22) of its guarded metric at the centroid (the metric stays zero
-  // with an explicit embedding, which classifies by phi instead)
-  struct Face_data { Vector3 c = Vector3::Zero(); double g[6] = {0, 0, 0, 0, 0, 0}; };
+  // (00 01 02 11 12 22) of its guarded metric at the centroid, or with an explicit
+  // embedding the image phi of the centroid (72 bytes either way: a separate array of phi
+  // cost 48 more per small face, 75 MB on the 50,000-particle 6D benchmark)
+  struct Metric_face_data { Vector3 c = Vector3::Zero(); double g[6] = {0, 0, 0, 0, 0, 0}; };
+  struct Embedding_face_data
+  {
+    Vector3 c = Vector3::Zero();
+    Eigen::Matrix<double, 6, 1, Eigen::DontAlign> phi = Vector6::Zero();   // unaligned: no padding
+  };
+  typedef std::conditional_t<with_embedding, Embedding_face_data, Metric_face_data> Face_data;
   std::vector<Face_data> m_fdata;
-  std::vector<Vector6> m_fphi;             // phi of the centroids (explicit embedding only)
   std::vector<Vector6> m_site_phi;         // phi of the sites (explicit embedding only)
   std::vector<char> m_unsplit;             // input faces never split (centroid at (1/3, 1/3, 1/3))
   bool m_data_ready = false;
