@@ -163,6 +163,7 @@ fandisk 4000 6d:0.044 0.86 22.7
 knot2 1000 6d:0.04 0.85 21.9
 knot2 4000 6d:0.04 0.86 22.8
 camel 1000 6d:0.043 0.86 16.0
+# fails in the corners of camel's mouth, where the lips come within 0.00064 of each other
 camel 4000 6d:0.043 0.85 10 known-failure
 dino 1000 6d:0.18 0.85 13.5
 dino 4000 6d:0.18 0.86 2.4

@@ -440,6 +440,11 @@ public:
       {
         const std::string note = APR::internal::self_intersection_note<ConcurrencyTag>(*m_surface);
         if(!note.empty()) stats.failure += "; " + note;
+        if(stats.failure_located)
+        {
+          const std::string thin = APR::internal::thin_part_note(*m_surface, stats.failure_point);
+          if(!thin.empty()) stats.failure += "; " + thin;
+        }
       }
       State st;
       st.resize(sites.size());

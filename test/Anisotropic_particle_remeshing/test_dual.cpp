@@ -864,3 +864,18 @@ TEST(InputDefects, SelfIntersectionsAreNamed)
   EXPECT_NE(note.find("the input self-intersects (1 pairs of faces, one near ("), std::string::npos) << note;
   EXPECT_EQ(APR::internal::self_intersection_note<CGAL::Parallel_if_available_tag>(Traits(make_icosphere(3))), "");
 }
+
+// After a failure at a point, the note on how close the surface comes back facing the
+// other way: the thickness of a thin plate (the ellipsoid (10, 10, 0.05) is 0.1 thick at
+// its poles, 0.35 % of its bounding-box diagonal), nothing on a sphere of radius 1.
+TEST(InputDefects, ThinPartsAreMeasured)
+{
+  Mesh plate;
+  APR::make_ellipsoid(plate, 10.0, 10.0, 0.05, 5);
+  const std::string note = APR::internal::thin_part_note(Traits(plate), {{0.0, 0.0, 0.06}});
+  const std::size_t at = note.find("facing the other way ");
+  ASSERT_NE(at, std::string::npos) << note;
+  const double gap = std::stod(note.substr(at + std::string("facing the other way ").size()));
+  EXPECT_NEAR(gap, 0.1, 0.002) << note;
+  EXPECT_EQ(APR::internal::thin_part_note(Traits(make_icosphere(4)), {{0.0, 0.0, 1.1}}), "");
+}

@@ -6,6 +6,7 @@
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_EXTRACTION_STATISTICS_H
 
 #include <cstddef>
+#include <array>
 #include <string>
 
 namespace CGAL {
@@ -27,10 +28,17 @@ struct Extraction_statistics
   /// triangle, orientation agreeing with the input, components, Euler characteristics
   /// and boundary loops equal to the input's); the output mesh must not be used otherwise
   bool valid = false;
-  /// why the extraction failed if `!valid`, empty otherwise; when the input
-  /// self-intersects, `Anisotropic_particle_remesher::extract_mesh()` appends a note
-  /// that says where (near a self-intersection no valid output exists)
+  /// why the extraction failed if `!valid`, empty otherwise, with where when known; when
+  /// the input self-intersects, `Anisotropic_particle_remesher::extract_mesh()` appends a
+  /// note that says where (near a self-intersection no valid output exists), and when the
+  /// input is thinner than 1 % of its bounding-box diagonal at `failure_point`, a note
+  /// that says how thin
   std::string failure;
+  /// whether `failure_point` says where the first remaining problem is (`!valid` only)
+  bool failure_located = false;
+  /// a point near the first problem left when the extraction failed: the mean position
+  /// of the particles it blames (the failure message names it too)
+  std::array<double, 3> failure_point = {{0.0, 0.0, 0.0}};
   /// particles appended by the topology control (the output has that many more
   /// vertices than there were particles)
   std::size_t inserted_particles = 0;

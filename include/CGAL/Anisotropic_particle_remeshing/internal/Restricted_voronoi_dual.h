@@ -131,12 +131,28 @@ public:
       }
       if(repairs >= m_options.max_topology_repairs)
       {
-        m_st.failure = issues.front().reason + " (after " + std::to_string(repairs) + " rounds of topology repair)";
+        m_st.failure = issues.front().reason + locate_failure(issues.front()) + " (after "
+                       + std::to_string(repairs) + " rounds of topology repair)";
         return false;
       }
       ++repairs;
       if(!repair(insert_at, split)) return false;
     }
+  }
+
+  // records where `issue` is (the mean of the particles it blames) and returns " near
+  // (x, y, z)", or nothing if it blames nobody
+  std::string locate_failure(const Dual_issue& issue)
+  {
+    if(issue.blame.empty()) return std::string();
+    Vector3 c = Vector3::Zero();
+    for(int s : issue.blame) c += m_lr.site(s);
+    c /= double(issue.blame.size());
+    m_st.failure_located = true;
+    m_st.failure_point = {{c.x(), c.y(), c.z()}};
+    char where[96];
+    std::snprintf(where, sizeof(where), " near (%.6g, %.6g, %.6g)", c.x(), c.y(), c.z());
+    return where;
   }
 
   std::vector<int> site_components() const
