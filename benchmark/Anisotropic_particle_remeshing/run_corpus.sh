@@ -8,8 +8,10 @@
 # Every run must produce a valid 2-manifold with the input's components, genus and
 # boundary loops (the report's topology block), with exactly the requested vertex count
 # plus the particles that topology control inserted (reported), and quality at least
-# the floors of its line: G_avg and theta_min pinned a little below what this version
-# measured, so that a regression fails.  The floors are per case: meshes with sharp
+# the floors of its line: G_avg and theta_min pinned below what this version measured by
+# one rule for every case, G_avg - 0.015 and 80 % of theta_min (the runs are deterministic
+# for a given seed; the line of the sphere at 2,000 vertices holds the issue's target), so
+# that a regression fails.  The floors differ from case to case: meshes with sharp
 # features and thin parts below the particle spacing (fandisk, blade, camel, dino) do
 # not reach the quality of smooth ones yet (see the README's limitations).
 #
@@ -92,33 +94,33 @@ while read -r name n metric gavg tmin known; do
   if [ -n "$known" ] && [ "$all" -eq 0 ]; then continue; fi
   run "$name" "$n" "$metric" "$gavg" "$tmin" "$input"
 done <<'CASES'
-ellipsoid 2000 curvature 0.92 27.2
+ellipsoid 2000 curvature 0.92 31.1
 # the issue's sphere target: isotropic, 2,000 vertices, G_avg >= 0.90, no angle below 25
 sphere 2000 isotropic 0.90 25
-bunny00 1000 isotropic 0.86 10.0
-bunny00 1000 curvature:max_stretch=4 0.81 14.0
-bunny00 1000 uniform:4,0,0,1,0,1 0.84 12.8
-bunny00 4000 isotropic 0.87 20.0
-bunny00 4000 curvature:max_stretch=4 0.85 15.8
-bunny00 4000 uniform:4,0,0,1,0,1 0.87 12.5
-elephant 1000 isotropic 0.83 18.0
-elephant 1000 curvature:max_stretch=4 0.82 16.4
-elephant 1000 uniform:4,0,0,1,0,1 0.81 10.2
-elephant 4000 isotropic 0.87 20.8
-elephant 4000 curvature:max_stretch=4 0.85 13.2
-elephant 4000 uniform:4,0,0,1,0,1 0.85 15.8
-fandisk 1000 isotropic 0.85 19.2
-fandisk 1000 curvature:max_stretch=4 0.78 8.0
-fandisk 1000 uniform:4,0,0,1,0,1 0.84 16.6
-fandisk 4000 isotropic 0.88 21.2
-fandisk 4000 curvature:max_stretch=4 0.83 14.6
-fandisk 4000 uniform:4,0,0,1,0,1 0.87 18.8
-knot2 1000 isotropic 0.84 19.6
-knot2 1000 curvature:max_stretch=4 0.84 19.4
-knot2 1000 uniform:4,0,0,1,0,1 0.82 18.9
-knot2 4000 isotropic 0.88 26.3
-knot2 4000 curvature:max_stretch=4 0.86 21.1
-knot2 4000 uniform:4,0,0,1,0,1 0.85 20.3
+bunny00 1000 isotropic 0.86 18.5
+bunny00 1000 curvature:max_stretch=4 0.81 16.0
+bunny00 1000 uniform:4,0,0,1,0,1 0.85 15.4
+bunny00 4000 isotropic 0.88 22.8
+bunny00 4000 curvature:max_stretch=4 0.86 15.8
+bunny00 4000 uniform:4,0,0,1,0,1 0.88 14.3
+elephant 1000 isotropic 0.84 20.6
+elephant 1000 curvature:max_stretch=4 0.82 16.6
+elephant 1000 uniform:4,0,0,1,0,1 0.82 11.7
+elephant 4000 isotropic 0.88 23.8
+elephant 4000 curvature:max_stretch=4 0.86 13.9
+elephant 4000 uniform:4,0,0,1,0,1 0.86 18.1
+fandisk 1000 isotropic 0.86 22.0
+fandisk 1000 curvature:max_stretch=4 0.78 9.2
+fandisk 1000 uniform:4,0,0,1,0,1 0.85 19.0
+fandisk 4000 isotropic 0.89 24.2
+fandisk 4000 curvature:max_stretch=4 0.84 16.7
+fandisk 4000 uniform:4,0,0,1,0,1 0.88 21.5
+knot2 1000 isotropic 0.85 22.4
+knot2 1000 curvature:max_stretch=4 0.85 22.2
+knot2 1000 uniform:4,0,0,1,0,1 0.83 21.6
+knot2 4000 isotropic 0.89 30.0
+knot2 4000 curvature:max_stretch=4 0.87 24.1
+knot2 4000 uniform:4,0,0,1,0,1 0.86 23.2
 camel 1000 isotropic 0.84 2.8
 camel 1000 curvature:max_stretch=4 0.81 8.1
 camel 1000 uniform:4,0,0,1,0,1 0.82 6.7
@@ -143,25 +145,25 @@ blade 1000 uniform:4,0,0,1,0,1 0.80 5.9
 blade 4000 isotropic 0.83 7.1
 blade 4000 curvature:max_stretch=4 0.76 9.8
 blade 4000 uniform:4,0,0,1,0,1 0.83 6.8
-double-torus-example 1000 isotropic 0.88 26.6
-double-torus-example 1000 curvature:max_stretch=4 0.88 24.6
-double-torus-example 1000 uniform:4,0,0,1,0,1 0.86 23.8
-double-torus-example 4000 isotropic 0.90 23.9
-double-torus-example 4000 curvature:max_stretch=4 0.89 20.7
-double-torus-example 4000 uniform:4,0,0,1,0,1 0.88 19.9
+double-torus-example 1000 isotropic 0.89 30.4
+double-torus-example 1000 curvature:max_stretch=4 0.89 28.1
+double-torus-example 1000 uniform:4,0,0,1,0,1 0.87 27.2
+double-torus-example 4000 isotropic 0.91 27.3
+double-torus-example 4000 curvature:max_stretch=4 0.90 23.6
+double-torus-example 4000 uniform:4,0,0,1,0,1 0.89 22.8
 # the 6D mode (Sec. 4.4), S = 0.03 times the bounding-box diagonal; quality measured in 6D
-ellipsoid 1000 6d:0.61 0.91 28.0
-ellipsoid 4000 6d:0.61 0.92 27.6
-sphere 1000 6d:0.052 0.91 28.4
-sphere 4000 6d:0.052 0.92 27.9
-bunny00 1000 6d:0.048 0.87 27.5
-bunny00 4000 6d:0.048 0.89 24.9
-elephant 1000 6d:0.041 0.85 21.2
-elephant 4000 6d:0.041 0.87 25.2
-fandisk 1000 6d:0.044 0.85 20.4
-fandisk 4000 6d:0.044 0.86 22.7
-knot2 1000 6d:0.04 0.85 21.9
-knot2 4000 6d:0.04 0.86 22.8
+ellipsoid 1000 6d:0.61 0.92 32.0
+ellipsoid 4000 6d:0.61 0.93 31.6
+sphere 1000 6d:0.052 0.92 32.4
+sphere 4000 6d:0.052 0.93 31.9
+bunny00 1000 6d:0.048 0.88 31.4
+bunny00 4000 6d:0.048 0.90 28.5
+elephant 1000 6d:0.041 0.86 24.2
+elephant 4000 6d:0.041 0.88 28.8
+fandisk 1000 6d:0.044 0.86 20.4
+fandisk 4000 6d:0.044 0.87 26.0
+knot2 1000 6d:0.04 0.86 25.0
+knot2 4000 6d:0.04 0.86 26.1
 camel 1000 6d:0.043 0.86 16.0
 # fails in the corners of camel's mouth, where the lips come within 0.00064 of each other
 camel 4000 6d:0.043 0.85 10 known-failure
@@ -169,8 +171,8 @@ dino 1000 6d:0.18 0.85 13.5
 dino 4000 6d:0.18 0.86 2.4
 blade 1000 6d:3.9 0.90 29.7
 blade 4000 6d:3.9 0.91 28.9
-double-torus-example 1000 6d:0.39 0.86 16.5
-double-torus-example 4000 6d:0.39 0.87 11.7
+double-torus-example 1000 6d:0.39 0.87 24.6
+double-torus-example 4000 6d:0.39 0.88 27.2
 CASES
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
