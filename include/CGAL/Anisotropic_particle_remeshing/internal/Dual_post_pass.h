@@ -24,19 +24,11 @@ namespace internal {
 // The post-pass of RVD_DUAL_NOTES.md, section 4: metric edge flips and guarded
 // metric-weighted smoothing.  Neither changes the vertex count or the topology.
 
-/// the flips of the unit tests: the vertex normals alone decide
-struct No_flip_guard
-{
-  static constexpr bool active = false;
-  bool agrees(int, int, int) const { return true; }
-  bool joins_sheets(int, int) const { return true; }
-};
-
-/// the flips of the extraction: at sharp rims, the input decides (see `flip_edges()`)
+/// What the post-pass asks the input where the vertex normals cannot tell: at sharp rims
+/// (see `flip_edges()`)
 template <class SurfaceTraits>
 struct Surface_flip_guard
 {
-  static constexpr bool active = true;
   const Dual_mesh& m;
   const SurfaceTraits& surface;
   const std::vector<typename SurfaceTraits::Location>& locations;
@@ -59,19 +51,17 @@ struct Surface_flip_guard
     const double d2 = surface.squared_distance(P(mid.x(), mid.y(), mid.z()));
     return d2 > 0.01 * (m.points[d] - m.points[c]).squaredNorm();
   }
-};
 
-/// the quality of (a, b, c) if it is oriented like the input, else -1: the vertex normals
-/// decide (`signed_quality()`), unless the triangle spans a sharp rim and the guard is
-/// active, when the input normal at its closest point does
-template <class Guard>
-double guarded_quality(const Dual_mesh& m, const Guard& guard, int a, int b, int c)
-{
-  if constexpr(Guard::active)
+  /// the quality of (a, b, c) if it is oriented like the input, else -1: the vertex
+  /// normals decide (`signed_quality()`), unless the triangle spans a sharp rim, where the
+  /// input normal at its closest point does
+  double quality(int a, int b, int c) const
+  {
     if(spans_rim(m, a, b, c))
-      return guard.agrees(a, b, c) ? triangle_quality(m, a, b, c) : -1.0;
-  return signed_quality(m, a, b, c);
-}
+      return agrees(a, b, c) ? triangle_quality(m, a, b, c) : -1.0;
+    return signed_quality(m, a, b, c);
+  }
+};
 
 /// Flips an interior edge when the smaller metric quality G of its two triangles grows,
 /// both new triangles keep their orientation against the input normals and the new edge
@@ -79,20 +69,19 @@ double guarded_quality(const Dual_mesh& m, const Guard& guard, int a, int b, int
 /// (Sec. 4.5), so a flip strictly raises the sorted vector of qualities and the passes
 /// terminate.  The first pass visits every edge, the next ones only the edges near a
 /// flip.  Edges with an endpoint or an opposite vertex marked in `frozen` (if not empty)
-/// are left alone, and no flip creates an edge between vertices whose normals make more
-/// than the thin-part angle (`thin_part_cosine`).
+/// are left alone, and no flip creates an edge through a thin part (see below).
 ///
-/// With an active `guard` (`Surface_flip_guard`), the input decides where the vertex
-/// normals cannot: the orientation of a triangle that spans a sharp rim (`spans_rim()`) is
-/// that of `guard.agrees(a, b, c)`, and an edge between vertices of opposite normals is
-/// created unless `guard.joins_sheets(c, d)` (on a rim, the normals of two particles can be
+/// The input decides where the vertex normals cannot (`guard`, on the same mesh `m`): the
+/// orientation of a triangle that spans a sharp rim (`spans_rim()`) is that of
+/// `guard.agrees(a, b, c)`, and an edge between vertices of opposite normals is created
+/// unless `guard.joins_sheets(c, d)` (on a rim, the normals of two particles can be
 /// opposite while the edge between them lies on the surface).  Returns the number of flips.
-template <class Guard = No_flip_guard>
-std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>& frozen = std::vector<char>(),
-                       const Guard& guard = Guard())
+template <class SurfaceTraits>
+std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>& frozen,
+                       const Surface_flip_guard<SurfaceTraits>& guard)
 {
   auto is_frozen = [&](int v) { return !frozen.empty() && frozen[std::size_t(v)] != 0; };
-  auto quality = [&](int a, int b, int c) { return guarded_quality(m, guard, a, b, c); };
+  auto quality = [&](int a, int b, int c) { return guard.quality(a, b, c); };
   const int nt = int(m.triangles.size());
   std::unordered_map<std::uint64_t, int> tri_of;   // directed edge -> triangle
   tri_of.reserve(4 * m.triangles.size());
@@ -133,11 +122,7 @@ std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>& frozen
         if(c == d) continue;
         if(is_frozen(a) || is_frozen(b) || is_frozen(c) || is_frozen(d)) continue;
         // never join the two sides of a thin part (their cells do not meet either)
-        if(!(m.normals[c].dot(m.normals[d]) > thin_part_cosine))
-        {
-          if constexpr(Guard::active) { if(guard.joins_sheets(c, d)) continue; }
-          else continue;
-        }
+        if(!(m.normals[c].dot(m.normals[d]) > thin_part_cosine) && guard.joins_sheets(c, d)) continue;
         const double q1 = quality(c, a, d);
         if(!(q1 > 0.0 && q1 > old_q)) continue;
         const double q2 = quality(d, b, c);
@@ -183,15 +168,15 @@ inline double metric_area(const Vector3& a, const Vector3& b, const Vector3& c, 
 /// grows by more than k `area_tolerance`): smoothing must not trade the even density of
 /// the particles (G_area, Eq. 29) for shape.
 /// Vertices marked in `frozen` (if not empty) do not move.  Orientations are those of
-/// `guarded_quality()` with `guard` (so that a triangle across a sharp rim, which the
+/// `guard.quality()` (so that a triangle across a sharp rim, which the
 /// vertex normals call flipped, neither blocks its star nor lets any move through).
 /// Targets are computed in parallel from the old positions and applied in vertex order
 /// (deterministic).  Updates `locations`.  Returns the number of accepted moves.
-template <class ConcurrencyTag, class SurfaceTraits, class MetricField, class Guard = No_flip_guard>
+template <class ConcurrencyTag, class SurfaceTraits, class MetricField>
 std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const MetricField& metric,
                             std::vector<typename SurfaceTraits::Location>& locations,
                             int iterations, double step, double area_tolerance,
-                            const std::vector<char>& frozen = std::vector<char>(), const Guard& guard = Guard())
+                            const std::vector<char>& frozen, const Surface_flip_guard<SurfaceTraits>& guard)
 {
   typedef typename SurfaceTraits::Point_3 Point_3;
   typedef typename SurfaceTraits::Location Location;
@@ -217,7 +202,7 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
         fixed[t[k]] = fixed[t[(k + 1) % 3]] = 1;
   std::vector<double> q(m.triangles.size());
   parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), [&](std::size_t t) {
-    q[t] = guarded_quality(m, guard, m.triangles[t][0], m.triangles[t][1], m.triangles[t][2]); });
+    q[t] = guard.quality(m.triangles[t][0], m.triangles[t][1], m.triangles[t][2]); });
   auto area_of = [&](const std::array<int, 3>& t) {
     if(!m.phi.empty())
       return 0.5 * twice_area_6d(m.phi[t[1]] - m.phi[t[0]], m.phi[t[2]] - m.phi[t[0]]);
@@ -235,7 +220,7 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
     for(int i = first[v]; i < first[v + 1]; ++i)
     {
       const auto& t = m.triangles[inc[i]];
-      qn.push_back(recompute ? guarded_quality(m, guard, t[0], t[1], t[2]) : q[inc[i]]);
+      qn.push_back(recompute ? guard.quality(t[0], t[1], t[2]) : q[inc[i]]);
       r = std::min(r, qn.back());
       const double d = area_of(t) / mean_area - 1.0;
       spread += d * d;
