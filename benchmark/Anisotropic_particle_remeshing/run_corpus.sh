@@ -122,7 +122,7 @@ knot2 4000 isotropic 0.89 30.0
 knot2 4000 curvature:max_stretch=4 0.87 24.1
 knot2 4000 uniform:4,0,0,1,0,1 0.86 23.2
 camel 1000 isotropic 0.84 2.8
-camel 1000 curvature:max_stretch=4 0.81 8.1
+camel 1000 curvature:max_stretch=4 0.81 4.4
 camel 1000 uniform:4,0,0,1,0,1 0.82 6.7
 camel 4000 isotropic 0.87 11.6
 camel 4000 curvature:max_stretch=4 0.85 8.8

@@ -250,7 +250,8 @@ public:
   /// and the L-BFGS memory reset when it is not, since the force of Eq.\ 21 is not the
   /// exact gradient of the energy when the metric varies.  At the end, particles that
   /// coincide (several of them projected onto the same convex corner of the surface) are
-  /// moved apart and relaxed by up to three short runs of 10 iterations.
+  /// moved apart and relaxed by up to three short runs of 10 iterations (and moved apart
+  /// once more without relaxation if they still coincide).
   ///
   /// \param np an optional sequence of named parameters among the ones listed below
   /// \return the iteration count, the initial and final energy and force norms, the
@@ -336,12 +337,15 @@ public:
       res = APR::internal::lbfgs_optimize(sys, m_state, s, visitor);
       // Particles projected onto the same convex corner of the surface coincide, and
       // the Gaussian force vanishes at zero distance: they would stay together.  Move
-      // the extra ones to random points of their faces (deterministic) and relax.
-      for(int round = 0; round < 3 && res.stop_reason != "visitor"; ++round)
+      // the extra ones to random points of their faces (deterministic) and relax; the
+      // relaxation can bring them back together, so the last round does not relax
+      // (coincident particles have no restricted Voronoi dual).
+      for(int round = 0; round < 4 && res.stop_reason != "visitor"; ++round)
       {
         const std::size_t moved = separate_coincident_particles(sys, round);
         if(moved == 0) break;
         res.separated_particles += moved;
+        if(round == 3) break;
         APR::internal::Lbfgs_settings relax = s;
         relax.max_iterations = 10;
         const Optimization_result r2 = APR::internal::lbfgs_optimize(sys, m_state, relax, visitor);
@@ -544,32 +548,18 @@ private:
   template <typename System>
   std::size_t separate_coincident_particles(const System& sys, int round)
   {
-    const std::size_t n = m_state.size();
-    std::vector<std::size_t> order(n);
-    for(std::size_t i = 0; i < n; ++i) order[i] = i;
-    const auto& x = m_state.x;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b)
-    {
-      return std::lexicographical_compare(x[a].data(), x[a].data() + 3, x[b].data(), x[b].data() + 3);
-    });
-    const double tol2 = CGAL::square(1e-9 * m_surface->bbox_diagonal());
+    namespace APRi = Anisotropic_particle_remeshing::internal;
+    const std::vector<std::size_t> extras = APRi::coincident_extras(m_state.x, 1e-9 * m_surface->bbox_diagonal());
     std::mt19937_64 rng(0x9e3779b97f4a7c15ULL + std::uint64_t(round));
-    std::size_t moved = 0;
-    for(std::size_t k = 1; k < n; ++k)
+    for(std::size_t i : extras)
     {
-      const std::size_t i = order[k];
-      bool coincident = false;
-      for(std::size_t l = k; l-- > 0 && x[i][0] - x[order[l]][0] <= 1e-9 * m_surface->bbox_diagonal(); )
-        if((x[i] - x[order[l]]).squaredNorm() <= tol2) { coincident = true; break; }
-      if(!coincident) continue;
-      const double r1 = std::sqrt(Anisotropic_particle_remeshing::internal::uniform01(rng));
-      const double r2 = Anisotropic_particle_remeshing::internal::uniform01(rng);
+      const double r1 = std::sqrt(APRi::uniform01(rng));
+      const double r2 = APRi::uniform01(rng);
       m_state.location[i].second = {{1.0 - r1, r1 * (1.0 - r2), r1 * r2}};
       m_state.x[i] = Surface_traits::to_eigen(m_surface->point(m_state.location[i]));
       sys.update_metric(m_state, i);
-      ++moved;
     }
-    return moved;
+    return extras.size();
   }
 
   void place_particles(State& st, std::size_t n, unsigned int seed, CGAL::internal_np::Param_not_found)

@@ -35,7 +35,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -695,8 +694,9 @@ TEST(Dual, LensRimIsFlippedWithTheInputNormals)
 
 // The benchmark input: the 360 x 360 Dupin cyclide (259,200 triangles) with 8000
 // sites, here an isotropic metric and a staggered parameter lattice (the optimizer is
-// tested elsewhere); target 0.5 s on 2 idle cores.
-TEST(Dual, LargeCyclideTiming)
+// tested elsewhere).  Its time (target 0.5 s on 2 idle cores) is checked by
+// benchmark/.../check_targets.sh, not here: a shared test machine makes timings noise.
+TEST(Dual, LargeCyclide)
 {
   Mesh in;
   APR::make_dupin_cyclide(in, APR::dupin_cyclide_default_parameters(), 360, 360);
@@ -713,15 +713,11 @@ TEST(Dual, LargeCyclideTiming)
     }
   Sites s = project_sites(traits, pts);
   Mesh out;
-  const auto t0 = std::chrono::steady_clock::now();
   const auto st = run_dual(traits, APR::Uniform_metric_field(), s, out);
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report("cyclide 360x360, 8000 sites", st, s.points.size());
-  std::cout << "[dual] cyclide 360x360 total " << total << " s" << std::endl;
   ASSERT_TRUE(st.valid) << st.failure;
   expect_valid_dual(in, traits, out, s.points.size());
   EXPECT_EQ(num_faces(out), 2 * num_vertices(out));
-  EXPECT_LT(total, 5.0);   // loose: the test machine is shared
 }
 
 // The 2014 follow-up paper reports non-manifold vertices and edges from the 2013 method

@@ -341,6 +341,25 @@ TEST(Optimizer, CoincidentParticlesAreSeparated)
   EXPECT_GT(closest, 0.05);
 }
 
+// The groups of coincident particles: all but one of each group, whatever their order,
+// and nothing for points farther apart than the tolerance (a point with the same x but
+// another y must not end the search of its group).
+TEST(Optimizer, CoincidentGroupsAreFoundWhole)
+{
+  typedef Eigen::Vector3d V;
+  const double tol = 1e-6;
+  const V p(0.5, 0.1, 0.2), q(0.5 + 0.1 * tol, 0.3, 0.2);
+  const std::vector<V> x = {p, V(0.4, 0, 0), p, q, p, q + V(0.5 * tol, 0, 0), V(0.5, 1.1, 0.2),
+                            q + V(2 * tol, 0, 0), p + V(0, 0, 0.9 * tol)};
+  const std::vector<std::size_t> extras = APR::internal::coincident_extras(x, tol);
+  ASSERT_EQ(extras.size(), 4u);   // 3 of {0, 2, 4, 8}, 1 of {3, 5}
+  std::vector<char> moved(x.size(), 0);
+  for(std::size_t i : extras) moved[i] = 1;
+  EXPECT_EQ(moved[0] + moved[2] + moved[4] + moved[8], 3);
+  EXPECT_EQ(moved[3] + moved[5], 1);
+  EXPECT_EQ(moved[1] + moved[6] + moved[7], 0);
+}
+
 namespace {
 // A metric field designed from a scaling and a rotation (Sec. 2.1): Q = R S, M = Q^T Q.
 struct Rotated_root_field

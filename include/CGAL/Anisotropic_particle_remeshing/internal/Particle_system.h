@@ -72,6 +72,27 @@ struct Particle_state
   }
 };
 
+// All but the first (in lexicographic order) of every group of points closer than
+// `tolerance` to another point of the group, in lexicographic order of the points: the
+// particles that coincide and must be moved apart (the Gaussian force vanishes at zero
+// distance).
+inline std::vector<std::size_t> coincident_extras(const std::vector<Vector3>& x, double tolerance)
+{
+  std::vector<std::size_t> order(x.size()), extras;
+  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b)
+  {
+    return std::lexicographical_compare(x[a].data(), x[a].data() + 3, x[b].data(), x[b].data() + 3);
+  });
+  for(std::size_t k = 1; k < order.size(); ++k)
+  {
+    const std::size_t i = order[k];
+    for(std::size_t l = k; l-- > 0 && x[i][0] - x[order[l]][0] <= tolerance; )
+      if((x[i] - x[order[l]]).squaredNorm() <= tolerance * tolerance) { extras.push_back(i); break; }
+  }
+  return extras;
+}
+
 // Evaluates the energy of Eq. 12/13 and the force of Eq. 21 (or a variant, see
 // force_policies.h) over the neighbour lists, and moves particles on the surface.
 template <typename SurfaceTraits, typename MetricField, typename ForcePolicy, typename ConcurrencyTag>
