@@ -19,3 +19,7 @@ echo "# 5. the 6D mode (Sec. 4.4): cyclide 360x360, S = 0.15 (3 % of the diagona
 "$bin" --surface cyclide --grid 360 --vertices 8000 --iterations 50 --extract --six-d 0.15
 echo "# 6. the 6D mode at the scale of the paper's Sec. 5.3: 50,000 particles on the 1,036,800-triangle cyclide, 100 iterations"
 "$bin" --surface cyclide --grid 720 --vertices 50000 --iterations 100 --extract --six-d 0.15
+echo "# 7. extraction against input size: 8,000 particles, curvature metric, 50 iterations, on the cyclide at 64,800 / 259,200 / 1,036,800 triangles"
+for g in 180 360 720; do
+  "$bin" --surface cyclide --grid "$g" --vertices 8000 --iterations 50 --extract
+done
