@@ -17,16 +17,14 @@
 #
 # Inputs that self-intersect (man: 848 pairs of faces, where hands and arms go through
 # the body) cannot be remeshed with their topology and orientation: those lines expect
-# exit code 4 with one line on stderr that says so, and no output file ("exit4").
+# exit code 4 with one line on stderr that says so, and no output file ("exit4"); so
+# must the 6D run on camel at 4,000 vertices, at the hairpin folds of its mouth
+# ("exit4-fold", see the README's limitations).
 #
-# Usage: run_corpus.sh PROGRAM [--all] [DATA_TARBALL]
-#   default: the regression cases (CTest `corpus_regression`);
-#   --all:   also the cases marked "known failure" (exit 4 today), which fail.
+# Usage: run_corpus.sh PROGRAM [DATA_TARBALL] (CTest `corpus_regression`)
 set -u
 prog="$(readlink -f "$1")"
 shift
-all=0
-if [ "${1:-}" = "--all" ]; then all=1; shift; fi
 tarball="${1:-/usr/share/doc/libcgal-dev/data.tar.gz}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -71,27 +69,34 @@ EOF
   fi
 }
 
-# rejects NAME VERTICES METRIC INPUT: exit 4, one line naming the self-intersections, no output
+# rejects NAME VERTICES METRIC INPUT NOTE WHAT: exit 4, one line on stderr with the note
+# NOTE (a regular expression) that names the input's defect WHAT, no output file
 rejects() {
-  local name="$1" n="$2" metric="$3" input="$4" rc=0
+  local name="$1" n="$2" metric="$3" input="$4" note="$5" what="$6" rc=0
   rm -f "$work/out.off" "$work/report.json"
   "$prog" $input -n "$n" --metric "$metric" --iterations 60 -o "$work/out.off" --report "$work/report.json" \
     --quiet 2> err.txt || rc=$?
-  if [ "$rc" -eq 4 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "note: the input self-intersects ([0-9]* pairs of faces" err.txt \
+  if [ "$rc" -eq 4 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "$note" err.txt \
      && [ ! -e "$work/out.off" ] && [ ! -e "$work/report.json" ]; then
-    pass=$((pass + 1)); echo "ok: $name n=$n $metric: rejected (exit 4, self-intersections named)"
+    pass=$((pass + 1)); echo "ok: $name n=$n $metric: rejected (exit 4, $what named)"
   else
-    fail=$((fail + 1)); echo "FAILED: $name n=$n $metric: expected exit 4 naming the self-intersections, got exit $rc: $(cat err.txt)"
+    fail=$((fail + 1)); echo "FAILED: $name n=$n $metric: expected exit 4 naming the $what, got exit $rc: $(cat err.txt)"
   fi
 }
 
-# name vertices metric min_G_avg min_theta_min [known-failure | exit4]
+# name vertices metric min_G_avg min_theta_min [exit4 | exit4-fold]
 while read -r name n metric gavg tmin known; do
   [ -z "$name" ] || [ "${name#\#}" != "$name" ] && continue
   input=""
   [ "$name" = ellipsoid ] || input="data/meshes/$name.off"
-  if [ "$known" = exit4 ]; then rejects "$name" "$n" "$metric" "$input"; continue; fi
-  if [ -n "$known" ] && [ "$all" -eq 0 ]; then continue; fi
+  if [ "$known" = exit4 ]; then
+    rejects "$name" "$n" "$metric" "$input" "note: the input self-intersects ([0-9]* pairs of faces" "self-intersections"
+    continue
+  fi
+  if [ "$known" = exit4-fold ]; then
+    rejects "$name" "$n" "$metric" "$input" "near (.*note: there the surface comes back facing the other way" "fold"
+    continue
+  fi
   run "$name" "$n" "$metric" "$gavg" "$tmin" "$input"
 done <<'CASES'
 ellipsoid 2000 curvature 0.92 31.1
@@ -165,8 +170,11 @@ fandisk 4000 6d:0.044 0.87 26.0
 knot2 1000 6d:0.04 0.86 25.0
 knot2 4000 6d:0.04 0.86 26.1
 camel 1000 6d:0.043 0.86 16.0
-# fails in the corners of camel's mouth, where the lips come within 0.00064 of each other
-camel 4000 6d:0.043 0.85 10 known-failure
+# the corners of camel's mouth are hairpin folds (the normal turns by more than 180
+# degrees over three creases within 0.001, the lips 0.00064 apart): with S = 0.043 the 6D density packs particles there closer
+# than any dual triangle can follow the fold (S = 0.03 passes, S = 0.06 fails alike); the
+# program must say where and what the input is like there, and write nothing
+camel 4000 6d:0.043 0.85 10 exit4-fold
 dino 1000 6d:0.18 0.85 13.5
 dino 4000 6d:0.18 0.86 2.4
 blade 1000 6d:3.9 0.90 29.7
