@@ -126,17 +126,17 @@ knot2 1000 uniform:4,0,0,1,0,1 0.83 21.6
 knot2 4000 isotropic 0.89 30.0
 knot2 4000 curvature:max_stretch=4 0.87 24.1
 knot2 4000 uniform:4,0,0,1,0,1 0.86 23.2
-camel 1000 isotropic 0.84 2.8
+camel 1000 isotropic 0.84 10.1
 camel 1000 curvature:max_stretch=4 0.81 4.4
 camel 1000 uniform:4,0,0,1,0,1 0.82 6.7
-camel 4000 isotropic 0.87 11.6
+camel 4000 isotropic 0.87 13.0
 camel 4000 curvature:max_stretch=4 0.85 8.8
 camel 4000 uniform:4,0,0,1,0,1 0.86 5.3
-dino 1000 isotropic 0.83 7.4
+dino 1000 isotropic 0.83 8.7
 dino 1000 curvature:max_stretch=4 0.82 5.3
 dino 1000 uniform:4,0,0,1,0,1 0.82 6.5
-dino 4000 isotropic 0.86 3.0
-dino 4000 curvature:max_stretch=4 0.85 12.6
+dino 4000 isotropic 0.86 10.1
+dino 4000 curvature:max_stretch=4 0.85 13.1
 dino 4000 uniform:4,0,0,1,0,1 0.86 9.5
 man 1000 isotropic 0.80 10 exit4
 man 1000 curvature:max_stretch=4 0.80 10 exit4
@@ -146,7 +146,7 @@ man 4000 curvature:max_stretch=4 0.80 10 exit4
 man 4000 uniform:4,0,0,1,0,1 0.80 10 exit4
 blade 1000 isotropic 0.80 2.0
 blade 1000 curvature:max_stretch=4 0.60 5.5
-blade 1000 uniform:4,0,0,1,0,1 0.80 5.9
+blade 1000 uniform:4,0,0,1,0,1 0.80 6.5
 blade 4000 isotropic 0.83 7.1
 blade 4000 curvature:max_stretch=4 0.76 9.8
 blade 4000 uniform:4,0,0,1,0,1 0.83 6.8
@@ -176,7 +176,7 @@ camel 1000 6d:0.043 0.86 16.0
 # program must say where and what the input is like there, and write nothing
 camel 4000 6d:0.043 0.85 10 exit4-fold
 dino 1000 6d:0.18 0.85 13.5
-dino 4000 6d:0.18 0.86 2.4
+dino 4000 6d:0.18 0.86 3.8
 blade 1000 6d:3.9 0.90 29.7
 blade 4000 6d:3.9 0.91 28.9
 double-torus-example 1000 6d:0.39 0.87 24.6

@@ -322,6 +322,21 @@ public:
     }
   }
 
+  /// the squared distance between the centroids of `t` and `u`, with the metric of `t`
+  /// (with an explicit embedding: the squared distance in R^6 of their images)
+  double face_distance(int t, int u) const
+  {
+    if constexpr(with_embedding)
+      return (m_fdata[t].phi - m_fdata[u].phi).squaredNorm();
+    else
+    {
+      const Vector3 d = m_fdata[t].c - m_fdata[u].c;
+      const double* g = m_fdata[t].g;
+      return g[0] * d[0] * d[0] + g[3] * d[1] * d[1] + g[5] * d[2] * d[2]
+             + 2.0 * (g[1] * d[0] * d[1] + g[2] * d[0] * d[2] + g[4] * d[1] * d[2]);
+    }
+  }
+
   /// centroids and classification metrics of all triangles (parallel)
   void compute_classification_data()
   {

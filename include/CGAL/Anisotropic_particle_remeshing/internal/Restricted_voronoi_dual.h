@@ -39,6 +39,12 @@ struct Dual_options
 {
   /// rounds of particle insertion for topology control (closed-ball conditions)
   int max_topology_repairs = 60;
+  /// an insertion is put off to the next round when it is closer than this fraction of
+  /// its distance to its own site to one made before it in the same round (corpus, 18
+  /// runs with insertions: theta_min 3.5 -> 12.7 on camel 1,000 isotropic, 3.8 -> 12.7 on
+  /// dino 4,000 isotropic, 3.1 -> 4.8 on dino 4,000 6D, none lower; with 1.0 or 2.0
+  /// some were lower)
+  double insertion_spacing = 0.5;
   /// metric edge flips and guarded smoothing after the dual is built
   bool post_pass = true;
   /// target number of refined faces per cell: input faces are bisected until the metric
@@ -181,9 +187,28 @@ private:
     const auto t0 = std::chrono::steady_clock::now();
     std::sort(insert_at.begin(), insert_at.end());
     insert_at.erase(std::unique(insert_at.begin(), insert_at.end()), insert_at.end());
+    keep_insertions_apart(insert_at);
     m_st.inserted_particles += m_lr.insert_sites_at(insert_at).size();
     m_st.time_labelling += seconds_since(t0);
     return split.empty() || refine_locally(split);
+  }
+
+  // drops the insertions of this round that are closer to one kept before them than
+  // `insertion_spacing` times their distance to their own site (the next round sees
+  // whether they are still needed): two particles inserted side by side in one round,
+  // at the far ends of two neighbouring regions, make a needle
+  void keep_insertions_apart(std::vector<int>& insert_at) const
+  {
+    const double f2 = m_options.insertion_spacing * m_options.insertion_spacing;   // distances are squared
+    std::vector<int> kept;
+    for(int t : insert_at)
+    {
+      bool near = false;
+      for(std::size_t k = 0; k < kept.size() && !near; ++k)
+        near = m_lr.face_distance(t, kept[k]) < f2 * m_lr.label_distance(t);
+      if(!near) kept.push_back(t);
+    }
+    insert_at.swap(kept);
   }
 
   // faces of the regions smaller than the minimum size
