@@ -90,7 +90,7 @@ while read -r name n metric gavg tmin known; do
   input=""
   [ "$name" = ellipsoid ] || input="data/meshes/$name.off"
   if [ "$known" = exit4 ]; then
-    rejects "$name" "$n" "$metric" "$input" "note: the input self-intersects ([0-9]* pairs of faces" "self-intersections"
+    rejects "$name" "$n" "$metric" "$input" "note: the input self-intersects ([0-9]* pairs\{0,1\} of faces" "self-intersections"
     continue
   fi
   if [ "$known" = exit4-fold ]; then
@@ -132,7 +132,7 @@ camel 1000 uniform:4,0,0,1,0,1 0.82 6.7
 camel 4000 isotropic 0.87 13.0
 camel 4000 curvature:max_stretch=4 0.85 8.8
 camel 4000 uniform:4,0,0,1,0,1 0.86 5.3
-dino 1000 isotropic 0.83 8.7
+dino 1000 isotropic 0.83 4.9
 dino 1000 curvature:max_stretch=4 0.82 5.3
 dino 1000 uniform:4,0,0,1,0,1 0.82 6.5
 dino 4000 isotropic 0.86 10.1

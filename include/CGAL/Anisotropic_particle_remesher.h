@@ -543,13 +543,35 @@ private:
     return System(*m_surface, *m_metric, settings);
   }
 
-  // moves all but one of every group of particles closer than 1e-9 of the bounding-box
-  // diagonal to a random point of its face; returns how many moved
+  // moves all but one of every group of coincident particles to a random point of its
+  // face and returns how many moved.  Coincident: closer than 1e-9 of the bounding-box
+  // diagonal, or facing the same way (normals less than 60 degrees apart: not the two
+  // sides of a thin part) and closer than 1 % of the kernel width in the mean metric of
+  // the two (a Gaussian force of at most 1 % of its peak; optimized neighbours are about
+  // 3.6 kernel widths apart).  (Two particles 2.6e-8 apart on the boundary of CGAL's horizons.off, curvature
+  // metric, 4,000 vertices, stayed there and made a triangle of 7e-6 degrees.)
   template <typename System>
   std::size_t separate_coincident_particles(const System& sys, int round)
   {
     namespace APRi = Anisotropic_particle_remeshing::internal;
-    const std::vector<std::size_t> extras = APRi::coincident_extras(m_state.x, 1e-9 * m_surface->bbox_diagonal());
+    const double tol = 0.01 * m_kernel_width, floor = 1e-9 * m_surface->bbox_diagonal();
+    double window = floor;   // the Euclidean reach of tol, from the smallest tangent eigenvalues
+    for(std::size_t i = 0; i < m_state.size(); ++i)
+    {
+      const double lmin = APRi::tangent_eigenvalues(m_state.metric[i]).first;
+      window = std::max(window, lmin > 0.0 ? tol / std::sqrt(lmin) : 1e-2 * m_surface->bbox_diagonal());
+    }
+    window = std::min(window, 1e-2 * m_surface->bbox_diagonal());
+    const auto& x = m_state.x;
+    const auto close = [&](std::size_t i, std::size_t j)
+    {
+      const Eigen::Vector3d d = x[i] - x[j];
+      const double e2 = d.squaredNorm();
+      if(e2 <= floor * floor) return true;
+      return e2 <= window * window && m_state.normal[i].dot(m_state.normal[j]) > 0.5
+             && 0.5 * d.dot((m_state.metric[i] + m_state.metric[j]) * d) <= tol * tol;
+    };
+    const std::vector<std::size_t> extras = APRi::coincident_extras(m_state.x, window, close);
     std::mt19937_64 rng(0x9e3779b97f4a7c15ULL + std::uint64_t(round));
     for(std::size_t i : extras)
     {

@@ -351,7 +351,8 @@ TEST(Optimizer, CoincidentGroupsAreFoundWhole)
   const V p(0.5, 0.1, 0.2), q(0.5 + 0.1 * tol, 0.3, 0.2);
   const std::vector<V> x = {p, V(0.4, 0, 0), p, q, p, q + V(0.5 * tol, 0, 0), V(0.5, 1.1, 0.2),
                             q + V(2 * tol, 0, 0), p + V(0, 0, 0.9 * tol)};
-  const std::vector<std::size_t> extras = APR::internal::coincident_extras(x, tol);
+  const auto close = [&](std::size_t i, std::size_t j) { return (x[i] - x[j]).norm() <= tol; };
+  const std::vector<std::size_t> extras = APR::internal::coincident_extras(x, tol, close);
   ASSERT_EQ(extras.size(), 4u);   // 3 of {0, 2, 4, 8}, 1 of {3, 5}
   std::vector<char> moved(x.size(), 0);
   for(std::size_t i : extras) moved[i] = 1;

@@ -72,11 +72,12 @@ struct Particle_state
   }
 };
 
-// All but the first (in lexicographic order) of every group of points closer than
-// `tolerance` to another point of the group, in lexicographic order of the points: the
-// particles that coincide and must be moved apart (the Gaussian force vanishes at zero
-// distance).
-inline std::vector<std::size_t> coincident_extras(const std::vector<Vector3>& x, double tolerance)
+// All but the first (in lexicographic order) of every group of points that coincide,
+// `close(i, j)`, with another point of the group, in lexicographic order of the points:
+// the particles that must be moved apart (the Gaussian force vanishes at zero distance).
+// `close` must imply that the two points differ by at most `window` in x.
+template <typename Close>
+std::vector<std::size_t> coincident_extras(const std::vector<Vector3>& x, double window, const Close& close)
 {
   std::vector<std::size_t> order(x.size()), extras;
   for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -87,8 +88,8 @@ inline std::vector<std::size_t> coincident_extras(const std::vector<Vector3>& x,
   for(std::size_t k = 1; k < order.size(); ++k)
   {
     const std::size_t i = order[k];
-    for(std::size_t l = k; l-- > 0 && x[i][0] - x[order[l]][0] <= tolerance; )
-      if((x[i] - x[order[l]]).squaredNorm() <= tolerance * tolerance) { extras.push_back(i); break; }
+    for(std::size_t l = k; l-- > 0 && x[i][0] - x[order[l]][0] <= window; )
+      if(close(i, order[l])) { extras.push_back(i); break; }
   }
   return extras;
 }
