@@ -857,7 +857,7 @@ TEST(InputDefects, SelfIntersectionsAreNamed)
                                       Point(0.5, 0.5, -1), Point(0.5, 0.5, 1), Point(1.5, -0.5, 0)},
                                      {{{0, 1, 2}}, {{3, 5, 4}}});
   const std::string note = APR::internal::self_intersection_note<CGAL::Sequential_tag>(Traits(crossing));
-  EXPECT_NE(note.find("the input self-intersects (1 pairs of faces, one near ("), std::string::npos) << note;
+  EXPECT_NE(note.find("the input self-intersects (1 pair of faces, near ("), std::string::npos) << note;
   EXPECT_EQ(APR::internal::self_intersection_note<CGAL::Parallel_if_available_tag>(Traits(make_icosphere(3))), "");
 }
 

@@ -79,9 +79,10 @@ std::string self_intersection_note(const SurfaceTraits& surface)
     }
     char where[128];
     std::snprintf(where, sizeof(where), "(%.6g, %.6g, %.6g)", c[0], c[1], c[2]);
-    return "note: the input self-intersects (" + std::to_string(pairs.size()) + " pairs of faces, one near "
-           + where + "), and near a self-intersection no mesh can keep both the input's topology and "
-             "its orientation";
+    const std::string count = pairs.size() == 1 ? std::string("1 pair of faces, near ")
+                                                : std::to_string(pairs.size()) + " pairs of faces, one near ";
+    return "note: the input self-intersects (" + count + where + "), and near a self-intersection no mesh "
+           "can keep both the input's topology and its orientation";
   }
 }
 
