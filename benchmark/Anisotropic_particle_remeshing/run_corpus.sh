@@ -33,7 +33,8 @@ if [ ! -r "$tarball" ]; then
   echo "CGAL's data set ($tarball, Debian package libcgal-demo) is missing: scripts/setup.sh installs it"
   exit 1
 fi
-meshes="sphere bunny00 elephant fandisk knot2 camel dino man blade double-torus-example"
+meshes="sphere bunny00 elephant fandisk knot2 camel dino man blade double-torus-example
+        horizons elephant-with-holes armadillo mech-holes-shark triceratops rotor_small blobby_3cc femur"
 members=""
 for m in $meshes; do members="$members data/meshes/$m.off"; done
 tar xzf "$tarball" $members || exit 1
@@ -156,6 +157,17 @@ double-torus-example 1000 uniform:4,0,0,1,0,1 0.87 27.2
 double-torus-example 4000 isotropic 0.91 27.3
 double-torus-example 4000 curvature:max_stretch=4 0.90 23.6
 double-torus-example 4000 uniform:4,0,0,1,0,1 0.89 22.8
+# more of the data set with the program's default metric (curvature, stretch at most 10): two open
+# sheets (horizons: theta_min 0.74 at the boundary, see the README's limitations), 106
+# holes and genus 3 (elephant-with-holes), 4 holes, 3 components, genus 1 and 2
+horizons 4000 curvature 0.85 0.5
+elephant-with-holes 4000 curvature 0.84 7.6
+armadillo 4000 curvature 0.85 14.8
+mech-holes-shark 4000 curvature 0.86 18.0
+triceratops 4000 curvature 0.85 12.6
+rotor_small 4000 curvature 0.82 6.9
+blobby_3cc 4000 curvature 0.87 14.9
+femur 4000 curvature 0.83 2.3
 # the 6D mode (Sec. 4.4), S = 0.03 times the bounding-box diagonal; quality measured in 6D
 ellipsoid 1000 6d:0.61 0.92 32.0
 ellipsoid 4000 6d:0.61 0.93 31.6
