@@ -548,8 +548,9 @@ private:
   // diagonal, or facing the same way (normals less than 60 degrees apart: not the two
   // sides of a thin part) and closer than 1 % of the kernel width in the mean metric of
   // the two (a Gaussian force of at most 1 % of its peak; optimized neighbours are about
-  // 3.6 kernel widths apart).  (Two particles 2.6e-8 apart on the boundary of CGAL's horizons.off, curvature
-  // metric, 4,000 vertices, stayed there and made a triangle of 7e-6 degrees.)
+  // 3.6 kernel widths apart).  (Two particles 2.6e-8 apart on the boundary of CGAL's
+  // horizons.off, curvature metric, 4,000 vertices, stayed there and made a triangle of
+  // 7e-6 degrees.)
   template <typename System>
   std::size_t separate_coincident_particles(const System& sys, int round)
   {

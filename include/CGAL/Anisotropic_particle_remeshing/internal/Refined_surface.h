@@ -313,13 +313,7 @@ public:
     if constexpr(with_embedding)
       return (m_fdata[t].phi - m_site_phi[s]).squaredNorm();
     else
-    {
-      const Face_data& F = m_fdata[t];
-      const Vector3 d = F.c - m_site[s];
-      const double* g = F.g;
-      return g[0] * d[0] * d[0] + g[3] * d[1] * d[1] + g[5] * d[2] * d[2]
-             + 2.0 * (g[1] * d[0] * d[1] + g[2] * d[0] * d[2] + g[4] * d[1] * d[2]);
-    }
+      return quadratic_form(m_fdata[t].g, m_fdata[t].c - m_site[s]);
   }
 
   /// the squared distance between the centroids of `t` and `u`, with the metric of `t`
@@ -329,12 +323,14 @@ public:
     if constexpr(with_embedding)
       return (m_fdata[t].phi - m_fdata[u].phi).squaredNorm();
     else
-    {
-      const Vector3 d = m_fdata[t].c - m_fdata[u].c;
-      const double* g = m_fdata[t].g;
-      return g[0] * d[0] * d[0] + g[3] * d[1] * d[1] + g[5] * d[2] * d[2]
-             + 2.0 * (g[1] * d[0] * d[1] + g[2] * d[0] * d[2] + g[4] * d[1] * d[2]);
-    }
+      return quadratic_form(m_fdata[t].g, m_fdata[t].c - m_fdata[u].c);
+  }
+
+  // d^T G d with G symmetric, stored as its upper triangle g = (G00, G01, G02, G11, G12, G22)
+  static double quadratic_form(const double* g, const Vector3& d)
+  {
+    return g[0] * d[0] * d[0] + g[3] * d[1] * d[1] + g[5] * d[2] * d[2]
+           + 2.0 * (g[1] * d[0] * d[1] + g[2] * d[0] * d[2] + g[4] * d[1] * d[2]);
   }
 
   /// centroids and classification metrics of all triangles (parallel)
