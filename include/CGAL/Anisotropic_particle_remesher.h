@@ -569,7 +569,7 @@ private:
       const Eigen::Vector3d d = x[i] - x[j];
       const double e2 = d.squaredNorm();
       if(e2 <= floor * floor) return true;
-      return e2 <= window * window && m_state.normal[i].dot(m_state.normal[j]) > 0.5
+      return e2 <= window * window && m_state.normal[i].dot(m_state.normal[j]) > APRi::crease_cosine
              && 0.5 * d.dot((m_state.metric[i] + m_state.metric[j]) * d) <= tol * tol;
     };
     const std::vector<std::size_t> extras = APRi::coincident_extras(m_state.x, window, close);
