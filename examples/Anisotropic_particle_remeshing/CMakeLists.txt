@@ -16,7 +16,8 @@ set(APR_EXAMPLES
   remesh_per_vertex_metric_file
   remesh_planar_domain
   remesh_with_visitor
-  remesh_6d_embedding)
+  remesh_6d_embedding
+  remesh_with_features)
 foreach(example ${APR_EXAMPLES})
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL::Anisotropic_particle_remeshing)

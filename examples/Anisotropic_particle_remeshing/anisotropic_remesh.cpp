@@ -22,6 +22,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_input_mesh.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/feature_conformity.h>
 #include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
 
 #include "cli/output_files.h"
@@ -71,7 +72,12 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
   Remesher remesher(input, metric);
   remesher.initialize_particles(opt.vertices, APR::parameters::kernel_width_factor(opt.kernel_width_factor,
                                   APR::parameters::number_of_threads(opt.threads,
-                                    CGAL::parameters::random_seed(opt.seed))));
+                                    APR::parameters::sharp_angle(opt.sharp_angle,
+                                      APR::parameters::features(opt.features,
+                                        CGAL::parameters::random_seed(opt.seed))))));
+  report.feature_curves = remesher.number_of_feature_curves();
+  report.feature_corners = remesher.number_of_corners();
+  report.feature_particles = remesher.number_of_feature_particles();
   report.timing["initialization"] = seconds_since(t);
   report.kernel_width = remesher.kernel_width();
   report.embedded_area = remesher.embedded_area();
@@ -104,6 +110,9 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
   APR::Hausdorff_options ho;
   ho.random_seed = opt.seed;
   report.hausdorff = APR::hausdorff_percent_bbox_diagonal(output, input, ho);
+  // how the output follows the borders and sharp edges (also without --no-features, to compare)
+  if(report.feature_curves > 0 || !opt.features)
+    report.conformity = APR::compute_feature_conformity(input, output, opt.sharp_angle);
   report.timing["measures"] = seconds_since(t);   // quality, topology, Hausdorff distance
   if(!APR::same_topology(report.topology_input, report.topology_output))
     throw APR::Meshing_failure("the output's topology differs from the input's");

@@ -13,10 +13,12 @@
 #include <CGAL/Anisotropic_particle_remeshing/internal/Lbfgs_optimizer.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Particle_system.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Restricted_voronoi_dual.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Surface_features.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/input_defects.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -196,8 +198,37 @@ public:
   ///     \cgalParamDescription{the number of worker threads of this call (with TBB only); 0 means all cores}
   ///     \cgalParamType{int} \cgalParamDefault{0}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{features}
+  ///     \cgalParamDescription{whether the borders, the constrained edges and the sharp edges are
+  ///       feature curves: sampled first by 1D particle systems (their particles are the first
+  ///       ones, `number_of_feature_particles()`), kept by `optimize()` and by the output of
+  ///       `extract_mesh()` (see the user manual, "Boundaries, Corners and Sharp Creases")}
+  ///     \cgalParamType{bool} \cgalParamDefault{true}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{edge_is_constrained_map}
+  ///     \cgalParamDescription{a property map telling which edges of the input are feature edges,
+  ///       besides the borders (`CGAL::parameters::edge_is_constrained_map()`)}
+  ///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%edge_descriptor`
+  ///       as key type and `bool` as value type}
+  ///     \cgalParamDefault{no constrained edge}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_is_constrained_map}
+  ///     \cgalParamDescription{a property map telling which vertices are corners: output vertices
+  ///       (`CGAL::parameters::vertex_is_constrained_map()`)}
+  ///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+  ///       as key type and `bool` as value type}
+  ///     \cgalParamDefault{no constrained vertex}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{sharp_angle}
+  ///     \cgalParamDescription{edges whose dihedral angle exceeds this many degrees are feature
+  ///       edges too (`CGAL::Polygon_mesh_processing::detect_sharp_edges()`), and a vertex where a
+  ///       feature curve turns by more than it (60 degrees when it is 180) is a corner}
+  ///     \cgalParamType{double, in (0, 180]} \cgalParamDefault{180 (no sharp edge)}
+  ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///
+  /// \throws Anisotropic_particle_remeshing::Bad_input_error if the features take all of
+  ///         `number_of_vertices` (their corners and curves need more than that)
   /// \throws Anisotropic_particle_remeshing::Bad_input_error if `number_of_vertices` is
   ///         below 3 or above `Anisotropic_particle_remeshing::maximal_number_of_particles`, if the surface has
   ///         no face, if the kernel width factor is not a positive number, if a tensor is
@@ -232,8 +263,12 @@ public:
                                    + std::to_string(m_embedded_area) + ": the metric collapses the surface");
       m_kernel_width = m_kernel_width_factor * std::sqrt(m_embedded_area / double(number_of_vertices));
 
+      detect_features(np);
       State st;
-      place_particles(st, number_of_vertices, seed, get_parameter_reference(np, APR::internal_np::initial_points));
+      const std::size_t nf = place_feature_particles(st, number_of_vertices);
+      State free_st;
+      place_particles(free_st, number_of_vertices - nf, seed, get_parameter_reference(np, APR::internal_np::initial_points));
+      append_free(st, free_st);
       make_system<APR::Embedding_space_force>().update_all_metrics(st);
       m_state = std::move(st);
     });
@@ -313,6 +348,8 @@ public:
   template <typename NamedParameters = CGAL::parameters::Default_named_parameters>
   Optimization_result optimize(const NamedParameters& np = CGAL::parameters::default_values())
   {
+    // (features: the particles of the feature curves and corners stay where
+    // initialize_particles() put them, the others keep to their patches)
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     using CGAL::parameters::get_parameter_reference;
@@ -334,6 +371,23 @@ public:
     run_in_arena(np, [&]
     {
       auto sys = make_system<Force>(skin);
+      auto relax = [&](int iterations)
+      {
+        APR::internal::Lbfgs_settings rs = s;
+        rs.max_iterations = iterations;
+        const Optimization_result r2 = APR::internal::lbfgs_optimize(sys, m_state, rs, visitor);
+        res.iterations += r2.iterations;
+        res.evaluations += r2.evaluations;
+        res.restarts += r2.restarts;
+        res.energy_final = r2.energy_final;
+        res.gradient_norm_final = r2.gradient_norm_final;
+        res.neighbor_rebuilds = r2.neighbor_rebuilds;
+        res.time += r2.time;
+        if(r2.stop_reason == "visitor") res.stop_reason = "visitor";
+      };
+      // with features, the curve particles first stay where initialize_particles() put
+      // them, equally spaced (the 1D systems at rest), while the surface particles spread
+      set_sliding(false);
       res = APR::internal::lbfgs_optimize(sys, m_state, s, visitor);
       // Particles projected onto the same convex corner of the surface coincide, and
       // the Gaussian force vanishes at zero distance: they would stay together.  Move
@@ -346,18 +400,38 @@ public:
         if(moved == 0) break;
         res.separated_particles += moved;
         if(round == 3) break;
-        APR::internal::Lbfgs_settings relax = s;
-        relax.max_iterations = 10;
-        const Optimization_result r2 = APR::internal::lbfgs_optimize(sys, m_state, relax, visitor);
-        res.iterations += r2.iterations;
-        res.evaluations += r2.evaluations;
-        res.restarts += r2.restarts;
-        res.energy_final = r2.energy_final;
-        res.gradient_norm_final = r2.gradient_norm_final;
-        res.neighbor_rebuilds = r2.neighbor_rebuilds;
-        res.time += r2.time;
+        relax(10);
       }
+      if(!has_features()) return;
+      // Surface particles pressed onto a feature curve between two curve particles feel
+      // no force across the curve (the forces of particles on a line have no component
+      // across it at the line) and stay there; such a particle is moved back into its
+      // patch, to where a first row of particles stands, and the system relaxes.  Two
+      // released particles can land on the same point: coincident particles are
+      // separated in the same rounds.
+      auto release = [&](int first_round)
+      {
+        for(int round = 0; round < 4 && res.stop_reason != "visitor"; ++round)
+        {
+          const std::size_t released = release_particles_on_features(sys);
+          const std::size_t separated = separate_coincident_particles(sys, first_round + round);
+          if(released + separated == 0) break;
+          res.released_particles += released;
+          res.separated_particles += separated;
+          if(round == 3) break;
+          relax(10);
+        }
+      };
+      release(4);
+      // then the curve particles slide along their curves with the surface particles
+      // around them (so that the rows on both sides of a narrow part interleave)
+      if(res.stop_reason == "visitor") return;
+      set_sliding(true);
+      relax(std::max(10, s.max_iterations / 5));
+      release(8);
     });
+    for(std::size_t i = 0; i < m_feature_sites.size(); ++i)   // where the curve particles slid to
+      m_feature_sites.s[i] = m_state.curve_s[i];
     m_last_result = res;
     return res;
   }
@@ -436,10 +510,12 @@ public:
     std::vector<Point_3> sites = particle_points();
     std::vector<Location> locations = m_state.location;
     APR::Extraction_statistics stats;
+    APR::internal::Feature_sites fs = m_feature_sites;
+    fs.features = m_features.get();
     run_in_arena(np, [&]
     {
       stats = APR::internal::restricted_voronoi_dual<Surface_traits, MetricField, OutputMesh, ConcurrencyTag>(
-                *m_surface, *m_metric, sites, locations, out, options);
+                *m_surface, *m_metric, sites, locations, out, options, has_features() ? &fs : nullptr);
       if(!stats.valid)
       {
         const std::string note = APR::internal::self_intersection_note<ConcurrencyTag>(*m_surface);
@@ -457,6 +533,7 @@ public:
         st.location[i] = locations[i];
         st.x[i] = Surface_traits::to_eigen(sites[i]);
       }
+      if(has_features()) mark_feature_particles(st);
       make_system<APR::Embedding_space_force>().update_all_metrics(st);
       m_state = std::move(st);
     });
@@ -506,6 +583,16 @@ public:
   }
   /// \return the result of the last call to `optimize()`
   const Optimization_result& last_optimization() const { return m_last_result; }
+  /// \return the number of feature curves found by `initialize_particles()` (0 without features)
+  std::size_t number_of_feature_curves() const { return m_features ? m_features->number_of_curves() : 0; }
+  /// \return the number of corners of the features: the fixed particles at input vertices
+  ///         where curves meet, end or turn, and constrained vertices (a closed curve
+  ///         without corner has one fixed particle more, its seam, counted in
+  ///         `number_of_feature_particles()`)
+  std::size_t number_of_corners() const { return m_features ? m_features->number_of_corners() : 0; }
+  /// \return the number of particles on the features (corners, seams and curve
+  ///         particles): the first ones, which `optimize()` does not move
+  std::size_t number_of_feature_particles() const { return m_feature_sites.size(); }
   /// @}
 
   /// \name Modification
@@ -523,8 +610,15 @@ public:
   void set_particles(const PointRange& points)
   {
     CGAL_precondition(m_kernel_width > 0.0);
-    State st;
-    place_from_points(st, points);
+    State st, free_st;
+    if(has_features())   // the feature particles stay; the points replace the others
+    {
+      st.resize(m_feature_sites.size());
+      for(std::size_t i = 0; i < st.size(); ++i) { st.x[i] = m_state.x[i]; st.location[i] = m_state.location[i]; }
+    }
+    place_from_points(free_st, points);
+    append_free(st, free_st);
+    if(has_features()) mark_feature_particles(st);
     make_system<Anisotropic_particle_remeshing::Embedding_space_force>().update_all_metrics(st);
     m_state = std::move(st);
   }
@@ -540,7 +634,180 @@ private:
     typename System::Settings settings;
     settings.sigma = m_kernel_width;
     settings.skin = skin;
-    return System(*m_surface, *m_metric, settings);
+    System sys(*m_surface, *m_metric, settings);
+    if(has_features()) sys.set_features(m_features.get());
+    return sys;
+  }
+
+  bool has_features() const { return m_features != nullptr && !m_features->empty(); }
+
+  // the feature curves of the input (Surface_features.h) from the named parameters
+  template <typename NamedParameters>
+  void detect_features(const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    namespace APR = Anisotropic_particle_remeshing;
+    typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
+    typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+    APR::internal::Feature_settings fset;
+    fset.enabled = choose_parameter(get_parameter(np, APR::internal_np::features), true);
+    fset.sharp_angle = choose_parameter(get_parameter(np, APR::internal_np::sharp_angle), 180.0);
+    if(!(fset.sharp_angle > 0.0) || !(fset.sharp_angle <= 180.0))
+      throw APR::Bad_input_error("the sharp angle must be in (0, 180] degrees");
+    const auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
+                                      CGAL::Static_boolean_property_map<edge_descriptor, false>());
+    const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
+                                      CGAL::Static_boolean_property_map<vertex_descriptor, false>());
+    m_features = std::make_shared<APR::internal::Surface_features>();
+    APR::internal::detect_features(*m_surface, fset, ecm, vcm, *m_features);
+    m_feature_sites = APR::internal::Feature_sites();
+    if(m_features->empty()) m_features.reset();
+  }
+
+  // places the anchors and the particles of the curves (the 1D particle systems, see
+  // internal::curve_point()) at the spacing the surface particles will have next to them
+  // (internal::feature_spacing()); returns their number
+  std::size_t place_feature_particles(State& st, std::size_t n)
+  {
+    namespace APR = Anisotropic_particle_remeshing;
+    namespace APRi = Anisotropic_particle_remeshing::internal;
+    if(!has_features()) return 0;
+    APRi::Surface_features& F = *m_features;
+    APRi::measure_curves<APRi::Has_embedding<MetricField, Location, Point_3>::value>(*m_surface, *m_metric, F);
+    double h = APRi::feature_spacing(F, m_embedded_area, n);
+    // chords within 0.015 % of the diagonal of the curves (issue target: 0.02 %)
+    const double chord_tolerance = 1.5e-4 * m_surface->bbox_diagonal();
+    APRi::adapt_curves(*m_surface, F, h, chord_tolerance);
+    // curves longer than the vertex count can sample at the spacing of the surface (a
+    // strongly stretched metric across a border) take at most 90 % of the vertices: they
+    // are sampled more coarsely than the surface next to them
+    for(int round = 0; round < 20; ++round)
+    {
+      std::size_t total = F.number_of_anchors();
+      for(const APRi::Feature_curve& fc : F.curves) total += APRi::curve_particle_count(fc, h);
+      if(total + 1 <= n || F.number_of_anchors() + 1 > n) break;
+      h *= 1.05 * double(total) / (0.9 * double(n));
+      APRi::adapt_curves(*m_surface, F, h, chord_tolerance);
+    }
+    std::vector<Location> locs;
+    APRi::Feature_sites& fs = m_feature_sites;
+    m_feature_bent.assign(F.anchors.size(), 0);
+    for(std::size_t a = 0; a < F.anchors.size(); ++a)
+    {
+      Location loc(m_surface->face(std::size_t(F.anchor_face[a])), {{0.0, 0.0, 0.0}});
+      loc.second[F.anchor_corner[a]] = 1.0;
+      locs.push_back(loc);
+      fs.curve.push_back(-1); fs.anchor.push_back(int(a)); fs.s.push_back(0.0);
+    }
+    for(std::size_t c = 0; c < F.curves.size(); ++c)
+    {
+      const APRi::Feature_curve& fc = F.curves[c];
+      const std::size_t k = APRi::curve_particle_count(fc, h);
+      for(std::size_t j = 1; j <= k; ++j)
+      {
+        // evenly in U (adapt_curves()), then its metric arc length s
+        const double Us = fc.U.back() * double(j) / double(k + 1);
+        const auto it = std::upper_bound(fc.U.begin(), fc.U.end(), Us);
+        const std::size_t seg = std::min(std::size_t(std::max<std::ptrdiff_t>(1, it - fc.U.begin())) - 1, fc.U.size() - 2);
+        const double dU = fc.U[seg + 1] - fc.U[seg];
+        const double tt = dU > 0.0 ? std::clamp((Us - fc.U[seg]) / dU, 0.0, 1.0) : 0.5;
+        const double s = fc.u[seg] + tt * (fc.u[seg + 1] - fc.u[seg]);
+        m_feature_bent.push_back(fc.bent[seg]);
+#ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
+        if(c == 0) std::fprintf(stderr, "curve 0: j %zu Us %g seg %zu tt %g s %g U %g %g u %g %g L %g\n", j, Us, seg, tt, s, fc.U[seg], fc.U[seg+1], fc.u[seg], fc.u[seg+1], fc.length());
+#endif
+        const auto pt = APRi::curve_point(fc, s);
+        Location loc(m_surface->face(std::size_t(fc.segment_face[pt.first])), {{0.0, 0.0, 0.0}});
+        loc.second[fc.segment_corners[pt.first][0]] = 1.0 - pt.second;
+        loc.second[fc.segment_corners[pt.first][1]] = pt.second;
+        locs.push_back(loc);
+        fs.curve.push_back(int(c)); fs.anchor.push_back(-1); fs.s.push_back(s);
+      }
+    }
+    // the feature particles next to each one along its curves
+    m_feature_neighbors.assign(locs.size(), {});
+    {
+      std::vector<std::size_t> prev(F.curves.size(), std::size_t(-1));
+      for(std::size_t c = 0; c < F.curves.size(); ++c) prev[c] = std::size_t(F.curves[c].first_anchor);
+      for(std::size_t i = F.anchors.size(); i < locs.size(); ++i)
+      {
+        const std::size_t c = std::size_t(fs.curve[i]);
+        m_feature_neighbors[i].push_back(prev[c]);
+        m_feature_neighbors[prev[c]].push_back(i);
+        prev[c] = i;
+      }
+      for(std::size_t c = 0; c < F.curves.size(); ++c)
+      {
+        const std::size_t last = std::size_t(F.curves[c].last_anchor);
+        if(prev[c] == last) continue;   // a loop of one particle: never (three at least)
+        m_feature_neighbors[prev[c]].push_back(last);
+        m_feature_neighbors[last].push_back(prev[c]);
+      }
+    }
+    if(locs.size() + 1 > n)
+      throw APR::Bad_input_error(std::to_string(n) + " vertices are too few for the features of the input: its "
+                                 + std::to_string(F.number_of_curves()) + " feature curves and "
+                                 + std::to_string(F.number_of_anchors()) + " corners take "
+                                 + std::to_string(locs.size()) + " (ask for more, or detect fewer sharp edges)");
+    CGAL_USE(h);
+    st.with_features = true;
+    st.resize(locs.size());
+    for(std::size_t i = 0; i < locs.size(); ++i)
+    {
+      st.location[i] = locs[i];
+      st.x[i] = Surface_traits::to_eigen(m_surface->point(locs[i]));
+    }
+    mark_feature_particles(st);
+    return locs.size();
+  }
+
+  // whether the curve particles slide along their curves in optimize() (else they stay).
+  // Those next to a corner stay: the Gaussian force between two particles vanishes at
+  // zero distance, so a push along the curve by a particle of another curve leaving the
+  // same corner at an acute angle (fandisk) slides them onto the corner; those placed by
+  // the chord-error bound stay (the metric would spread them).
+  void set_sliding(bool on)
+  {
+    for(std::size_t i = 0; i < m_feature_sites.size(); ++i)
+    {
+      if(m_feature_sites.anchor[i] >= 0) continue;
+      const bool next_to_corner = m_feature_sites.anchor[m_feature_neighbors[i][0]] >= 0
+                                  || m_feature_sites.anchor[m_feature_neighbors[i][1]] >= 0;
+      m_state.fixed[i] = on && !m_feature_bent[i] && !next_to_corner ? 2 : 1;
+    }
+  }
+
+  // the feature particles (the first ones of `st`): corners fixed, curve particles sliding
+  // between their neighbours on their curve
+  void mark_feature_particles(State& st) const
+  {
+    st.with_features = true;
+    st.resize(st.size());
+    for(std::size_t i = 0; i < m_feature_sites.size(); ++i)
+    {
+      const bool corner = m_feature_sites.anchor[i] >= 0;
+      st.fixed[i] = corner ? 1 : 2;
+      st.curve[i] = m_feature_sites.curve[i];
+      st.curve_s[i] = m_feature_sites.s[i];
+      if(!corner)
+      {
+        st.curve_prev[i] = int(m_feature_neighbors[i][0]);
+        st.curve_next[i] = int(m_feature_neighbors[i][1]);
+      }
+    }
+  }
+
+  // appends the free particles of `free_st` (positions and locations) to `st`
+  static void append_free(State& st, const State& free_st)
+  {
+    const std::size_t n0 = st.size();
+    st.resize(n0 + free_st.size());
+    for(std::size_t i = 0; i < free_st.size(); ++i)
+    {
+      st.x[n0 + i] = free_st.x[i];
+      st.location[n0 + i] = free_st.location[i];
+    }
   }
 
   // moves all but one of every group of coincident particles to a random point of its
@@ -572,7 +839,9 @@ private:
       return e2 <= window * window && m_state.normal[i].dot(m_state.normal[j]) > APRi::crease_cosine
              && 0.5 * d.dot((m_state.metric[i] + m_state.metric[j]) * d) <= tol * tol;
     };
-    const std::vector<std::size_t> extras = APRi::coincident_extras(m_state.x, window, close);
+    std::vector<std::size_t> extras = APRi::coincident_extras(m_state.x, window, close);
+    extras.erase(std::remove_if(extras.begin(), extras.end(), [&](std::size_t i) { return m_state.is_fixed(i); }),
+                 extras.end());
     std::mt19937_64 rng(0x9e3779b97f4a7c15ULL + std::uint64_t(round));
     for(std::size_t i : extras)
     {
@@ -583,6 +852,65 @@ private:
       sys.update_metric(m_state, i);
     }
     return extras.size();
+  }
+
+  // moves every surface particle closer to a feature segment (two consecutive feature
+  // particles A, B) than 30 % of the segment's length, in its own metric, to the point at
+  // sqrt(3) / 2 of that length from the segment, across it into its patch (the height of
+  // an equilateral triangle on AB); returns how many moved
+  template <typename System>
+  std::size_t release_particles_on_features(System& sys)
+  {
+    namespace APRi = Anisotropic_particle_remeshing::internal;
+    sys.ensure_neighbors(m_state);
+    const auto& lists = sys.neighbors();
+    const std::size_t n = m_state.size();
+    std::vector<char> moved(n, 0);
+    std::vector<APRi::Vector3> target(n);
+    APRi::parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t i)
+    {
+      if(m_state.is_fixed(i)) return;
+      const APRi::Matrix3& M = m_state.metric[i];
+      const APRi::Vector3& x = m_state.x[i];
+      double best = 0.3;   // in units of the segment's length
+      for(std::size_t k = lists.offset(i); k < lists.offset(i + 1); ++k)
+      {
+        const auto& ij = lists.pair(lists.entry_pair(k));
+        const std::size_t j = ij.first == i ? ij.second : ij.first;
+        if(!m_state.is_fixed(j)) continue;
+        for(std::size_t o : m_feature_neighbors[j])
+        {
+          const APRi::Vector3 a = m_state.x[j], e = m_state.x[o] - a;
+          const double L2 = e.dot(M * e);
+          if(!(L2 > 0.0)) continue;
+          const double t = std::clamp((x - a).dot(M * e) / L2, 0.0, 1.0);
+          const APRi::Vector3 p = a + t * e, d = x - p;
+          const double r = std::sqrt(std::max(0.0, d.dot(M * d) / L2));
+          if(!(r < best)) continue;
+          // across the segment, in the tangent plane, toward the patch (the face's centroid)
+          const auto c = m_surface->face_points(m_surface->face_index(m_state.location[i].first));
+          const APRi::Vector3 g = (Surface_traits::to_eigen(c[0]) + Surface_traits::to_eigen(c[1])
+                                   + Surface_traits::to_eigen(c[2])) / 3.0;
+          APRi::Vector3 w = m_state.normal[i].cross(e);
+          if(w.dot(g - p) < 0.0) w = -w;
+          const double wl = std::sqrt(std::max(0.0, w.dot(M * w)));
+          if(!(wl > 0.0)) continue;
+          best = r;
+          target[i] = p + (0.5 * std::sqrt(3.0) * std::sqrt(L2) / wl) * w;
+          moved[i] = 1;
+        }
+      }
+    });
+    std::size_t count = 0;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(!moved[i]) continue;
+      m_state.location[i] = APRi::project_in_patch(*m_surface, *m_features, target[i], m_state.location[i]);
+      m_state.x[i] = Surface_traits::to_eigen(m_surface->point(m_state.location[i]));
+      sys.update_metric(m_state, i);
+      ++count;
+    }
+    return count;
   }
 
   void place_particles(State& st, std::size_t n, unsigned int seed, CGAL::internal_np::Param_not_found)
@@ -645,6 +973,12 @@ private:
   bool m_initialized = false;
   State m_state;
   Optimization_result m_last_result;
+  // features: the curves and patches of the input, and the feature particles, which are
+  // the first particles of m_state
+  std::shared_ptr<Anisotropic_particle_remeshing::internal::Surface_features> m_features;
+  Anisotropic_particle_remeshing::internal::Feature_sites m_feature_sites;
+  std::vector<std::vector<std::size_t> > m_feature_neighbors;   // consecutive feature particles
+  std::vector<char> m_feature_bent;   // curve particles placed by the chord-error bound: they do not slide
 };
 
 } // namespace CGAL

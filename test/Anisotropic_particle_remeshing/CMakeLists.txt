@@ -15,6 +15,7 @@ add_executable(test_apr_core
 # Mesh extraction (restricted Voronoi dual) and its guarantees.
 add_executable(test_apr_mesh
   test_dual.cpp
+  test_features.cpp
   test_quality.cpp)
 
 foreach(t test_apr_core test_apr_mesh)

@@ -328,6 +328,60 @@ parameters of this package are combined, since they cannot be chained with a dot
 template <typename T, typename NamedParameters>
 unspecified_type topology_repairs(const T& value, const NamedParameters& np);
 
+/*!
+\ingroup PkgAnisotropicParticleRemeshingNamedParameters
+starts a sequence of named parameters with `sharp_angle`: edges whose dihedral angle exceeds this many degrees are feature edges, found by `CGAL::Polygon_mesh_processing::detect_sharp_edges()` and followed by the output (see the section on features of the user manual); a vertex where a feature curve turns by more than this angle (by more than 60 degrees when it is 180) is a corner; default 180 (no sharp edge; borders and the edges of `edge_is_constrained_map` are features whatever the angle).
+
+Read by `CGAL::Anisotropic_particle_remesher::initialize_particles()`.
+
+\tparam T double, in (0, 180]
+\param value the value of the parameter
+\return a named parameter pack holding `value`, to which CGAL's named parameters can be
+        chained (`sharp_angle(value).random_seed(1)`)
+*/
+template <typename T>
+unspecified_type sharp_angle(const T& value);
+
+/*!
+\ingroup PkgAnisotropicParticleRemeshingNamedParameters
+adds `sharp_angle` in front of the named parameters `np`.
+
+\tparam T as for the first overload
+\tparam NamedParameters a sequence of named parameters
+\param value the value of the parameter
+\param np the named parameters to extend
+\return a named parameter pack holding `value` and the contents of `np`
+*/
+template <typename T, typename NamedParameters>
+unspecified_type sharp_angle(const T& value, const NamedParameters& np);
+
+/*!
+\ingroup PkgAnisotropicParticleRemeshingNamedParameters
+starts a sequence of named parameters with `features`: whether the borders, the constrained edges (`edge_is_constrained_map`, `vertex_is_constrained_map`) and the sharp edges are sampled by 1D particle systems and kept by the output; `false` gives the method of the paper, whose particles are only projected onto the surface; default `true`.
+
+Read by `CGAL::Anisotropic_particle_remesher::initialize_particles()`.
+
+\tparam T bool
+\param value the value of the parameter
+\return a named parameter pack holding `value`, to which CGAL's named parameters can be
+        chained (`features(value).random_seed(1)`)
+*/
+template <typename T>
+unspecified_type features(const T& value);
+
+/*!
+\ingroup PkgAnisotropicParticleRemeshingNamedParameters
+adds `features` in front of the named parameters `np`.
+
+\tparam T as for the first overload
+\tparam NamedParameters a sequence of named parameters
+\param value the value of the parameter
+\param np the named parameters to extend
+\return a named parameter pack holding `value` and the contents of `np`
+*/
+template <typename T, typename NamedParameters>
+unspecified_type features(const T& value, const NamedParameters& np);
+
 } // namespace parameters
 } // namespace Anisotropic_particle_remeshing
 } // namespace CGAL

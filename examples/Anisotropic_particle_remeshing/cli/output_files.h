@@ -7,6 +7,7 @@
 #define APR_CLI_OUTPUT_FILES_H
 
 #include <CGAL/Anisotropic_particle_remesher.h>
+#include <CGAL/Anisotropic_particle_remeshing/feature_conformity.h>
 #include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
 #include <CGAL/IO/Color.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -162,6 +163,8 @@ struct Report
     return s;
   }
   nlohmann::json optimization = nlohmann::json::object(), extraction = nlohmann::json::object();
+  std::size_t feature_curves = 0, feature_corners = 0, feature_particles = 0;
+  Feature_conformity conformity;
   Mesh_quality quality;
   Topology_summary topology_input, topology_output;
   Staged_files staged;
@@ -196,11 +199,20 @@ struct Report
                        {"max_iterations", opt.iterations}, {"seed", opt.seed}, {"threads", threads},
                        {"kernel_width_factor", opt.kernel_width_factor}, {"force", opt.force},
                        {"post_pass", opt.post_pass}, {"smoothing", opt.smoothing},
+                       {"sharp_angle_deg", opt.sharp_angle}, {"features", opt.features},
                        {"kernel_width", kernel_width},
                        {"embedded_area", embedded_area}};
     j["output"] = {{"path", opt.output}, {"vertices", output_vertices}, {"faces", output_faces}};
     j["optimization"] = optimization;
     j["extraction"] = extraction;
+    j["features"] = {{"enabled", opt.features}, {"sharp_angle_deg", opt.sharp_angle},
+                     {"curves", feature_curves}, {"corners", feature_corners},
+                     {"curve_particles", feature_particles},
+                     {"conformity", {{"feature_edges", conformity.feature_edges}, {"corners", conformity.corners},
+                                     {"max_feature_distance_percent", conformity.max_feature_distance},
+                                     {"mean_feature_distance_percent", conformity.mean_feature_distance},
+                                     {"max_corner_distance_percent", conformity.max_corner_distance},
+                                     {"area_ratio", conformity.area_ratio}}}};
     j["timing"] = nlohmann::json::object();
     for(const char* k : {"load", "metric", "initialization", "optimization", "extraction", "measures", "total"})
       j["timing"][k] = timing.count(k) ? timing.at(k) : 0.0;

@@ -50,6 +50,8 @@ struct Options
   std::string force = "eq21";
   bool post_pass = true;
   unsigned int smoothing = 1;
+  double sharp_angle = 180.0;      // dihedral angle of a sharp edge (180: none)
+  bool features = true;            // borders and sharp edges as feature curves
 };
 
 struct Usage_error : std::runtime_error
@@ -217,7 +219,12 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
      "eq21 (the paper's force), eq24 (ASPH) or eq25 (Sec. 3.3)")
     ("smoothing", po::value<std::string>(&smoothing)->default_value(smoothing),
      "guarded metric smoothing steps after the flips (higher G and angles, slightly less even areas)")
-    ("no-post-pass", "skip the metric edge flips and smoothing after the dual");
+    ("no-post-pass", "skip the metric edge flips and smoothing after the dual")
+    ("sharp-angle", po::value<double>(&opt.sharp_angle)->default_value(180.0, "180"),
+     "edges whose dihedral angle exceeds this many degrees are feature curves, sampled by particles "
+     "and kept by the mesh, for example 60 on a CAD part (180: none; borders always are)")
+    ("no-features", "no feature curves at all, borders included (the paper's method: particles "
+     "projected onto the surface)");
   po::options_description hidden;
   hidden.add_options()("input", po::value<std::string>(&opt.input));
   po::options_description all;
@@ -247,6 +254,9 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
                                                             "an integer between 0 and 1000"));
     opt.metric = parse_metric_spec(metric);
     opt.post_pass = vm.count("no-post-pass") == 0;
+    opt.features = vm.count("no-features") == 0;
+    if(!(opt.sharp_angle > 0.0 && opt.sharp_angle <= 180.0))
+      throw Usage_error("--sharp-angle must be a number of degrees in (0, 180]");
     if(!(opt.kernel_width_factor > 0.0) || !std::isfinite(opt.kernel_width_factor))
       throw Usage_error("--kernel-width-factor must be a positive number");
     if(opt.force != "eq21" && opt.force != "eq24" && opt.force != "eq25")

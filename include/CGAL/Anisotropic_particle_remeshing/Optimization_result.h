@@ -89,6 +89,9 @@ struct Optimization_result
   std::size_t neighbor_rebuilds = 0;
   /// coincident particles moved apart (and relaxed) at the end
   std::size_t separated_particles = 0;
+  /// surface particles found on a feature curve and moved back into their patch (and
+  /// relaxed) at the end (only with features)
+  std::size_t released_particles = 0;
   /// neighbour-list entries per particle (last list)
   double candidates_per_particle = 0.0;
   /// of those, pairs within the \f$ 5\sigma \f$ cut-off (last evaluation)

@@ -27,6 +27,8 @@ enum neighbor_skin_t            { neighbor_skin };
 enum initial_points_t           { initial_points };
 enum post_pass_t                { post_pass };
 enum topology_repairs_t         { topology_repairs };
+enum sharp_angle_t              { sharp_angle };
+enum features_t                 { features };
 } // namespace internal_np
 
 namespace parameters {
@@ -71,6 +73,10 @@ CGAL_APR_ADD_NAMED_PARAMETER(initial_points_t, initial_points)
 CGAL_APR_ADD_NAMED_PARAMETER(post_pass_t, post_pass)
 /// rounds of particle insertion that topology control may use; default 60
 CGAL_APR_ADD_NAMED_PARAMETER(topology_repairs_t, topology_repairs)
+/// edges whose dihedral angle exceeds this many degrees are feature edges; default 180 (none)
+CGAL_APR_ADD_NAMED_PARAMETER(sharp_angle_t, sharp_angle)
+/// whether borders and constrained edges are followed as feature curves; default true
+CGAL_APR_ADD_NAMED_PARAMETER(features_t, features)
 
 /// \endcond
 

@@ -34,11 +34,53 @@ struct Dual_mesh
   // per triangle, a refined face at the junction it is dual to (where its regions meet),
   // or empty once the triangles no longer follow the junctions (post-pass)
   std::vector<int> junction_faces;
+  // with features: the features, the patch of each vertex (-1 for a feature particle) and
+  // the feature edges of the output (consecutive particles of a curve, keys (min, max))
+  const Surface_features* features = nullptr;
+  std::vector<int> patch;
+  std::vector<std::uint64_t> feature_edges;
+  bool is_feature_edge(int a, int b) const;
 };
 
 inline std::uint64_t edge_key(int a, int b)
 {
   return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+}
+
+inline bool Dual_mesh::is_feature_edge(int a, int b) const
+{
+  return !feature_edges.empty()
+         && std::binary_search(feature_edges.begin(), feature_edges.end(), edge_key(std::min(a, b), std::max(a, b)));
+}
+
+/// The checks of a conforming dual (with features): each feature curve is the chain of
+/// output edges between its consecutive particles, and no triangle has two vertices in
+/// different patches (it would straddle a feature).  Returns the problems found, the
+/// particles to blame with each.
+template <class Issue>
+void validate_features(const Dual_mesh& m, const std::vector<std::uint64_t>& directed, std::vector<Issue>& issues,
+                       std::size_t max_issues)
+{
+  if(m.patch.empty()) return;
+  for(std::uint64_t e : m.feature_edges)
+  {
+    const int a = int(e >> 32), b = int(e & 0xffffffffu);
+    if(!std::binary_search(directed.begin(), directed.end(), edge_key(a, b))
+       && !std::binary_search(directed.begin(), directed.end(), edge_key(b, a)) && issues.size() < max_issues)
+      issues.push_back(Issue{"the feature edge between particles " + std::to_string(a) + " and " + std::to_string(b)
+                             + " is not an edge of the dual", {a, b}});
+  }
+  for(const auto& t : m.triangles)
+  {
+    int p = -1;
+    for(int v : t)
+    {
+      if(m.patch[v] < 0) continue;
+      if(p >= 0 && m.patch[v] != p && issues.size() < max_issues)
+        issues.push_back(Issue{"a dual triangle straddles a feature", {t[0], t[1], t[2]}});
+      p = m.patch[v];
+    }
+  }
 }
 
 /// Frey-Borouchaki quality G = 2 sqrt(3) S / (p h) of the triangle (a, b, c) measured in
@@ -275,6 +317,7 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
     if(starts > 1 || count != e - b)
       add("the dual is not manifold at particle " + std::to_string(v), {v});
   }
+  validate_features(m, directed, issues, max_issues);
   if(!issues.empty()) return issues;
   // geometry: degenerate and flipped triangles
   if(surface != nullptr)

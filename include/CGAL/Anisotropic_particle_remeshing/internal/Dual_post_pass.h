@@ -121,6 +121,9 @@ std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>& frozen
         const double old_q = std::min(q[t1], q[t2]) + 1e-9;
         if(c == d) continue;
         if(is_frozen(a) || is_frozen(b) || is_frozen(c) || is_frozen(d)) continue;
+        // a feature edge stays, and no edge joins two patches
+        if(m.is_feature_edge(a, b)) continue;
+        if(!m.patch.empty() && m.patch[c] >= 0 && m.patch[d] >= 0 && m.patch[c] != m.patch[d]) continue;
         // never join the two sides of a thin part (their cells do not meet either)
         if(!(m.normals[c].dot(m.normals[d]) > thin_part_cosine) && guard.joins_sheets(c, d)) continue;
         const double q1 = quality(c, a, d);
@@ -200,6 +203,8 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
     for(int k = 0; k < 3; ++k)
       if(!std::binary_search(directed.begin(), directed.end(), edge_key(t[(k + 1) % 3], t[k])))
         fixed[t[k]] = fixed[t[(k + 1) % 3]] = 1;
+  for(int v = 0; v < nv && !m.patch.empty(); ++v)
+    if(m.patch[v] < 0) fixed[v] = 1;   // feature particles stay on their curves
   std::vector<double> q(m.triangles.size());
   parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), [&](std::size_t t) {
     q[t] = guard.quality(m.triangles[t][0], m.triangles[t][1], m.triangles[t][2]); });
@@ -251,6 +256,8 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
       if(!c.allFinite()) return;
       const Vector3 q = m.points[v] + step * (c - m.points[v]);
       const auto pl = surface.project(Point_3(q.x(), q.y(), q.z()), locations[v]);
+      if(m.features != nullptr && m.features->patch_of_face(surface.face_index(pl.second.first)) != m.patch[v])
+        return;   // the move would cross a feature
       target[v] = Vector3(CGAL::to_double(pl.first.x()), CGAL::to_double(pl.first.y()), CGAL::to_double(pl.first.z()));
       target_loc[v] = pl.second;
       target_normal[v] = surface.normal(pl.second);

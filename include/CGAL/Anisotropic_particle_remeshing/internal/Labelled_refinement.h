@@ -48,16 +48,26 @@ public:
     const std::size_t nt = m_tv.size();
     m_label.assign(nt, -1);
     m_dist.assign(nt, std::numeric_limits<double>::infinity());
+    std::vector<int> seeds;
+    for(std::size_t t = 0; t < m_fixed.size(); ++t)   // the strips along the features
+      if(m_fixed[t] >= 0)
+      {
+        m_label[t] = m_fixed[t];
+        m_dist[t] = distance(int(t), m_fixed[t]);
+        seeds.push_back(int(t));
+      }
     for(std::size_t s = 0; s < m_site.size(); ++s)
     {
       const int t = m_site_face[s];
+      if(is_fixed(t)) continue;
       m_label[t] = int(s);
       m_dist[t] = distance(t, int(s));
+      seeds.push_back(t);
     }
     m_labels_ready = true;
     std::vector<int> active, stamp(nt, -1);
-    for(std::size_t s = 0; s < m_site.size(); ++s)
-      push_neighbors(m_site_face[s], 0, stamp, active);
+    for(int t : seeds)
+      push_neighbors(t, 0, stamp, active);
     relax(active, stamp);
     std::vector<int> all(m_site.size());
     for(std::size_t s = 0; s < all.size(); ++s) all[s] = int(s);
@@ -84,7 +94,7 @@ public:
     std::vector<int> lost;
     for(int t : dirty)
     {
-      if(m_face_site[t] >= 0) continue;
+      if(m_face_site[t] >= 0 || is_fixed(t)) continue;
       if(m_label[t] >= 0) lost.push_back(m_label[t]);
       m_label[t] = -1;
       m_dist[t] = std::numeric_limits<double>::infinity();
@@ -100,7 +110,7 @@ public:
     std::vector<int> lost, added;
     for(int t : faces)
     {
-      if(m_face_site[t] >= 0) continue;
+      if(m_face_site[t] >= 0 || is_fixed(t)) continue;
       const Vector3 c = m_fdata[t].c;
       const int s = add_site(c, locate(c, m_parent[t]), t);
       steal(s, lost);
@@ -129,6 +139,8 @@ private:
   using Base::m_label;
   using Base::m_dist;
   using Base::m_labels_ready;
+  using Base::m_fixed;
+  bool is_fixed(int t) const { return !m_fixed.empty() && m_fixed[t] >= 0; }
   using Base::add_site;
   using Base::locate;
 
@@ -141,7 +153,7 @@ private:
       const int nb = m_tn[t][k];
       if(nb < 0) continue;
       const int g = nb / 3;
-      if(m_face_site[g] < 0 && stamp[g] != round) { stamp[g] = round; out.push_back(g); }
+      if(m_face_site[g] < 0 && !is_fixed(g) && stamp[g] != round) { stamp[g] = round; out.push_back(g); }
     }
   }
 
@@ -287,7 +299,7 @@ private:
     for(std::size_t t = 0; t < m_tv.size(); ++t)
     {
       const int l = m_label[t];
-      if(l >= 0 && affected[l] && !reached[t]) { m_label[t] = -1; m_dist[t] = std::numeric_limits<double>::infinity(); }
+      if(l >= 0 && affected[l] && !reached[t] && !is_fixed(int(t))) { m_label[t] = -1; m_dist[t] = std::numeric_limits<double>::infinity(); }
     }
     for(std::size_t t = 0; t < m_tv.size(); ++t)
     {

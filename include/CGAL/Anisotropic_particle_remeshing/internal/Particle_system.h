@@ -7,6 +7,7 @@
 
 #include <CGAL/Anisotropic_particle_remeshing/errors.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Neighbor_lists.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Surface_features.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/metric_field_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
@@ -50,6 +51,15 @@ struct Particle_state
   bool with_embedding = false;
   std::vector<Vector6> phi;
   std::vector<Matrix63> jacobian;
+  // with features (Surface_features.h): the particles of the corners do not move
+  // (`fixed` 1), those of the curves slide along them (`fixed` 2, at arc length
+  // `curve_s` of `curve`, between their neighbours `curve_prev` and `curve_next` on it),
+  // the others keep to the patch of their face (`patch`)
+  bool with_features = false;
+  std::vector<char> fixed;
+  std::vector<int> patch;
+  std::vector<int> curve, curve_prev, curve_next;
+  std::vector<double> curve_s;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n)
@@ -57,7 +67,16 @@ struct Particle_state
     x.resize(n); location.resize(n); normal.resize(n); metric.resize(n);
     if(with_given_root) given_root.resize(n);
     if(with_embedding) { phi.resize(n); jacobian.resize(n); }
+    if(with_features)
+    {
+      fixed.resize(n, 0); patch.resize(n, 0);
+      curve.resize(n, -1); curve_prev.resize(n, -1); curve_next.resize(n, -1); curve_s.resize(n, 0.0);
+    }
   }
+  /// a particle of the features (a corner or a curve), which keeps to them
+  bool is_fixed(std::size_t i) const { return with_features && fixed[i] != 0; }
+  bool is_corner(std::size_t i) const { return with_features && fixed[i] == 1; }
+  bool slides(std::size_t i) const { return with_features && fixed[i] == 2; }
   Matrix3 root(std::size_t i) const
   {
     return with_given_root ? given_root[i] : tangent_sqrt(metric[i], normal[i]);
@@ -128,6 +147,8 @@ public:
   }
 
   const Settings& settings() const { return m_s; }
+  /// the features the particles respect (null: none); it must outlive the system
+  void set_features(const Surface_features* features) { m_features = features; }
   const Neighbor_lists& neighbors() const { return m_lists; }
   // pairs within the cut-off at the last evaluation
   std::size_t number_of_interacting_pairs() const
@@ -179,6 +200,9 @@ public:
     st.with_given_root = with_root;
     st.with_embedding = with_embedding;
     st.resize(st.size());
+    if(st.with_features)
+      for(std::size_t i = 0; i < st.size(); ++i)
+        st.patch[i] = st.fixed[i] ? -1 : m_features->patch_of_face(m_surface.face_index(st.location[i].first));
     parallel_for_each_index<ConcurrencyTag>(st.size(), [&](std::size_t i) { update_metric(st, i); });
   }
 
@@ -189,19 +213,86 @@ public:
   {
     out.with_given_root = base.with_given_root;
     out.with_embedding = base.with_embedding;
+    out.with_features = base.with_features;
     out.resize(base.size());
+    if(base.with_features)
+    {
+      out.fixed = base.fixed; out.patch = base.patch; out.curve = base.curve;
+      out.curve_prev = base.curve_prev; out.curve_next = base.curve_next; out.curve_s = base.curve_s;
+    }
     parallel_for_each_index<ConcurrencyTag>(base.size(), [&](std::size_t i)
     {
+      if(base.is_corner(i))
+      {
+        copy_particle(base, i, out);
+        return;
+      }
+      if(base.slides(i))
+      {
+        slide(base, i, alpha * d[i], out);
+        return;
+      }
       const Vector3 dz = alpha * d[i];
       const Vector3 dx = ForcePolicy::embedding_step ? Vector3(base.inverse_root(i) * dz)
                                                      : Vector3(dz - dz.dot(base.normal[i]) * base.normal[i]);
       const Vector3 q = base.x[i] + dx;
-      const auto proj = m_surface.project(Point_3(q[0], q[1], q[2]), base.location[i]);
-      out.location[i] = proj.second;
-      const Point_3 p = m_surface.point(proj.second);
+      // with features, the walk stops at the feature edges around the particle's patch
+      out.location[i] = base.with_features ? project_in_patch(m_surface, *m_features, q, base.location[i])
+                                           : m_surface.project(Point_3(q[0], q[1], q[2]), base.location[i]).second;
+      const Point_3 p = m_surface.point(out.location[i]);
       out.x[i] = Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
       update_metric(out, i);
     });
+  }
+
+  // moves the curve particle i of `base` along its curve by the part along the curve of
+  // the step dz (embedding coordinates for Eq. 21), within half-way to its neighbours on
+  // the curve (so that no two cross), and writes it in `out`
+  void slide(const State& base, std::size_t i, const Vector3& dz, State& out) const
+  {
+    const Vector3 dx = ForcePolicy::embedding_step ? Vector3(base.inverse_root(i) * dz) : dz;
+    Vector3 t;
+    double ratio;
+    const int c = base.curve[i];
+    const Feature_curve& fc = m_features->curves[std::size_t(c)];
+    curve_location(m_surface, *m_features, c, base.curve_s[i], &t, &ratio);
+    const double s0 = base.curve_s[i];
+    const double lo = 0.5 * (s0 + neighbour_s(base, base.curve_prev[i], 0.0));
+    const double hi = 0.5 * (s0 + neighbour_s(base, base.curve_next[i], fc.length()));
+    const double s = std::clamp(s0 + dx.dot(t) * ratio, lo, hi);
+    out.curve_s[i] = s;
+    out.location[i] = curve_location(m_surface, *m_features, c, s);
+    out.x[i] = to_vector(m_surface.point(out.location[i]));
+    update_metric(out, i);
+  }
+
+  // the arc length of the neighbour j of a curve particle, `end` if j is a corner (curve -1)
+  static double neighbour_s(const State& st, int j, double end)
+  {
+    return st.curve[std::size_t(j)] >= 0 ? st.curve_s[std::size_t(j)] : end;
+  }
+
+  static Vector3 to_vector(const Point_3& p)
+  {
+    return Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+
+  // the direction of the curve at curve particle i in step coordinates, unit
+  Vector3 slide_direction(const State& st, std::size_t i) const
+  {
+    Vector3 t;
+    curve_location(m_surface, *m_features, st.curve[i], st.curve_s[i], &t);
+    const Vector3 q = ForcePolicy::embedding_step ? Vector3(st.root(i) * t) : t;
+    const double l = q.norm();
+    return l > 0.0 ? Vector3(q / l) : Vector3(Vector3::Zero());
+  }
+
+  static void copy_particle(const State& base, std::size_t i, State& out)
+  {
+    out.x[i] = base.x[i]; out.location[i] = base.location[i];
+    out.normal[i] = base.normal[i]; out.metric[i] = base.metric[i];
+    if(base.with_given_root) out.given_root[i] = base.given_root[i];
+    if(base.with_embedding) { out.phi[i] = base.phi[i]; out.jacobian[i] = base.jacobian[i]; }
   }
 
   // makes sure the neighbour lists hold every pair within the cut-off for `st`
@@ -254,6 +345,12 @@ public:
       const Vector3 gi = step_gradient(st, i, g);
       const Vector3& ni = st.normal[i];
       gradient[i] = gi - gi.dot(ni) * ni;   // Eq. 27
+      if(st.is_corner(i)) gradient[i] = Vector3::Zero();
+      else if(st.slides(i))   // the 1D system: only the part along the curve
+      {
+        const Vector3 q = slide_direction(st, i);
+        gradient[i] = gradient[i].dot(q) * q;
+      }
       m_particle_energy[i] = e;
     });
     double E = 0.0;
@@ -296,7 +393,17 @@ public:
     f = Pair_force::Zero();
     const Vector3& ni = st.normal[i];
     const Vector3& nj = st.normal[j];
-    if(ni.dot(nj) <= thin_part_cosine)
+    if(st.with_features)
+    {
+      // fixed pairs do not matter; surface particles of two patches do not see each other
+      // (a feature lies between them); a feature particle is seen from both sides, in the
+      // metric and tangent plane of the surface particle (see metric_pair_terms())
+      const bool fi = st.fixed[i] != 0, fj = st.fixed[j] != 0;
+      if(st.fixed[i] == 1 && st.fixed[j] == 1) return 0.0;
+      if(!fi && !fj && st.patch[i] != st.patch[j]) return 0.0;
+      if(!fi && !fj && ni.dot(nj) <= thin_part_cosine) return 0.0;
+    }
+    else if(ni.dot(nj) <= thin_part_cosine)
       return 0.0;  // opposite sides of a thin part (PROTOTYPE_LESSONS, lesson 1)
     if constexpr(with_embedding)
       return embedding_pair_terms(st, i, j, f);
@@ -322,13 +429,18 @@ public:
     const Vector3& ni = st.normal[i];
     const Vector3& nj = st.normal[j];
     const Vector3 v = st.x[j] - st.x[i];
-    const Matrix3 M = 0.5 * (st.metric[i] + st.metric[j]);
+    // a pair with a feature particle is measured in the other's metric and tangent plane
+    // (the feature particle has the normal of one of the faces at its curve), two curve
+    // particles in the mean metric and the first one's tangent plane (the curve is in it)
+    bool fi = st.is_fixed(i), fj = st.is_fixed(j);
+    if(fi && fj) { fi = st.is_corner(i); fj = !fi && st.is_corner(j); }
+    const Matrix3 M = fi ? st.metric[j] : fj ? st.metric[i] : Matrix3(0.5 * (st.metric[i] + st.metric[j]));
     // cheap rejection of pairs far beyond the cut-off: M differs from its restriction T
     // below only along the normals, where a chord between neighbours has almost nothing
     const Vector3 Mv = M * v;
     if(v.dot(Mv) >= 1.5 * m_cutoff2)
       return 0.0;
-    const Vector3 n = (ni + nj).normalized();
+    const Vector3 n = fi ? nj : fj ? ni : st.is_fixed(i) ? ni : Vector3((ni + nj).normalized());
     if constexpr(with_root)
       return given_root_pair_terms(st, i, j, v, n, f);
     const Matrix3 T = restrict_to_tangent(M, n);
@@ -355,7 +467,10 @@ public:
                                const Vector3& n, Vector3& f) const
   {
     const Matrix3 P = tangent_projector(n);
-    const Matrix3 Q = P * (0.5 * (st.given_root[i] + st.given_root[j])) * P;
+    bool fi = st.is_fixed(i), fj = st.is_fixed(j);
+    if(fi && fj) { fi = st.is_corner(i); fj = !fi && st.is_corner(j); }
+    const Matrix3 Qm = fi ? st.given_root[j] : fj ? st.given_root[i] : Matrix3(0.5 * (st.given_root[i] + st.given_root[j]));
+    const Matrix3 Q = P * Qm * P;
     const Vector3 Qv = Q * v;
     const double d2 = Qv.squaredNorm();
     if(d2 >= m_cutoff2)
@@ -418,6 +533,7 @@ public:
 private:
   const SurfaceTraits& m_surface;
   const MetricField& m_metric;
+  const Surface_features* m_features = nullptr;
   Settings m_s;
   double m_cutoff2, m_inv4s2, m_inv_s2, m_energy_shift;
   Neighbor_lists m_lists;

@@ -8,6 +8,7 @@
 #include <CGAL/use.h>   // before parallel.h, which uses CGAL_USE without including it
 #include <CGAL/Anisotropic_particle_remeshing/internal/metric_field_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Surface_features.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -114,6 +115,16 @@ public:
   const Surface_topology& input_topology() const { return m_input_topology; }
   /// the input connected component of input face `f`
   int input_component(int f) const { return m_input_component[f]; }
+  /// whether the refinement follows features (`set_features()`)
+  bool with_features() const { return m_fs != nullptr; }
+  /// the feature particle that triangle `t` belongs to (it touches a feature curve or
+  /// corner), or -1; only with features
+  int fixed_label(int t) const { return m_fixed.empty() ? -1 : m_fixed[t]; }
+  /// the patch of site `s`, or -1 for a feature particle (only with features)
+  int site_patch(int s) const { return m_site_patch.empty() ? 0 : m_site_patch[s]; }
+  /// the patch of triangle `t` (only with features)
+  int patch(int t) const { return m_fs == nullptr ? 0 : m_fs->features->patch_of_face(std::size_t(m_parent[t])); }
+  const Feature_sites* feature_sites() const { return m_fs; }
 
   static Point_3 to_point(const Vector3& p) { return Point_3(p.x(), p.y(), p.z()); }
 
@@ -136,6 +147,86 @@ public:
   }
   static Vector3 to_eigen(const Point_3& p)
   { return Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())); }
+
+  // ------------------------------------------------------------- features
+  /// makes the refinement follow the features of `fs` (call it right after `build()` and
+  /// before `set_sites()`, whose first `fs->size()` sites are then the feature particles):
+  /// the triangles that touch a feature curve or corner belong to the feature particle
+  /// closest along the curve (`fixed_label()`), and a surface particle's distance is
+  /// infinite outside its patch, so no cell of a surface particle crosses a feature
+  void set_features(const Feature_sites* fs)
+  {
+    m_fs = (fs != nullptr && fs->features != nullptr && !fs->features->empty()) ? fs : nullptr;
+    if(m_fs == nullptr) return;
+    const Surface_features& F = *m_fs->features;
+    m_te.resize(m_tv.size());
+    for(std::size_t t = 0; t < m_tv.size(); ++t) m_te[t] = Triple{{F.edge_curve[t][0], F.edge_curve[t][1], F.edge_curve[t][2]}};
+    m_vcurve = F.vertex_curve;
+    m_vanchor = F.vertex_anchor;
+    m_vs = F.vertex_u;
+  }
+
+  /// bisects the triangles that touch a feature until their longest metric edge is at most
+  /// a quarter of the spacing of the feature particles there, so that the triangles owned
+  /// by feature particles form a thin strip along the curves and each curve particle owns
+  /// the pieces of curve next to it; false if `max_triangles` would be exceeded
+  bool refine_near_features(std::size_t max_triangles)
+  {
+    if(m_fs == nullptr) return true;
+    for(int round = 0; round < 60; ++round)
+    {
+      std::vector<int> work;
+      for(std::size_t t = 0; t < m_tv.size(); ++t)
+      {
+        const double g = feature_gap(int(t));
+        if(g > 0.0 && longest_edge_length2(int(t)) > 0.0625 * g * g) work.push_back(int(t));
+      }
+      if(work.empty()) return true;
+      for(int t : work)
+      {
+        if(m_tv.size() + 4 > max_triangles || m_degenerate) return false;
+        lepp_bisect(t);
+      }
+    }
+    return true;
+  }
+
+  /// makes every site own the triangle that holds it: a feature particle whose triangle
+  /// belongs to another feature particle takes it, and a surface particle that stands on
+  /// the strip of triangles along a feature moves to the centroid of the closest triangle
+  /// of its patch off the strip (in the number of triangles crossed, then the metric);
+  /// returns how many sites moved or took their triangle
+  std::size_t claim_site_faces()
+  {
+    std::size_t changed = 0;
+    for(std::size_t s = 0; s < m_site.size() && !m_fixed.empty(); ++s)
+    {
+      const int t = m_site_face[s];
+      if(m_fixed[t] < 0 || m_fixed[t] == int(s)) continue;
+      ++changed;
+      if(m_site_patch[s] < 0) { m_fixed[t] = int(s); continue; }
+      const int u = closest_free_triangle(int(s));
+      if(u >= 0) move_site(int(s), u);
+      else m_fixed[t] = -1;   // no room off the strip: the particle keeps its triangle
+    }
+    return changed;
+  }
+
+  /// the feature edges of the dual: consecutive feature particles of every curve, as keys
+  /// (min, max), sorted
+  std::vector<std::uint64_t> feature_edge_keys() const
+  {
+    std::vector<std::uint64_t> keys;
+    for(const auto& l : m_curve_sites)
+      for(std::size_t i = 1; i < l.size(); ++i)
+      {
+        const int a = std::min(l[i - 1].second, l[i].second), b = std::max(l[i - 1].second, l[i].second);
+        if(a != b) keys.push_back((std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b));
+      }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    return keys;
+  }
 
   // ------------------------------------------------------- level 0 (the input)
   /// copies the input mesh; fails on an empty or non-manifold input
@@ -268,6 +359,7 @@ public:
     m_site_phi.clear();
     for(std::size_t s = 0; s < sites.size(); ++s)
       add_site(to_eigen(sites[s]), locations[s], int(m_surface.face_index(locations[s].first)));
+    if(m_fs != nullptr) init_feature_sites();
   }
 
   /// splits triangles holding two particles or more (LEPP) until none does
@@ -306,10 +398,23 @@ public:
   /// `thin_part_cosine`, unless one of the two normals is null: degenerate face)
   double distance(int t, int s) const
   {
+    if(!m_fixed.empty())
+    {
+      if(m_fixed[t] >= 0 && m_fixed[t] != s) return std::numeric_limits<double>::infinity();
+      const int ps = m_site_patch[s];
+      if(ps < 0) return raw_distance(t, s);   // a feature particle is seen from both sides
+      if(patch(t) != ps) return std::numeric_limits<double>::infinity();
+    }
     const Vector3& n = face_normal(t);
     const double c = m_site_normal[s].dot(n);
     if(!(c > thin_part_cosine) && n.squaredNorm() > 0.0 && m_site_normal[s].squaredNorm() > 0.0)
       return std::numeric_limits<double>::infinity();
+    return raw_distance(t, s);
+  }
+
+  /// the same without the guards
+  double raw_distance(int t, int s) const
+  {
     if constexpr(with_embedding)
       return (m_fdata[t].phi - m_site_phi[s]).squaredNorm();
     else
@@ -547,10 +652,18 @@ protected:
     if(packed >= 0) m_tn[packed / 3][packed % 3] = 3 * t + k;
   }
 
-  int new_vertex(int a, int b, int parent_face)
+  int new_vertex(int a, int b, int parent_face, int curve = -1)
   {
     const Vector3 p = 0.5 * (m_points[a] + m_points[b]);
     m_points.push_back(p);
+    if(m_fs != nullptr)
+    {
+      // the midpoint of a piece of curve is on the curve, half-way in arc length (the
+      // metric is affine along a refined edge, as in measure_curves())
+      m_vcurve.push_back(curve);
+      m_vanchor.push_back(-1);
+      m_vs.push_back(curve >= 0 ? 0.5 * (arc_length(curve, a, b) + arc_length(curve, b, a)) : 0.0);
+    }
     if constexpr(with_embedding) m_vphi.push_back(m_metric.embedding(locate(p, parent_face), to_point(p)));
     else m_vmetric.push_back(Matrix3(m_metric(locate(p, parent_face), to_point(p))));
     return int(m_points.size()) - 1;
@@ -561,6 +674,8 @@ protected:
     m_tv.push_back(Triple{{-1, -1, -1}});
     m_tn.push_back(Triple{{-1, -1, -1}});
     m_parent.push_back(parent_face);
+    if(m_fs != nullptr) m_te.push_back(Triple{{-1, -1, -1}});
+    if(!m_fixed.empty()) m_fixed.push_back(-1);
     if(!m_face_site.empty()) m_face_site.push_back(-1);
     if(m_data_ready) m_fdata.push_back(Face_data());
     if(m_labels_ready) { m_label.push_back(-1); m_dist.push_back(std::numeric_limits<double>::infinity()); }
@@ -573,8 +688,15 @@ protected:
   {
     const int a = m_tv[t][k], b = m_tv[t][(k + 1) % 3], c = m_tv[t][(k + 2) % 3];
     const int n1 = m_tn[t][(k + 1) % 3], n2 = m_tn[t][(k + 2) % 3];
-    const int m = new_vertex(a, b, m_parent[t]);
+    const int cid = m_fs != nullptr ? m_te[t][k] : -1;
+    const int m = new_vertex(a, b, m_parent[t], cid);
     const int t2 = new_triangle(m_parent[t]);
+    if(m_fs != nullptr)
+    {
+      const Triple e = m_te[t];
+      m_te[t] = Triple{{cid, -1, e[(k + 2) % 3]}};
+      m_te[t2] = Triple{{cid, e[(k + 1) % 3], -1}};
+    }
     m_tv[t] = Triple{{a, m, c}};
     m_tv[t2] = Triple{{m, b, c}};
     link(t, 1, 3 * t2 + 2);
@@ -585,6 +707,12 @@ protected:
       const int d = m_tv[u][(ku + 2) % 3];
       const int m1 = m_tn[u][(ku + 1) % 3], m2 = m_tn[u][(ku + 2) % 3];
       const int u2 = new_triangle(m_parent[u]);
+      if(m_fs != nullptr)
+      {
+        const Triple e = m_te[u];
+        m_te[u] = Triple{{cid, -1, e[(ku + 2) % 3]}};
+        m_te[u2] = Triple{{cid, e[(ku + 1) % 3], -1}};
+      }
       m_tv[u] = Triple{{b, m, d}};
       m_tv[u2] = Triple{{m, a, d}};
       link(u, 1, 3 * u2 + 2);
@@ -620,9 +748,12 @@ protected:
       }
     }
     if(m_data_ready) { compute_data(t); compute_data(t2); }
+    if(!m_fixed.empty()) { m_fixed[t] = feature_owner(t); m_fixed[t2] = feature_owner(t2); }
     if(m_labels_ready)
     {
       m_label[t2] = m_label[t];
+      for(int x : {t, t2})
+        if(!m_fixed.empty() && m_fixed[x] >= 0) m_label[x] = m_fixed[x];
       if(m_label[t] >= 0) { m_dist[t] = distance(t, m_label[t]); m_dist[t2] = distance(t2, m_label[t2]); }
     }
   }
@@ -667,6 +798,9 @@ protected:
       m_site_phi.push_back(m_metric.embedding(loc, to_point(p)));
     m_site_face.push_back(-1);
     m_site_next.push_back(-1);
+    if(m_fs != nullptr)
+      m_site_patch.push_back(std::size_t(s) < m_fs->size() ? -1
+                             : m_fs->features->patch_of_face(m_surface.face_index(loc.first)));
     if(m_face_site.empty()) m_face_site.assign(m_tv.size(), -1);
     push_site(s, t);
     return s;
@@ -679,9 +813,179 @@ protected:
     m_face_site[t] = s;
   }
 
+  // ------------------------------------------------------- feature helpers
+  // breadth-first search from the triangle of site s over its patch for triangles off the
+  // strips without site; the closest in the metric among those of the first ring found
+  int closest_free_triangle(int s) const
+  {
+    std::vector<int> ring(1, m_site_face[s]), next;
+    std::vector<char> seen(m_tv.size(), 0);
+    seen[ring[0]] = 1;
+    for(int depth = 0; depth < 64 && !ring.empty(); ++depth)
+    {
+      int best = -1;
+      double bd = std::numeric_limits<double>::infinity();
+      next.clear();
+      for(int t : ring)
+      {
+        if(m_fixed[t] < 0 && m_face_site[t] < 0)
+        {
+          const double d = quadratic_form_or_chord(t, s);
+          if(d < bd) { bd = d; best = t; }
+        }
+        for(int k = 0; k < 3; ++k)
+        {
+          const int nb = m_tn[t][k];
+          if(nb < 0 || seen[nb / 3] || patch(nb / 3) != m_site_patch[s]) continue;
+          seen[nb / 3] = 1;
+          next.push_back(nb / 3);
+        }
+      }
+      if(best >= 0) return best;
+      ring.swap(next);
+    }
+    return -1;
+  }
+
+  double quadratic_form_or_chord(int t, int s) const
+  {
+    if(m_data_ready) return raw_distance(t, s);
+    return (centroid_of(t) - m_site[s]).squaredNorm();
+  }
+
+  Vector3 centroid_of(int t) const
+  {
+    const Triple& v = m_tv[t];
+    return (m_points[v[0]] + m_points[v[1]] + m_points[v[2]]) / 3.0;
+  }
+
+  // moves site s to the centroid of triangle u (off the strips, without site)
+  void move_site(int s, int u)
+  {
+    // unlink s from the list of its triangle
+    const int t = m_site_face[s];
+    if(m_face_site[t] == s) m_face_site[t] = m_site_next[s];
+    else
+      for(int o = m_face_site[t]; o >= 0; o = m_site_next[o])
+        if(m_site_next[o] == s) { m_site_next[o] = m_site_next[s]; break; }
+    const Vector3 c = centroid_of(u);
+    const Location loc = locate(c, m_parent[u]);
+    m_site[s] = c;
+    m_site_location[s] = loc;
+    m_site_normal[s] = m_surface.normal(loc);
+    m_site_metric[s] = guarded_metric(Matrix3(m_metric(loc, to_point(c))), m_site_normal[s]);
+    if constexpr(with_embedding) m_site_phi[s] = m_metric.embedding(loc, to_point(c));
+    push_site(s, u);
+  }
+
+  // the feature sites of every curve sorted by arc length, with its anchors at 0 and L;
+  // the spacing of the feature particles; the owners of the triangles
+  void init_feature_sites()
+  {
+    const Surface_features& F = *m_fs->features;
+    m_site_patch.assign(m_site.size(), 0);
+    for(std::size_t s = 0; s < m_site.size(); ++s)
+      m_site_patch[s] = s < m_fs->size() ? -1 : F.patch_of_face(m_surface.face_index(m_site_location[s].first));
+    m_anchor_site.assign(F.anchors.size(), -1);
+    m_curve_sites.assign(F.curves.size(), {});
+    for(std::size_t k = 0; k < m_fs->size(); ++k)
+    {
+      if(m_fs->anchor[k] >= 0) m_anchor_site[m_fs->anchor[k]] = int(k);
+      else m_curve_sites[m_fs->curve[k]].push_back(std::make_pair(m_fs->s[k], int(k)));
+    }
+    m_curve_gap.assign(F.curves.size(), std::numeric_limits<double>::infinity());
+    m_anchor_gap.assign(F.anchors.size(), std::numeric_limits<double>::infinity());
+    for(std::size_t c = 0; c < F.curves.size(); ++c)
+    {
+      std::vector<std::pair<double, int> >& l = m_curve_sites[c];
+      l.push_back(std::make_pair(0.0, m_anchor_site[F.curves[c].first_anchor]));
+      l.push_back(std::make_pair(F.curves[c].length(), m_anchor_site[F.curves[c].last_anchor]));
+      std::sort(l.begin(), l.end());
+      for(std::size_t i = 1; i < l.size(); ++i) m_curve_gap[c] = std::min(m_curve_gap[c], l[i].first - l[i - 1].first);
+      m_anchor_gap[F.curves[c].first_anchor] = std::min(m_anchor_gap[F.curves[c].first_anchor], l[1].first - l[0].first);
+      m_anchor_gap[F.curves[c].last_anchor] = std::min(m_anchor_gap[F.curves[c].last_anchor],
+                                                       l[l.size() - 1].first - l[l.size() - 2].first);
+    }
+    m_fixed.assign(m_tv.size(), -1);
+    for(std::size_t t = 0; t < m_tv.size(); ++t) m_fixed[t] = feature_owner(int(t));
+  }
+
+  // the arc length of vertex v on curve c, v a vertex of a piece of c whose other end is w
+  double arc_length(int c, int v, int w) const
+  {
+    const int a = m_vanchor[v];
+    if(a < 0) return m_vs[v];
+    const Feature_curve& fc = m_fs->features->curves[c];
+    if(fc.first_anchor != fc.last_anchor) return a == fc.first_anchor ? 0.0 : fc.length();
+    // the seam of a loop: the end next to w
+    return m_vanchor[w] < 0 && m_vs[w] > 0.5 * fc.length() ? fc.length() : 0.0;
+  }
+
+  // the feature site of curve c closest to arc length s
+  int curve_owner(int c, double s) const
+  {
+    const std::vector<std::pair<double, int> >& l = m_curve_sites[c];
+    auto it = std::lower_bound(l.begin(), l.end(), std::make_pair(s, -1));
+    if(it == l.end()) return l.back().second;
+    if(it == l.begin()) return it->second;
+    const auto prev = it - 1;
+    return (s - prev->first) <= (it->first - s) ? prev->second : it->second;
+  }
+
+  // the feature particle triangle t belongs to: the anchor of a corner it touches, else the
+  // owner of a piece of curve it has as an edge, else of a curve vertex it touches
+  int feature_owner(int t) const
+  {
+    const Triple& v = m_tv[t];
+    for(int k = 0; k < 3; ++k)
+      if(m_vanchor[v[k]] >= 0) return m_anchor_site[m_vanchor[v[k]]];
+    for(int k = 0; k < 3; ++k)
+    {
+      const int c = m_te[t][k];
+      if(c < 0) continue;
+      const int a = v[k], b = v[(k + 1) % 3];
+      return curve_owner(c, 0.5 * (arc_length(c, a, b) + arc_length(c, b, a)));
+    }
+    for(int k = 0; k < 3; ++k)
+      if(m_vcurve[v[k]] >= 0) return curve_owner(m_vcurve[v[k]], m_vs[v[k]]);
+    return -1;
+  }
+
+  // the spacing of the feature particles next to triangle t, 0 if it touches no feature
+  double feature_gap(int t) const
+  {
+    double g = std::numeric_limits<double>::infinity();
+    for(int v : m_tv[t])
+    {
+      if(m_vanchor[v] >= 0) g = std::min(g, m_anchor_gap[m_vanchor[v]]);
+      else if(m_vcurve[v] >= 0) g = std::min(g, local_gap(m_vcurve[v], m_vs[v]));
+    }
+    return std::isfinite(g) ? g : 0.0;
+  }
+
+  // the interval between the feature particles of curve c around arc length s
+  double local_gap(int c, double s) const
+  {
+    const std::vector<std::pair<double, int> >& l = m_curve_sites[c];
+    auto it = std::lower_bound(l.begin(), l.end(), std::make_pair(s, -1));
+    if(it == l.end()) --it;
+    if(it == l.begin()) ++it;
+    return it->first - (it - 1)->first;
+  }
+
 protected:
   const SurfaceTraits& m_surface;
   const MetricField& m_metric;
+  // features
+  const Feature_sites* m_fs = nullptr;
+  std::vector<Triple> m_te;                // per triangle edge: its curve, or -1
+  std::vector<int> m_vcurve, m_vanchor;    // per vertex: its curve (inside it) or -1, its anchor or -1
+  std::vector<double> m_vs;                // arc length on its curve
+  std::vector<std::vector<std::pair<double, int> > > m_curve_sites;
+  std::vector<int> m_anchor_site;
+  std::vector<double> m_curve_gap, m_anchor_gap;
+  std::vector<int> m_fixed;                // per triangle: the feature particle it belongs to, or -1
+  std::vector<int> m_site_patch;           // per site: its patch, -1 for a feature particle
   // refined mesh
   std::vector<Vector3> m_points;
   std::vector<Matrix3> m_vmetric;          // metric at the vertices (edge lengths)

@@ -102,7 +102,8 @@ public:
       const auto t0 = std::chrono::steady_clock::now();
       if(u >= 0)
       {
-        issues.push_back(Dual_issue{"a connected component of the input holds no particle", {}});
+        issues.push_back(Dual_issue{m_lr.with_features() ? "a patch of the input holds no particle"
+                                                         : "a connected component of the input holds no particle", {}});
         insert_at.push_back(u);
       }
       else
@@ -188,9 +189,20 @@ private:
     std::sort(insert_at.begin(), insert_at.end());
     insert_at.erase(std::unique(insert_at.begin(), insert_at.end()), insert_at.end());
     keep_insertions_apart(insert_at);
+    // a particle inserted on a feature strip would be a surface particle on a curve:
+    // refine there instead
+    std::vector<int> split_more = split;
+    insert_at.erase(std::remove_if(insert_at.begin(), insert_at.end(), [&](int t) {
+      if(m_lr.fixed_label(t) < 0) return false;
+      split_more.push_back(t);
+      return true; }), insert_at.end());
+#ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
+    for(int t : insert_at) std::fprintf(stderr, "insert at %d (fixed %d, site %d, label %d)\n", t, m_lr.fixed_label(t), int(m_lr.holds_a_site(t)), m_lr.label(t));
+    std::fprintf(stderr, "%zu insertions, %zu splits\n", insert_at.size(), split_more.size());
+#endif
     m_st.inserted_particles += m_lr.insert_sites_at(insert_at).size();
     m_st.time_labelling += seconds_since(t0);
-    return split.empty() || refine_locally(split);
+    return split_more.empty() || refine_locally(split_more);
   }
 
   // drops the insertions of this round that are closer to one kept before them than
@@ -275,6 +287,13 @@ private:
     {
       dm.phi.resize(ns);
       for(std::size_t s = 0; s < ns; ++s) dm.phi[s] = m_lr.site_embedding(int(s));
+    }
+    if(m_lr.with_features())
+    {
+      dm.features = m_lr.feature_sites()->features;
+      dm.patch.resize(ns);
+      for(std::size_t s = 0; s < ns; ++s) dm.patch[s] = m_lr.site_patch(int(s));
+      dm.feature_edges = m_lr.feature_edge_keys();
     }
     std::size_t j4 = 0;
     triangulate_polygons(m_rc, dm, j4);
@@ -377,7 +396,8 @@ template <class SurfaceTraits, class MetricField, class OutputMesh,
 Dual_statistics restricted_voronoi_dual(const SurfaceTraits& surface, const MetricField& metric,
                                         std::vector<typename SurfaceTraits::Point_3>& sites,
                                         std::vector<typename SurfaceTraits::Location>& locations,
-                                        OutputMesh& out, const Dual_options& options = Dual_options())
+                                        OutputMesh& out, const Dual_options& options = Dual_options(),
+                                        const Feature_sites* features = nullptr)
 {
   typedef Labelled_refinement<SurfaceTraits, MetricField, ConcurrencyTag> Refinement;
   typedef Restricted_voronoi_dual_builder<Refinement, ConcurrencyTag> Builder;
@@ -389,6 +409,7 @@ Dual_statistics restricted_voronoi_dual(const SurfaceTraits& surface, const Metr
   auto t0 = std::chrono::steady_clock::now();
   Refinement lr(surface, metric);
   if(!lr.build(st.failure)) return st;
+  lr.set_features(features);
   lr.set_sites(sites, locations);
   const double cell = lr.metric_area() / double(sites.size());
   if(!(cell > 0.0) || !std::isfinite(cell)) { st.failure = "the metric area of the surface is not positive"; return st; }
@@ -399,7 +420,13 @@ Dual_statistics restricted_voronoi_dual(const SurfaceTraits& surface, const Metr
                                  : "the refinement needs more than max_refined_faces faces";
     return st;
   }
+  if(!lr.refine_near_features(options.max_refined_faces))
+  {
+    st.failure = "refining along the features needs more than max_refined_faces faces";
+    return st;
+  }
   if(!lr.separate_sites(options.max_refined_faces, st.failure)) return st;
+  lr.claim_site_faces();
   lr.take_touched();
   lr.compute_classification_data();
   st.time_refinement = Builder::seconds_since(t0);
@@ -410,10 +437,10 @@ Dual_statistics restricted_voronoi_dual(const SurfaceTraits& surface, const Metr
   Dual_mesh dm;
   Builder builder(lr, options, st);
   const bool ok = builder.run(dm);
-  const std::size_t n0 = sites.size(), ns = lr.number_of_sites();
+  const std::size_t ns = lr.number_of_sites();
   sites.resize(ns);
   locations.resize(ns);
-  for(std::size_t s = n0; s < ns; ++s)
+  for(std::size_t s = 0; s < ns; ++s)   // inserted particles, and those moved off a strip
   {
     sites[s] = Refinement::to_point(lr.site(int(s)));
     locations[s] = lr.site_location(int(s));

@@ -1,0 +1,519 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : Anisotropic_particle_remeshing contributors
+
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_SURFACE_FEATURES_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_SURFACE_FEATURES_H
+
+#include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+
+#include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_particle_remeshing {
+namespace internal {
+
+// The features of the input surface (one module for every stage: initialization,
+// optimization, mesh extraction): the feature edges (every border edge, the edges of the
+// user's `edge_is_constrained_map`, and when asked the edges sharper than a dihedral angle,
+// found by `CGAL::Polygon_mesh_processing::detect_sharp_edges()`), the corners (vertices
+// of feature degree other than 2, constrained vertices, vertices where a curve turns by
+// more than the angle), the feature curves between corners (polylines of input edges), and
+// the patches (the connected components of faces between feature edges).
+//
+// Each curve runs from an anchor to an anchor: its corners, or for a closed loop without
+// corner one of its vertices chosen as its seam (the same anchor at both ends).  Anchors
+// are fixed particles; the curve particles between them are fixed during the surface
+// optimization (a 1D particle system, see place_on_curve()).  Surface particles never
+// leave their patch: they are projected by `project_in_patch()`, which walks over the faces
+// and stops at feature edges.
+struct Feature_curve
+{
+  std::vector<int> vertices;        // input vertex indices; first and last are anchors
+  std::vector<int> segment_face;    // per segment (vertices[i], vertices[i+1]): an incident input face
+  std::vector<std::array<int, 2> > segment_corners;   // the corners of the segment's ends in that face
+  std::vector<double> u;            // metric arc length at each vertex, u[0] = 0
+  std::vector<double> U;            // the same with the chord-error bound (adapt_curves())
+  std::vector<char> bent;           // per segment: the chord-error bound decides its density
+  int first_anchor = -1, last_anchor = -1;
+  bool on_border = true;            // every segment is a border edge
+  double length() const { return u.empty() ? 0.0 : u.back(); }
+};
+
+/// What the caller asked for.
+struct Feature_settings
+{
+  bool enabled = true;              // border edges and constrained edges are features
+  double sharp_angle = 180.0;       // dihedral angle (degrees) above which an edge is sharp; 180: none
+};
+
+class Surface_features
+{
+public:
+  // ------------------------------------------------------------------ access
+  bool empty() const { return curves.empty() && anchors.empty(); }
+  std::size_t number_of_curves() const { return curves.size(); }
+  std::size_t number_of_anchors() const { return anchors.size(); }
+  std::size_t number_of_corners() const
+  {
+    return std::size_t(std::count(anchor_is_corner.begin(), anchor_is_corner.end(), char(1)));
+  }
+  /// whether edge k (corners k, k+1) of input face f is a feature edge
+  bool is_barrier(std::size_t f, int k) const { return !edge_curve.empty() && edge_curve[f][k] >= 0; }
+  int patch_of_face(std::size_t f) const { return patch.empty() ? 0 : patch[f]; }
+  std::size_t number_of_patches() const { return std::size_t(number_patches); }
+
+  // ------------------------------------------------------------------ data
+  std::vector<Feature_curve> curves;
+  std::vector<int> anchors;                      // input vertex index of each anchor
+  std::vector<char> anchor_is_corner;            // a corner of the input (else the seam of a loop)
+  std::vector<int> anchor_face;                  // an input face incident to the anchor
+  std::vector<int> anchor_corner;                // the anchor's corner in that face
+  std::vector<std::array<int, 3> > edge_curve;   // per input face and edge: curve index or -1
+  std::vector<int> patch;                        // per input face
+  std::vector<std::array<std::uint32_t, 3> > adjacency;   // per face and edge: neighbour face or none
+  std::vector<int> vertex_anchor;                // per input vertex: anchor index or -1
+  std::vector<int> vertex_curve;                 // per input vertex inside a curve: its curve or -1
+  std::vector<double> vertex_u;                  // and its arc length on it
+  int number_patches = 1;
+  static constexpr std::uint32_t no_face = std::uint32_t(-1);
+};
+
+/// The feature particles given to the mesh extraction: the first `size()` particles, each
+/// an anchor or a particle of a curve at an arc length.
+struct Feature_sites
+{
+  const Surface_features* features = nullptr;
+  std::vector<int> curve;     // per feature particle: its curve, or -1 for an anchor
+  std::vector<int> anchor;    // its anchor, or -1
+  std::vector<double> s;      // its arc length on its curve
+  std::size_t size() const { return curve.size(); }
+};
+
+/// The edges of `tm` that are features: borders, constrained edges, sharp edges; with
+/// `ecm` and `vcm` the user's maps (`Static_boolean_property_map` false when absent).
+/// Fills `features` (curves, anchors, patches, adjacency), metric lengths excepted.
+template <class SurfaceTraits, class EdgeConstrainedMap, class VertexConstrainedMap>
+void detect_features(const SurfaceTraits& surface, const Feature_settings& settings,
+                     EdgeConstrainedMap ecm, VertexConstrainedMap vcm, Surface_features& features)
+{
+  typedef typename SurfaceTraits::Triangle_mesh Mesh;
+  typedef boost::graph_traits<Mesh> GT;
+  typedef typename GT::edge_descriptor edge_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  const Mesh& tm = surface.mesh();
+  features = Surface_features();
+  if(!settings.enabled) return;
+  const auto vimap = CGAL::get_initialized_vertex_index_map(tm);
+  const auto eimap = CGAL::get_initialized_edge_index_map(tm);
+  const std::size_t nf = surface.number_of_faces(), nv = num_vertices(tm), ne = num_edges(tm);
+  // feature edges, by edge index
+  std::vector<char> sharp(ne, 0);
+  if(settings.sharp_angle < 180.0)
+  {
+    auto sharp_map = boost::make_iterator_property_map(sharp.begin(), eimap);
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(tm, settings.sharp_angle, sharp_map);
+  }
+  std::vector<char> is_feature(ne, 0);
+  bool any = false;
+  for(edge_descriptor e : edges(tm))
+  {
+    const std::size_t i = get(eimap, e);
+    is_feature[i] = char(sharp[i] || get(ecm, e) || CGAL::is_border(e, tm));
+    any = any || is_feature[i];
+  }
+  std::vector<char> constrained_vertex(nv, 0);
+  for(auto v : vertices(tm))
+    if(get(vcm, v)) { constrained_vertex[get(vimap, v)] = 1; any = true; }
+  if(!any) return;
+  // feature degree and the feature halfedges around each vertex
+  std::vector<std::vector<halfedge_descriptor> > out(nv);
+  for(edge_descriptor e : edges(tm))
+    if(is_feature[get(eimap, e)])
+    {
+      const halfedge_descriptor h = halfedge(e, tm);
+      out[get(vimap, source(h, tm))].push_back(h);
+      out[get(vimap, target(h, tm))].push_back(opposite(h, tm));
+    }
+  std::vector<Vector3> pos(nv);
+  for(auto v : vertices(tm))
+  {
+    const auto& p = get(surface.vertex_point_map(), v);
+    pos[get(vimap, v)] = Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  // a curve turning by more than the sharp angle has a corner there; without sharp edges
+  // (180), by more than 60 degrees (the corners of a square's border)
+  const double turn_angle = settings.sharp_angle < 180.0 ? settings.sharp_angle : 60.0;
+  const double turn_cos = std::cos(turn_angle * 3.14159265358979323846 / 180.0);
+  features.vertex_anchor.assign(nv, -1);
+  auto make_anchor = [&](std::size_t v, bool corner) {
+    if(features.vertex_anchor[v] >= 0) return;
+    features.vertex_anchor[v] = int(features.anchors.size());
+    features.anchors.push_back(int(v));
+    features.anchor_is_corner.push_back(char(corner));
+  };
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    const std::size_t d = out[v].size();
+    if(constrained_vertex[v] || (d > 0 && d != 2)) { make_anchor(v, true); continue; }
+    if(d == 2)
+    {
+      // the curve turns at v: directions in and out more than the angle apart
+      const Vector3 a = pos[v] - pos[get(vimap, target(out[v][0], tm))];
+      const Vector3 b = pos[get(vimap, target(out[v][1], tm))] - pos[v];
+      const double la = a.norm(), lb = b.norm();
+      if(la > 0.0 && lb > 0.0 && a.dot(b) < turn_cos * la * lb) make_anchor(v, true);
+    }
+  }
+  // curves: walk from every anchor along each feature halfedge; then the loops left
+  std::vector<char> used(ne, 0);
+  const auto fimap = [&](typename GT::face_descriptor f) { return int(surface.face_index(f)); };
+  auto walk = [&](halfedge_descriptor h) {
+    Feature_curve c;
+    c.vertices.push_back(int(get(vimap, source(h, tm))));
+    for(;;)
+    {
+      used[get(eimap, edge(h, tm))] = 1;
+      const bool border_here = CGAL::is_border(edge(h, tm), tm);
+      c.on_border = c.on_border && border_here;
+      // an incident face and the corners of the segment in it
+      halfedge_descriptor hf = CGAL::is_border(h, tm) ? opposite(h, tm) : h;
+      const int f = fimap(face(hf, tm));
+      const auto fv = surface.face_vertices(std::size_t(f));
+      std::array<int, 2> corners = {{-1, -1}};
+      for(int k = 0; k < 3; ++k)
+      {
+        if(fv[k] == source(h, tm)) corners[0] = k;
+        if(fv[k] == target(h, tm)) corners[1] = k;
+      }
+      c.segment_face.push_back(f);
+      c.segment_corners.push_back(corners);
+      const std::size_t w = get(vimap, target(h, tm));
+      c.vertices.push_back(int(w));
+      if(features.vertex_anchor[w] >= 0) break;
+      // continue on the other feature halfedge out of w
+      halfedge_descriptor next_h = out[w][0];
+      if(edge(next_h, tm) == edge(h, tm)) next_h = out[w][1];
+      if(used[get(eimap, edge(next_h, tm))]) break;   // closed loop back at its start
+      h = next_h;
+    }
+    return c;
+  };
+  for(std::size_t a = 0; a < features.anchors.size(); ++a)
+    for(halfedge_descriptor h : out[std::size_t(features.anchors[a])])
+      if(!used[get(eimap, edge(h, tm))])
+        features.curves.push_back(walk(h));
+  for(std::size_t v = 0; v < nv; ++v)
+    for(halfedge_descriptor h : out[v])
+      if(!used[get(eimap, edge(h, tm))])
+      {
+        make_anchor(v, false);   // the seam of a closed loop without corner
+        features.curves.push_back(walk(h));
+      }
+  features.vertex_curve.assign(nv, -1);
+  features.vertex_u.assign(nv, 0.0);
+  for(std::size_t c = 0; c < features.curves.size(); ++c)
+  {
+    Feature_curve& fc = features.curves[c];
+    fc.first_anchor = features.vertex_anchor[fc.vertices.front()];
+    fc.last_anchor = features.vertex_anchor[fc.vertices.back()];
+    for(std::size_t i = 1; i + 1 < fc.vertices.size(); ++i) features.vertex_curve[fc.vertices[i]] = int(c);
+  }
+  // anchors' faces
+  features.anchor_face.assign(features.anchors.size(), -1);
+  features.anchor_corner.assign(features.anchors.size(), -1);
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const auto fv = surface.face_vertices(f);
+    for(int k = 0; k < 3; ++k)
+    {
+      const int a = features.vertex_anchor[get(vimap, fv[k])];
+      if(a >= 0 && features.anchor_face[a] < 0) { features.anchor_face[a] = int(f); features.anchor_corner[a] = k; }
+    }
+  }
+  // per face: adjacency across each edge, curve of each edge
+  features.edge_curve.assign(nf, {{-1, -1, -1}});
+  features.adjacency.assign(nf, {{Surface_features::no_face, Surface_features::no_face, Surface_features::no_face}});
+  std::vector<int> edge_curve_of(ne, -1);
+  for(std::size_t c = 0; c < features.curves.size(); ++c)
+  {
+    const Feature_curve& fc = features.curves[c];
+    for(std::size_t i = 0; i + 1 < fc.vertices.size(); ++i)
+    {
+      const auto fv = surface.face_vertices(std::size_t(fc.segment_face[i]));
+      const auto h = halfedge(fv[fc.segment_corners[i][0]], fv[fc.segment_corners[i][1]], tm);
+      if(h.second) edge_curve_of[get(eimap, edge(h.first, tm))] = int(c);
+    }
+  }
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    halfedge_descriptor h = halfedge(surface.face(f), tm);
+    for(int k = 0; k < 3; ++k, h = next(h, tm))
+    {
+      const std::size_t ei = get(eimap, edge(h, tm));
+      features.edge_curve[f][k] = is_feature[ei] ? std::max(edge_curve_of[ei], 0) : -1;
+      const halfedge_descriptor o = opposite(h, tm);
+      if(!CGAL::is_border(o, tm)) features.adjacency[f][k] = std::uint32_t(fimap(face(o, tm)));
+    }
+  }
+  // patches: flood fill across non-feature edges
+  features.patch.assign(nf, -1);
+  int np = 0;
+  std::vector<std::size_t> stack;
+  for(std::size_t f0 = 0; f0 < nf; ++f0)
+  {
+    if(features.patch[f0] >= 0) continue;
+    features.patch[f0] = np;
+    stack.assign(1, f0);
+    while(!stack.empty())
+    {
+      const std::size_t f = stack.back(); stack.pop_back();
+      for(int k = 0; k < 3; ++k)
+      {
+        const std::uint32_t g = features.adjacency[f][k];
+        if(g == Surface_features::no_face || features.edge_curve[f][k] >= 0 || features.patch[g] >= 0) continue;
+        features.patch[g] = np;
+        stack.push_back(g);
+      }
+    }
+    ++np;
+  }
+  features.number_patches = np;
+}
+
+/// The length of the segment (a, b) of input face `f` (corners `ka`, `kb`) in the metric:
+/// with an explicit embedding the chord |phi(b) - phi(a)| in R^6, else
+/// sqrt(e^T M e) with M the mean of the metric at both ends (the metric is affine along
+/// the segment for a per-vertex field, and the 1D distance of Eq. 12 on the curve is
+/// measured with the metric restricted to its tangent)
+template <class SurfaceTraits, class MetricField, bool with_embedding>
+double segment_metric_length(const SurfaceTraits& surface, const MetricField& metric, int f, int ka, int kb)
+{
+  typedef typename SurfaceTraits::Location Location;
+  const auto pts = surface.face_points(std::size_t(f));
+  Location la(surface.face(std::size_t(f)), {{0.0, 0.0, 0.0}}), lb = la;
+  la.second[ka] = 1.0;
+  lb.second[kb] = 1.0;
+  if constexpr(with_embedding)
+    return (metric.embedding(lb, pts[kb]) - metric.embedding(la, pts[ka])).norm();
+  else
+  {
+    const auto& pa = pts[ka];
+    const auto& pb = pts[kb];
+    const Vector3 e(CGAL::to_double(pb.x() - pa.x()), CGAL::to_double(pb.y() - pa.y()), CGAL::to_double(pb.z() - pa.z()));
+    const Matrix3 M = 0.5 * (Matrix3(metric(la, pa)) + Matrix3(metric(lb, pb)));
+    return std::sqrt(std::max(0.0, e.dot(M * e)));
+  }
+}
+
+/// fills the metric arc lengths `u` of every curve and `vertex_u`
+template <bool with_embedding, class SurfaceTraits, class MetricField>
+void measure_curves(const SurfaceTraits& surface, const MetricField& metric, Surface_features& features)
+{
+  for(std::size_t c = 0; c < features.curves.size(); ++c)
+  {
+    Feature_curve& fc = features.curves[c];
+    fc.u.assign(fc.vertices.size(), 0.0);
+    for(std::size_t i = 0; i + 1 < fc.vertices.size(); ++i)
+      fc.u[i + 1] = fc.u[i] + segment_metric_length<SurfaceTraits, MetricField, with_embedding>(
+                                surface, metric, fc.segment_face[i], fc.segment_corners[i][0], fc.segment_corners[i][1]);
+    for(std::size_t i = 1; i + 1 < fc.vertices.size(); ++i) features.vertex_u[fc.vertices[i]] = fc.u[i];
+  }
+}
+
+/// Bounds the chord error of the curves: where a curve bends (curvature kappa, from the
+/// turning angles of the polyline at its vertices), consecutive particles are at most
+/// sqrt(8 eps / kappa) apart (Euclidean), so that the chord between them stays within eps
+/// of the curve.  The particles of a curve are spread evenly in U, the arc length in which
+/// a segment of Euclidean length l counts max(its metric length, h l / sqrt(8 eps / kappa)),
+/// which is the metric arc length u where the curve is straight enough.
+template <class SurfaceTraits>
+void adapt_curves(const SurfaceTraits& surface, Surface_features& features, double h, double eps)
+{
+  for(Feature_curve& fc : features.curves)
+  {
+    const std::size_t m = fc.vertices.size();
+    std::vector<Vector3> p(m);
+    for(std::size_t i = 0; i < m; ++i)
+    {
+      const std::size_t seg = std::min(i, m - 2);
+      const auto q = surface.face_points(std::size_t(fc.segment_face[seg]))[fc.segment_corners[seg][i == m - 1 ? 1 : 0]];
+      p[i] = Vector3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    }
+    const bool loop = fc.vertices.front() == fc.vertices.back() && fc.first_anchor == fc.last_anchor;
+    std::vector<double> kappa(m, 0.0);
+    for(std::size_t i = 0; i < m; ++i)
+    {
+      const bool end = i == 0 || i + 1 == m;
+      if(end && !loop) continue;
+      const Vector3 a = end ? p[m - 2] : p[i - 1], b = p[i], c = end ? p[1] : p[i + 1];
+      const double la = (b - a).norm(), lc = (c - b).norm();
+      if(!(la > 0.0 && lc > 0.0)) continue;
+      const double turn = std::acos(std::clamp((b - a).dot(c - b) / (la * lc), -1.0, 1.0));
+      kappa[i] = turn / (0.5 * (la + lc));
+    }
+    fc.U.assign(m, 0.0);
+    fc.bent.assign(m > 0 ? m - 1 : 0, 0);
+    for(std::size_t i = 0; i + 1 < m; ++i)
+    {
+      const double l = (p[i + 1] - p[i]).norm(), k = std::max(kappa[i], kappa[i + 1]);
+      const double metric = fc.u[i + 1] - fc.u[i];
+      const double chord = k > 0.0 ? h * l / std::sqrt(8.0 * eps / k) : 0.0;
+      fc.bent[i] = char(chord > metric);
+      fc.U[i + 1] = fc.U[i] + std::max(metric, chord);
+    }
+  }
+}
+
+/// The metric spacing h of the particles, from the embedded area `A`, the particle count
+/// `n` and the curves: `n` hexagonal cells of area (sqrt 3 / 2) h^2 tile the surface, where
+/// a curve particle on a border has half a cell (the other half is outside) and one on an
+/// inner crease a whole one (half on each side), so with N = n - anchors and the k_c = L_c / h
+/// particles of the curves,
+///   A = (sqrt 3 / 2) h^2 (N - sum_border k_c / 2)  =>  N h^2 - (sum_border L_c / 2) h - 2 A / sqrt 3 = 0.
+inline double feature_spacing(const Surface_features& features, double A, std::size_t n)
+{
+  const double N = std::max(1.0, double(n) - double(features.number_of_anchors()));
+  double B = 0.0;
+  for(const Feature_curve& c : features.curves)
+    if(c.on_border) B += 0.5 * c.length();
+  return (B + std::sqrt(B * B + 8.0 * A * N / std::sqrt(3.0))) / (2.0 * N);
+}
+
+/// The number of particles inside curve `c` (anchors excluded) for the spacing h: L / h
+/// intervals, rounded, at least 3 on a closed loop (a loop needs three vertices)
+inline std::size_t curve_particle_count(const Feature_curve& c, double h)
+{
+  const bool loop = c.first_anchor == c.last_anchor;
+  double intervals = std::floor((c.U.empty() ? c.length() : c.U.back()) / h + 0.5);
+  intervals = std::max(intervals, loop ? 3.0 : 1.0);
+  return std::size_t(intervals) - 1;
+}
+
+/// The point at arc length `s` of curve `c`: the segment that holds it and the parameter
+/// in it.  The 1D particle system on a curve minimizes the sum of the Gaussian pair
+/// energies of Eq. 12 with the 1D distance |s_i - s_j| (the metric restricted to the
+/// curve's tangent, integrated; in R^6 with an explicit embedding).  With the ends fixed
+/// at the anchors and the kernel width of the surface (the spacing is 3.6 sigma, so that
+/// only consecutive particles are within the 5 sigma cut-off), the energy is a sum of
+/// f(s_{i+1} - s_i) with f convex beyond sqrt(2) sigma under the constraint sum = L: its
+/// minimizer is the equal spacing s_j = j L / (k + 1) where k particles are inside.
+inline std::pair<std::size_t, double> curve_point(const Feature_curve& c, double s)
+{
+  const auto it = std::upper_bound(c.u.begin(), c.u.end(), s);
+  std::size_t i = std::size_t(std::max<std::ptrdiff_t>(0, (it - c.u.begin()) - 1));
+  i = std::min(i, c.u.size() - 2);
+  const double len = c.u[i + 1] - c.u[i];
+  const double t = len > 0.0 ? std::clamp((s - c.u[i]) / len, 0.0, 1.0) : 0.5;
+  return std::make_pair(i, t);
+}
+
+/// The location at arc length `s` of curve `c`, with the unit direction of the curve
+/// there (Euclidean) and the metric length per unit of Euclidean length of its segment.
+template <class SurfaceTraits>
+typename SurfaceTraits::Location
+curve_location(const SurfaceTraits& surface, const Surface_features& features, int c, double s,
+               Vector3* direction = nullptr, double* ratio = nullptr)
+{
+  typedef typename SurfaceTraits::Location Location;
+  const Feature_curve& fc = features.curves[std::size_t(c)];
+  const std::pair<std::size_t, double> pt = curve_point(fc, s);
+  const std::size_t f = std::size_t(fc.segment_face[pt.first]);
+  const std::array<int, 2>& k = fc.segment_corners[pt.first];
+  Location loc(surface.face(f), {{0.0, 0.0, 0.0}});
+  loc.second[k[0]] = 1.0 - pt.second;
+  loc.second[k[1]] = pt.second;
+  if(direction != nullptr || ratio != nullptr)
+  {
+    const auto p = surface.face_points(f);
+    const Vector3 e(CGAL::to_double(p[k[1]].x() - p[k[0]].x()), CGAL::to_double(p[k[1]].y() - p[k[0]].y()),
+                    CGAL::to_double(p[k[1]].z() - p[k[0]].z()));
+    const double l = e.norm();
+    if(direction != nullptr) *direction = l > 0.0 ? Vector3(e / l) : Vector3(Vector3::Zero());
+    if(ratio != nullptr) *ratio = l > 0.0 ? (fc.u[pt.first + 1] - fc.u[pt.first]) / l : 0.0;
+  }
+  return loc;
+}
+
+/// Closest point of q in the triangle (a, b, c) as barycentric coordinates (Ericson,
+/// Real-Time Collision Detection, 5.1.5).
+inline std::array<double, 3> closest_barycentric(const Vector3& q, const Vector3& a, const Vector3& b, const Vector3& c)
+{
+  const Vector3 ab = b - a, ac = c - a, ap = q - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if(d1 <= 0.0 && d2 <= 0.0) return {{1.0, 0.0, 0.0}};
+  const Vector3 bp = q - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if(d3 >= 0.0 && d4 <= d3) return {{0.0, 1.0, 0.0}};
+  const double vc = d1 * d4 - d3 * d2;
+  if(vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) { const double v = d1 / (d1 - d3); return {{1.0 - v, v, 0.0}}; }
+  const Vector3 cp = q - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if(d6 >= 0.0 && d5 <= d6) return {{0.0, 0.0, 1.0}};
+  const double vb = d5 * d2 - d1 * d6;
+  if(vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) { const double w = d2 / (d2 - d6); return {{1.0 - w, 0.0, w}}; }
+  const double va = d3 * d6 - d5 * d4;
+  if(va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+  { const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6)); return {{0.0, 1.0 - w, w}}; }
+  const double den = 1.0 / (va + vb + vc);
+  const double v = vb * den, w = vc * den;
+  return {{1.0 - v - w, v, w}};
+}
+
+/// The closest point of the surface to `q` near `hint` without leaving the hint's patch:
+/// a walk over the faces across the edges that the barycentric coordinates of `q` point
+/// to, which stops at a feature edge (or a border) and takes the closest point of the
+/// face it stopped in.  The walk is local (at most 64 faces), as the optimizer's moves are.
+template <class SurfaceTraits>
+typename SurfaceTraits::Location
+project_in_patch(const SurfaceTraits& surface, const Surface_features& features, const Vector3& q,
+                 const typename SurfaceTraits::Location& hint)
+{
+  typedef typename SurfaceTraits::Location Location;
+  auto corners = [&](std::size_t f) {
+    const auto p = surface.face_points(f);
+    std::array<Vector3, 3> r;
+    for(int k = 0; k < 3; ++k) r[k] = Vector3(CGAL::to_double(p[k].x()), CGAL::to_double(p[k].y()), CGAL::to_double(p[k].z()));
+    return r;
+  };
+  std::size_t f = surface.face_index(hint.first), prev = std::size_t(-1);
+  for(int step = 0; step < 64; ++step)
+  {
+    const std::array<Vector3, 3> c = corners(f);
+    const Vector3 e1 = c[1] - c[0], e2 = c[2] - c[0], d = q - c[0];
+    const double a11 = e1.dot(e1), a12 = e1.dot(e2), a22 = e2.dot(e2), det = a11 * a22 - a12 * a12;
+    if(!(det > 1e-300)) break;
+    const double r1 = e1.dot(d), r2 = e2.dot(d);
+    const double u = (a22 * r1 - a12 * r2) / det, v = (a11 * r2 - a12 * r1) / det;
+    const std::array<double, 3> b = {{1.0 - u - v, u, v}};
+    const int k = int(std::min_element(b.begin(), b.end()) - b.begin());
+    if(b[k] >= 0.0) return Location(surface.face(f), b);
+    const int e = (k + 1) % 3;   // the edge opposite corner k
+    const std::uint32_t g = features.adjacency[f][e];
+    if(g == Surface_features::no_face || features.edge_curve[f][e] >= 0 || std::size_t(g) == prev)
+      return Location(surface.face(f), closest_barycentric(q, c[0], c[1], c[2]));
+    prev = f;
+    f = g;
+  }
+  const std::array<Vector3, 3> c = corners(f);
+  return Location(surface.face(f), closest_barycentric(q, c[0], c[1], c[2]));
+}
+
+} // namespace internal
+} // namespace Anisotropic_particle_remeshing
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_SURFACE_FEATURES_H

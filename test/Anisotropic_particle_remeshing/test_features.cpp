@@ -1,0 +1,225 @@
+// Copyright (c) 2026  Anisotropic_particle_remeshing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of the features (internal/Surface_features.h): borders, sharp edges and the
+// user's constrained edges are sampled by 1D particle systems, and the mesh conforms to
+// them: corners are output vertices, feature particles lie on the input curves, each
+// curve is a chain of output edges, no triangle straddles a feature.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Anisotropic_particle_remesher.h>
+#include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
+#include <CGAL/Anisotropic_particle_remeshing/Function_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Planar_domain_traits.h>
+#include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/feature_conformity.h>
+#include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
+
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+
+namespace APR = CGAL::Anisotropic_particle_remeshing;
+namespace PMP = CGAL::Polygon_mesh_processing;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+
+// the unit cube, its faces split into a fine triangulation (12 sharp edges, 8 corners)
+Mesh make_cube(double edge_length)
+{
+  Mesh m;
+  CGAL::make_hexahedron(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0),
+                        Point(0, 1, 1), Point(0, 0, 1), Point(1, 0, 1), Point(1, 1, 1), m);
+  PMP::triangulate_faces(m);
+  auto ecm = m.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+  PMP::detect_sharp_edges(m, 60.0, ecm);   // the 12 edges of the cube, not the diagonals
+  PMP::isotropic_remeshing(faces(m), edge_length, m, CGAL::parameters::number_of_iterations(3)
+                                                       .edge_is_constrained_map(ecm));
+  m.remove_property_map(ecm);
+  m.collect_garbage();
+  return m;
+}
+
+// the distance from p to the nearest edge of the unit cube
+double distance_to_cube_edges(const Point& p)
+{
+  double best = 1e9;
+  const double c[3] = {p.x(), p.y(), p.z()};
+  for(int axis = 0; axis < 3; ++axis)
+  {
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    const double da = std::min(std::abs(c[a]), std::abs(c[a] - 1.0)), db = std::min(std::abs(c[b]), std::abs(c[b] - 1.0));
+    best = std::min(best, std::hypot(da, db));
+  }
+  return best;
+}
+
+TEST(Features, CubeEdgesAndCornersAreKept)
+{
+  const Mesh cube = make_cube(0.05);
+  const APR::Uniform_metric_field field;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(cube, field);
+  r.initialize_particles(1500, APR::parameters::sharp_angle(60.0, CGAL::parameters::random_seed(1)));
+  EXPECT_EQ(r.number_of_feature_curves(), 12u);
+  EXPECT_EQ(r.number_of_corners(), 8u);
+  r.optimize(CGAL::parameters::number_of_iterations(60));
+  Mesh out;
+  const auto st = r.extract_mesh(out);
+  ASSERT_TRUE(st.valid) << st.failure;
+  EXPECT_EQ(num_vertices(out), 1500u + st.inserted_particles);
+  // every feature particle lies on an edge of the cube (the feature particles come first)
+  const auto pts = r.particle_points();
+  for(std::size_t i = 0; i < r.number_of_feature_particles(); ++i)
+    EXPECT_LT(distance_to_cube_edges(pts[i]), 1e-9 * std::sqrt(3.0)) << "feature particle " << i;
+  // the output follows the edges exactly (they are straight) and has the 8 corners
+  const APR::Feature_conformity c = APR::compute_feature_conformity(cube, out, 60.0);
+  EXPECT_EQ(c.corners, 8u);
+  EXPECT_LT(c.max_feature_distance, 1e-9);
+  EXPECT_LT(c.max_corner_distance, 1e-9);
+  EXPECT_NEAR(c.area_ratio, 1.0, 1e-9);   // flat faces: the triangles stay in them
+  // no triangle leaves a face of the cube: its three vertices share a coordinate 0 or 1
+  for(auto f : faces(out))
+  {
+    std::vector<Point> p;
+    for(auto v : vertices_around_face(halfedge(f, out), out)) p.push_back(out.point(v));
+    bool on_a_face = false;
+    for(int axis = 0; axis < 3 && !on_a_face; ++axis)
+      for(double x : {0.0, 1.0})
+      {
+        bool all = true;
+        for(const Point& q : p) all = all && std::abs(q[axis] - x) < 1e-12;
+        on_a_face = on_a_face || all;
+      }
+    EXPECT_TRUE(on_a_face) << "a triangle straddles an edge of the cube";
+  }
+  // and the triangles are good: isotropic, so measured in 3D
+  const auto q = APR::compute_output_quality(out, r);
+  EXPECT_GT(q.G_avg, 0.9);
+  EXPECT_GT(q.theta_min_deg, 25.0);
+}
+
+TEST(Features, PlanarSquareBorderAndCornersAreKept)
+{
+  Mesh square;
+  APR::make_planar_rectangle(square, 1.0, 1.0, 40, 40);
+  typedef APR::Planar_domain_traits<Mesh> Domain;
+  const Domain domain(square);
+  // stretch 5 across x: short edges along x
+  const APR::Uniform_metric_field field(Domain::tensor(25.0, 0.0, 1.0));
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
+  r.initialize_particles(800, CGAL::parameters::random_seed(2));
+  EXPECT_EQ(r.number_of_feature_curves(), 4u);   // the border, split at its four corners
+  EXPECT_EQ(r.number_of_corners(), 4u);
+  r.optimize(CGAL::parameters::number_of_iterations(80));
+  Mesh out;
+  const auto st = r.extract_mesh(out);
+  ASSERT_TRUE(st.valid) << st.failure;
+  const APR::Feature_conformity c = APR::compute_feature_conformity(square, out, 60.0);
+  EXPECT_NEAR(c.area_ratio, 1.0, 1e-9);
+  EXPECT_LT(c.max_corner_distance, 1e-12);
+  EXPECT_LT(c.max_feature_distance, 1e-9);
+  // every output border vertex is on the border of the square
+  for(auto h : halfedges(out))
+    if(is_border(h, out))
+    {
+      const Point& p = out.point(target(h, out));
+      EXPECT_LT(std::min({p.x(), 1.0 - p.x(), p.y(), 1.0 - p.y()}), 1e-9);
+    }
+  const auto q = APR::compute_output_quality(out, r);
+  EXPECT_GT(q.G_avg, 0.9);
+  EXPECT_GT(q.theta_min_deg, 30.0);
+}
+
+TEST(Features, ConstrainedEdgesAreFollowed)
+{
+  // a constrained polyline across the square (the diagonal y = x) and a constrained
+  // vertex at its middle: both kept, and the diagonal splits the square in two patches
+  Mesh square;
+  APR::make_planar_rectangle(square, 1.0, 1.0, 30, 30);
+  auto ecm = square.add_property_map<Mesh::Edge_index, bool>("e:c", false).first;
+  auto vcm = square.add_property_map<Mesh::Vertex_index, bool>("v:c", false).first;
+  std::size_t on_diagonal = 0;
+  for(auto e : edges(square))
+  {
+    const Point a = square.point(source(e, square)), b = square.point(target(e, square));
+    if(std::abs(a.x() - a.y()) < 1e-12 && std::abs(b.x() - b.y()) < 1e-12) { ecm[e] = true; ++on_diagonal; }
+  }
+  if(on_diagonal == 0) GTEST_SKIP() << "the grid's diagonals do not run along y = x";
+  for(auto v : vertices(square))
+    if(std::abs(square.point(v).x() - 0.5) < 1e-12 && std::abs(square.point(v).y() - 0.5) < 1e-12) vcm[v] = true;
+  typedef APR::Planar_domain_traits<Mesh> Domain;
+  const Domain domain(square);
+  const APR::Uniform_metric_field field(Domain::tensor(1.0, 0.0, 1.0));
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
+  r.initialize_particles(600, CGAL::parameters::edge_is_constrained_map(ecm).vertex_is_constrained_map(vcm).random_seed(3));
+  EXPECT_EQ(r.number_of_corners(), 5u);          // 4 corners and the constrained vertex
+  EXPECT_EQ(r.number_of_feature_curves(), 6u);   // 4 sides, 2 halves of the diagonal
+  r.optimize(CGAL::parameters::number_of_iterations(60));
+  Mesh out;
+  const auto st = r.extract_mesh(out);
+  ASSERT_TRUE(st.valid) << st.failure;
+  bool centre = false;
+  for(auto v : vertices(out)) centre = centre || CGAL::squared_distance(out.point(v), Point(0.5, 0.5, 0)) < 1e-24;
+  EXPECT_TRUE(centre);
+  // no output edge crosses the diagonal: its two ends are not strictly on both sides
+  for(auto e : edges(out))
+  {
+    const Point a = out.point(source(e, out)), b = out.point(target(e, out));
+    const double sa = a.y() - a.x(), sb = b.y() - b.x();
+    EXPECT_FALSE((sa > 1e-9 && sb < -1e-9) || (sa < -1e-9 && sb > 1e-9));
+  }
+}
+
+TEST(Features, ClosedSmoothSurfaceIsUnchanged)
+{
+  // no border, no sharp edge: the same particles and mesh with or without features
+  Mesh sphere;
+  APR::make_icosphere(sphere, 1.0, 3);
+  const APR::Uniform_metric_field field;
+  auto run = [&](bool features) {
+    CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(sphere, field);
+    r.initialize_particles(300, APR::parameters::features(features, APR::parameters::sharp_angle(60.0)));
+    EXPECT_EQ(r.number_of_feature_particles(), 0u);
+    r.optimize(CGAL::parameters::number_of_iterations(30));
+    Mesh out;
+    EXPECT_TRUE(r.extract_mesh(out).valid);
+    return r.particle_points(); };
+  EXPECT_EQ(run(true), run(false));
+}
+
+TEST(Features, SameResultForAnyNumberOfThreads)
+{
+  const Mesh cube = make_cube(0.1);
+  const APR::Uniform_metric_field field;
+  auto run = [&](int threads) {
+    CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(cube, field);
+    r.initialize_particles(400, APR::parameters::sharp_angle(60.0, APR::parameters::number_of_threads(threads)));
+    r.optimize(APR::parameters::number_of_threads(threads, CGAL::parameters::number_of_iterations(30)));
+    Mesh out;
+    EXPECT_TRUE(r.extract_mesh(out, APR::parameters::number_of_threads(threads)).valid);
+    return r.particle_points(); };
+  EXPECT_EQ(run(1), run(2));
+}
+
+TEST(Features, TooFewVerticesForTheFeaturesIsBadInput)
+{
+  const Mesh cube = make_cube(0.1);
+  const APR::Uniform_metric_field field;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(cube, field);
+  // 8 corners take more than 6 vertices
+  EXPECT_THROW(r.initialize_particles(6, APR::parameters::sharp_angle(60.0)), APR::Bad_input_error);
+}
+
+} // namespace
