@@ -714,9 +714,6 @@ private:
         const double tt = dU > 0.0 ? std::clamp((Us - fc.U[seg]) / dU, 0.0, 1.0) : 0.5;
         const double s = fc.u[seg] + tt * (fc.u[seg + 1] - fc.u[seg]);
         m_feature_bent.push_back(fc.bent[seg]);
-#ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
-        if(c == 0) std::fprintf(stderr, "curve 0: j %zu Us %g seg %zu tt %g s %g U %g %g u %g %g L %g\n", j, Us, seg, tt, s, fc.U[seg], fc.U[seg+1], fc.u[seg], fc.u[seg+1], fc.length());
-#endif
         const auto pt = APRi::curve_point(fc, s);
         Location loc(m_surface->face(std::size_t(fc.segment_face[pt.first])), {{0.0, 0.0, 0.0}});
         loc.second[fc.segment_corners[pt.first][0]] = 1.0 - pt.second;

@@ -196,10 +196,6 @@ private:
       if(m_lr.fixed_label(t) < 0) return false;
       split_more.push_back(t);
       return true; }), insert_at.end());
-#ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
-    for(int t : insert_at) std::fprintf(stderr, "insert at %d (fixed %d, site %d, label %d)\n", t, m_lr.fixed_label(t), int(m_lr.holds_a_site(t)), m_lr.label(t));
-    std::fprintf(stderr, "%zu insertions, %zu splits\n", insert_at.size(), split_more.size());
-#endif
     m_st.inserted_particles += m_lr.insert_sites_at(insert_at).size();
     m_st.time_labelling += seconds_since(t0);
     return split_more.empty() || refine_locally(split_more);
