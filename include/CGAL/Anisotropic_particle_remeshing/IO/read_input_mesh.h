@@ -24,6 +24,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -33,8 +34,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -163,7 +166,14 @@ Metric_tensor_vector read_metric_file_for_mesh(const std::string& path,
                                           : static_cast<std::size_t>(num_vertices(tm));
   std::vector<std::size_t> lines;
   Metric_tensor_vector tensors = read_metric_file(path, n, planar, &lines);
+  bool identity = true; // file order = mesh order: nothing to reorder
   if(origin != nullptr)
+  {
+    identity = origin->file_vertex.size() == n;
+    for(std::size_t i = 0; identity && i < n; ++i)
+      identity = origin->file_vertex[i] == i;
+  }
+  if(!identity)
   {
     tensors = to_mesh_vertex_order(tensors, *origin);
     lines = to_mesh_vertex_order(lines, *origin);
@@ -712,6 +722,281 @@ void check_final_mesh(const std::string& path, const TriangleMesh& tm)
                           + " left after the repairs");
 }
 
+
+// ---- The fast path: inputs that need no repair ---------------------------------------
+//
+// Most inputs are clean: no duplicate point, no degenerate or duplicate face, a manifold
+// and consistently oriented triangle mesh.  For them every repair step above changes
+// nothing, so the mesh they give is polygon_soup_to_polygon_mesh() of the file's soup
+// and the file order is the mesh order.  is_clean_triangle_soup() recognizes them in
+// linear time (a hash table for the points, counting sort of the corners by vertex),
+// and read_input_mesh() then skips the repairs, whose sorting, maps and sets dominated
+// the load.  Anything else takes the repair path, unchanged.
+
+// the white space of std::isspace() in the C locale
+inline bool is_blank_char(char c)
+{
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
+
+// Reads a text OFF file of triangles in the plain layout CGAL writes: the line "OFF", a
+// line with the three counts, then one vertex (three finite numbers) or triangle ("3 i j
+// k") per line, with blank lines and '#' comments where CGAL's reader skips them.  Values
+// are parsed with std::from_chars, correctly rounded like the sscanf() of CGAL's reader,
+// so the points are the same.  Returns false, leaving the decision to CGAL's reader (and
+// its messages to diagnose_text_off()), on anything else: other headers, other counts of
+// values, signs '+', numbers out of range, polygons, colors, a truncated file.  The file
+// goes through a Line_reader: no copy of it in memory.
+template <typename Point, typename Index>
+bool read_plain_off_triangles(const std::string& path, std::vector<Point>& points,
+                              std::vector<std::array<Index, 3> >& triangles)
+{
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  if(!in)
+    return false;
+  Line_reader reader(in);
+  const char* first = nullptr;
+  const char* last = nullptr;
+  auto skip_blanks = [](const char* s, const char* e) {
+    while(s < e && is_blank_char(*s)) ++s;
+    return s;
+  };
+  auto trim = [&]() {
+    first = skip_blanks(first, last);
+    while(last > first && is_blank_char(last[-1])) --last;
+  };
+  // the header: "OFF" alone on the first line, the counts alone on the second
+  if(!reader.next(first, last))
+    return false;
+  trim();
+  if(last - first != 3 || std::memcmp(first, "OFF", 3) != 0 || !reader.next(first, last))
+    return false;
+  unsigned long long counts[3] = {0, 0, 0};
+  for(unsigned long long& c : counts)
+  {
+    first = skip_blanks(first, last);
+    const std::from_chars_result r = std::from_chars(first, last, c);
+    if(r.ec != std::errc() || (r.ptr != last && !is_blank_char(*r.ptr)))
+      return false;
+    first = r.ptr;
+  }
+  if(skip_blanks(first, last) != last || counts[0] > 0x7fffffffull || counts[1] > 0x7fffffffull
+     || counts[0] > std::numeric_limits<Index>::max())
+    return false; // CGAL reads the counts as int
+  const std::size_t nv = static_cast<std::size_t>(counts[0]), nf = static_cast<std::size_t>(counts[1]);
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if(ec || 5.0 * double(nv) + 2.0 * double(nf) > double(size))
+    return false;
+  // the line of the next element: blank lines and '#' lines skipped (CGAL's
+  // skip_comment_OFF()), its comment cut
+  auto next_element = [&]() {
+    do
+    {
+      if(!reader.next(first, last))
+        return false;
+      first = skip_blanks(first, last);
+    }
+    while(first == last || *first == '#');
+    const void* hash = std::memchr(first, '#', static_cast<std::size_t>(last - first));
+    if(hash != nullptr)
+      last = static_cast<const char*>(hash);
+    return true;
+  };
+  points.clear();
+  points.reserve(nv);
+  triangles.clear();
+  triangles.reserve(nf);
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    if(!next_element())
+      return false;
+    double x[3];
+    for(double& c : x)
+    {
+      first = skip_blanks(first, last);
+      const std::from_chars_result r = std::from_chars(first, last, c, std::chars_format::general);
+      if(r.ec != std::errc() || !std::isfinite(c) || (r.ptr != last && !is_blank_char(*r.ptr)))
+        return false;
+      first = r.ptr;
+    }
+    if(skip_blanks(first, last) != last)
+      return false;
+    points.emplace_back(x[0], x[1], x[2]);
+  }
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    if(!next_element())
+      return false;
+    unsigned long long k[4];
+    for(unsigned long long& c : k)
+    {
+      first = skip_blanks(first, last);
+      const std::from_chars_result r = std::from_chars(first, last, c);
+      if(r.ec != std::errc() || (r.ptr != last && !is_blank_char(*r.ptr)))
+        return false;
+      first = r.ptr;
+    }
+    if(skip_blanks(first, last) != last || k[0] != 3 || k[1] >= nv || k[2] >= nv || k[3] >= nv)
+      return false;
+    triangles.push_back({{static_cast<Index>(k[1]), static_cast<Index>(k[2]), static_cast<Index>(k[3])}});
+  }
+  return !reader.bad();
+}
+
+// true if the points are pairwise distinct (as Less_xyz_3 compares them: 0 equals -0)
+template <typename Point>
+bool has_distinct_points(const std::vector<Point>& points)
+{
+  auto bits = [](double x) {
+    if(x == 0.0)
+      x = 0.0; // -0 hashes as 0
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  std::size_t size = 16;
+  while(size < 2 * points.size())
+    size *= 2;
+  std::vector<std::uint32_t> table(size, 0); // point index + 1, 0: empty
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Point& q = points[i];
+    std::uint64_t hash = bits(q.x()) * 0x9E3779B97F4A7C15ull;
+    hash = (hash ^ (hash >> 29) ^ bits(q.y())) * 0xBF58476D1CE4E5B9ull;
+    hash = (hash ^ (hash >> 32) ^ bits(q.z())) * 0x94D049BB133111EBull;
+    hash ^= hash >> 31;
+    for(std::size_t slot = static_cast<std::size_t>(hash) & (size - 1);; slot = (slot + 1) & (size - 1))
+    {
+      if(table[slot] == 0)
+      {
+        table[slot] = static_cast<std::uint32_t>(i + 1);
+        break;
+      }
+      const Point& o = points[table[slot] - 1];
+      if(o.x() == q.x() && o.y() == q.y() && o.z() == q.z())
+        return false;
+    }
+  }
+  return true;
+}
+
+// true if the soup is a non-empty set of triangles that every repair step of
+// read_input_mesh() leaves as it is: distinct points, each used by a triangle; three
+// distinct corners per triangle, none of zero area (collinear, exactly); no two
+// triangles on the same three points; each directed edge in at most one triangle (so
+// the orientations agree and no edge has more than two triangles); and the triangles
+// around each vertex form a single fan or umbrella (manifold).  Linear time but for the
+// sort of the few corners of each vertex.
+template <typename Point, typename PolygonRange>
+bool is_clean_triangle_soup(const std::vector<Point>& points, const PolygonRange& polygons)
+{
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  const std::size_t nv = points.size(), nf = polygons.size();
+  if(nf == 0 || nv == 0 || nf > 0x3fffffffull)
+    return false;
+  std::vector<std::uint32_t> offset(nv + 1, 0); // corners of vertex v: [offset[v], offset[v+1])
+  const typename Kernel::Collinear_3 collinear = Kernel().collinear_3_object();
+  for(const auto& t : polygons)
+  {
+    if(t.size() != 3)
+      return false;
+    const std::size_t a = t[0], b = t[1], c = t[2];
+    if(a >= nv || b >= nv || c >= nv || a == b || b == c || c == a
+       || collinear(points[a], points[b], points[c]))
+      return false;
+    ++offset[a + 1];
+    ++offset[b + 1];
+    ++offset[c + 1];
+  }
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    if(offset[v + 1] == 0)
+      return false; // a point used by no face
+    offset[v + 1] += offset[v];
+  }
+  if(!has_distinct_points(points))
+    return false;
+  // the corners of each vertex, as 3 f + k for corner k of triangle f
+  std::vector<std::uint32_t> corners(3 * nf);
+  for(std::size_t f = 0; f < nf; ++f)
+    for(std::size_t k = 0; k < 3; ++k)
+      corners[offset[polygons[f][k]]++] = static_cast<std::uint32_t>(3 * f + k);
+  for(std::size_t v = nv; v > 0; --v) // offset[v] moved to the end of v's corners: back
+    offset[v] = offset[v - 1];
+  offset[0] = 0;
+  // around each vertex v: the previous and the next vertex of each of its triangles
+  struct Corner { std::uint32_t prev, next; };
+  std::vector<Corner> by_next, by_prev;
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    by_next.clear();
+    for(std::uint32_t i = offset[v]; i < offset[v + 1]; ++i)
+    {
+      const auto& t = polygons[corners[i] / 3];
+      const std::uint32_t k = corners[i] % 3;
+      by_next.push_back(Corner{static_cast<std::uint32_t>(t[(k + 2) % 3]), static_cast<std::uint32_t>(t[(k + 1) % 3])});
+    }
+    const std::size_t d = by_next.size();
+    const Corner* const c = by_next.data();
+    const Corner* const c_end = c + d;
+    std::sort(by_next.begin(), by_next.end(), [](const Corner& x, const Corner& y) { return x.next < y.next; });
+    for(std::size_t i = 1; i < d; ++i)
+      if(c[i].next == c[i - 1].next)
+        return false; // the edge v -> next in two triangles
+    by_prev.assign(c, c_end);
+    std::sort(by_prev.begin(), by_prev.end(), [](const Corner& x, const Corner& y) { return x.prev < y.prev; });
+    // the corner after x around v: the triangle on the other side of the edge (v, x.next)
+    auto successor = [&](const Corner& x) -> const Corner* {
+      const auto it = std::lower_bound(by_prev.begin(), by_prev.end(), x.next,
+                                       [](const Corner& y, std::uint32_t n) { return y.prev < n; });
+      return it != by_prev.end() && it->prev == x.next ? &*it : nullptr;
+    };
+    auto has_predecessor = [&](const Corner& x) {
+      const Corner* it = std::lower_bound(c, c_end, x.prev,
+                                          [](const Corner& y, std::uint32_t p) { return y.next < p; });
+      return it != c_end && it->next == x.prev;
+    };
+    const Corner* start = by_prev.data();
+    for(const Corner& x : by_prev)
+    {
+      const Corner* s = successor(x);
+      if(s != nullptr && s->next == x.prev)
+        return false; // the same triangle twice, in opposite orientations
+      if(!has_predecessor(x))
+        start = &x; // the first triangle of a fan
+    }
+    std::size_t visited = 1;
+    for(const Corner* x = successor(*start); x != nullptr && x != start && visited <= d; x = successor(*x))
+      ++visited;
+    if(visited != d)
+      return false; // several fans or umbrellas: a non-manifold vertex
+  }
+  return true;
+}
+
+// Builds `tm` from a clean soup (is_clean_triangle_soup()) as the repair path would: the
+// repairs leave such a soup unchanged.  The file order is the mesh order.
+template <typename TriangleMesh, typename Point, typename PolygonRange>
+void build_clean_mesh(const std::vector<Point>& points, const PolygonRange& polygons,
+                      TriangleMesh& tm, Input_vertex_origin* origin)
+{
+  CGAL::clear(tm);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tm);
+  if(origin != nullptr)
+  {
+    origin->number_of_file_vertices = points.size();
+    origin->file_vertex.resize(points.size());
+    for(std::size_t i = 0; i < points.size(); ++i)
+      origin->file_vertex[i] = i;
+  }
+}
+
+// the fast path handles points of double coordinates (hashing their bits)
+template <typename Point>
+struct Has_double_coordinates
+  : std::is_same<typename CGAL::Kernel_traits<Point>::Kernel::FT, double> {};
+
 } // namespace internal
 
 template <typename TriangleMesh>
@@ -734,8 +1019,31 @@ void read_input_mesh(const std::string& path,
 
   std::vector<Point> points;
   std::vector<std::vector<std::size_t> > polygons;
+  if constexpr(internal::Has_double_coordinates<Point>::value)
+  {
+    if(ext == "off")
+    { // a plain text OFF file of a clean mesh: read, checked and built in linear time
+      internal::check_off_header_against_file_size(path);
+      std::vector<std::array<std::uint32_t, 3> > triangles;
+      if(internal::read_plain_off_triangles(path, points, triangles)
+         && internal::is_clean_triangle_soup(points, triangles))
+      {
+        internal::build_clean_mesh(points, triangles, tm, origin);
+        return;
+      }
+      points.clear();
+    }
+  }
   internal::read_soup(path, ext, points, polygons);
   internal::check_soup(path, ext, points, polygons);
+  if constexpr(internal::Has_double_coordinates<Point>::value)
+  {
+    if(internal::is_clean_triangle_soup(points, polygons))
+    { // any format: a clean soup needs no repair
+      internal::build_clean_mesh(points, polygons, tm, origin);
+      return;
+    }
+  }
   const std::size_t file_vertices = points.size(), file_polygons = polygons.size();
   const std::vector<Point> file_points = points;
   const internal::File_vertex_lookup<Point> file_vertex(file_points);

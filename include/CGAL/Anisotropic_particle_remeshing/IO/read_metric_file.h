@@ -6,6 +6,7 @@
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_READ_METRIC_FILE_H
 
 #include <CGAL/Anisotropic_particle_remeshing/errors.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -23,6 +24,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -168,6 +170,9 @@ inline std::string value_names(bool planar)
   return planar ? "m00 m01 m11" : "m00 m01 m02 m11 m12 m22";
 }
 
+inline Eigen::Matrix3d checked_tensor(const double* values, bool planar,
+                                      const std::string& file, std::size_t line);
+
 // Parses the values of one tensor line; throws with `file` and `line` on a bad line.
 inline Eigen::Matrix3d parse_tensor_line(const std::vector<std::string>& tokens, bool planar,
                                          const std::string& file, std::size_t line)
@@ -183,6 +188,13 @@ inline Eigen::Matrix3d parse_tensor_line(const std::vector<std::string>& tokens,
       throw Bad_input_error(file, line, "value is not a finite number: '" + tokens[i]
                             + "' (value " + std::to_string(i + 1) + " of "
                             + std::to_string(expected) + ")");
+  return checked_tensor(values, planar, file, line);
+}
+
+// The tensor of the values of a line; a planar one must be positive definite.
+inline Eigen::Matrix3d checked_tensor(const double* values, bool planar,
+                                      const std::string& file, std::size_t line)
+{
   const Eigen::Matrix3d M = tensor_from_values(values, planar);
   if(planar)
   {
@@ -222,16 +234,103 @@ inline void throw_count_mismatch(const std::string& file, std::size_t line,
   throw Bad_input_error(file, line, what);
 }
 
-// Counts the tensor lines left in `in` (the rest of a file that has too many).
-inline std::size_t count_remaining_tensor_lines(std::istream& in)
+// The values of a tensor line [first, last) when it is plainly written: exactly
+// `expected` numbers that std::from_chars reads whole, finite and in range (no '+' sign,
+// no underflow).  Returns false otherwise, and parse_tensor_line() then decides, with
+// its messages; both give the same values where both accept a line.
+inline bool parse_plain_tensor_line(const char* first, const char* last, std::size_t expected,
+                                    double* values)
 {
-  std::size_t n = 0;
-  std::string line;
-  while(std::getline(in, line))
-    if(!is_blank_or_comment(line))
-      ++n;
-  return n;
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+  std::size_t count = 0;
+  for(;;)
+  {
+    while(first < last && blank(*first))
+      ++first;
+    if(first == last)
+      return count == expected;
+    if(count == expected)
+      return false;
+    const std::from_chars_result r = std::from_chars(first, last, values[count], std::chars_format::general);
+    if(r.ec != std::errc() || !std::isfinite(values[count]) || (r.ptr != last && !blank(*r.ptr)))
+      return false;
+    first = r.ptr;
+    ++count;
+  }
 }
+
+// Cuts a stream into the lines of std::getline() (each ends at a '\n'; a last one
+// without it counts if it is not empty) through one buffer that is reused, so that a
+// large file costs no more memory than its longest line, and no copy of the lines.
+class Line_reader
+{
+public:
+  explicit Line_reader(std::istream& in, std::size_t buffer_size = std::size_t(1) << 20)
+    : m_in(in), m_buffer(new char[buffer_size]), m_size(buffer_size)
+  {}
+
+  // the next line [first, last), without its '\n'; false at the end of the stream
+  bool next(const char*& first, const char*& last)
+  {
+    for(;;)
+    {
+      char* const begin = m_buffer.get() + m_begin;
+      const void* nl = std::memchr(begin, '\n', m_end - m_begin);
+      if(nl != nullptr)
+      {
+        first = begin;
+        last = static_cast<const char*>(nl);
+        m_begin = static_cast<std::size_t>(last - m_buffer.get()) + 1;
+        return true;
+      }
+      if(m_eof)
+      {
+        if(m_begin == m_end)
+          return false;
+        first = begin;
+        last = m_buffer.get() + m_end;
+        m_begin = m_end;
+        return true;
+      }
+      // keep the partial line, at the front of a buffer large enough for it
+      if(m_begin == 0 && m_end == m_size)
+      {
+        std::unique_ptr<char[]> larger(new char[2 * m_size]);
+        std::memcpy(larger.get(), m_buffer.get(), m_end);
+        m_buffer = std::move(larger);
+        m_size *= 2;
+      }
+      else if(m_begin > 0)
+      {
+        std::memmove(m_buffer.get(), begin, m_end - m_begin);
+        m_end -= m_begin;
+        m_begin = 0;
+      }
+      m_in.read(m_buffer.get() + m_end, static_cast<std::streamsize>(m_size - m_end));
+      m_end += static_cast<std::size_t>(m_in.gcount());
+      if(!m_in)
+        m_eof = true;
+    }
+  }
+
+  // whether reading failed for another reason than the end of the stream
+  bool bad() const { return m_in.bad(); }
+
+private:
+  std::istream& m_in;
+  std::unique_ptr<char[]> m_buffer;
+  std::size_t m_size, m_begin = 0, m_end = 0;
+  bool m_eof = false;
+};
+
+// true for a line that is empty, blank, or whose first non-blank character is '#'
+inline bool is_blank_or_comment(const char* first, const char* last)
+{
+  while(first < last && (*first == ' ' || *first == '\t' || *first == '\r' || *first == '\v' || *first == '\f'))
+    ++first;
+  return first == last || *first == '#';
+}
+
 
 } // namespace internal
 
@@ -264,26 +363,48 @@ inline Metric_tensor_vector read_metric_file(const std::string& path,
   std::ifstream in;
   internal::open_input_file(path, "metric file", in);
 
+  // Lines are cut in place and parsed with std::from_chars; a line that is not plainly
+  // written (parse_plain_tensor_line()) goes through parse_tensor_line(), which has the
+  // messages, so that values and messages are those of a line-by-line reading.
+  const std::size_t expected = planar ? 3 : 6;
   Metric_tensor_vector tensors;
   std::vector<std::size_t> lines;
-  std::string text;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if(!ec) // one tensor takes at least 2 bytes a value
+    tensors.reserve(static_cast<std::size_t>((std::min)(std::uintmax_t(number_of_vertices),
+                                                         size / (2 * expected) + 1)));
+  if(line_numbers != nullptr)
+    lines.reserve(tensors.capacity());
+  internal::Line_reader reader(in);
+  const char* first = nullptr;
+  const char* last = nullptr;
+  double values[6];
   std::size_t line = 0;
-  while(std::getline(in, text))
+  while(reader.next(first, last))
   {
     ++line;
-    if(line == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) // UTF-8 byte order mark
-      text.erase(0, 3);
-    if(internal::is_blank_or_comment(text))
+    if(line == 1 && last - first >= 3 && std::memcmp(first, "\xEF\xBB\xBF", 3) == 0) // UTF-8 byte order mark
+      first += 3;
+    if(internal::is_blank_or_comment(first, last))
       continue;
     if(tensors.size() == number_of_vertices)
-      internal::throw_count_mismatch(path, line,
-                                     tensors.size() + 1 + internal::count_remaining_tensor_lines(in),
-                                     number_of_vertices, true);
-    tensors.push_back(internal::parse_tensor_line(internal::split_tokens(text), planar, path, line));
+    {
+      std::size_t remaining = 0;
+      while(reader.next(first, last))
+        if(!internal::is_blank_or_comment(first, last))
+          ++remaining;
+      internal::throw_count_mismatch(path, line, tensors.size() + 1 + remaining, number_of_vertices, true);
+    }
+    if(internal::parse_plain_tensor_line(first, last, expected, values))
+      tensors.push_back(internal::checked_tensor(values, planar, path, line));
+    else
+      tensors.push_back(internal::parse_tensor_line(internal::split_tokens(std::string(first, last)),
+                                                    planar, path, line));
     if(line_numbers != nullptr)
       lines.push_back(line);
   }
-  if(in.bad())
+  if(reader.bad())
     throw Bad_input_error(path, line, "read error in the metric file");
   if(tensors.size() != number_of_vertices)
     internal::throw_count_mismatch(path, line, tensors.size(), number_of_vertices, false);
@@ -338,6 +459,87 @@ inline Eigen::Matrix3d parse_uniform_metric_spec(const std::string& spec, bool p
 
 // ------------------------------------------------------------------------------------
 
+namespace internal {
+
+// The face normals around one vertex, for compute_vertex_normal(): what its default
+// map (an std::unordered_map it fills for each call) holds, in a small flat array
+// reused from vertex to vertex.
+template <typename Face, typename Vector>
+struct Local_face_normal_map
+{
+  typedef Face key_type;
+  typedef Vector value_type;
+  typedef const Vector& reference;
+  typedef boost::read_write_property_map_tag category;
+  std::vector<std::pair<Face, Vector> >* normals;
+  friend reference get(const Local_face_normal_map& m, const Face& f)
+  {
+    for(const auto& p : *m.normals)
+      if(p.first == f)
+        return p.second;
+    CGAL_assertion(false);
+    return m.normals->front().second;
+  }
+  friend void put(const Local_face_normal_map& m, const Face& f, const Vector& n)
+  {
+    for(auto& p : *m.normals)
+      if(p.first == f)
+      {
+        p.second = n;
+        return;
+      }
+    m.normals->emplace_back(f, n);
+  }
+};
+
+// The message for the tensor of vertex `i` at `v` if it is not acceptable (see
+// validate_metric_tensors()), else an empty string.  `normals` is scratch space.
+template <typename TriangleMesh, typename Vector>
+std::string metric_tensor_defect(const TriangleMesh& tm,
+                                 typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
+                                 std::size_t i, const Eigen::Matrix3d& M,
+                                 std::vector<std::pair<typename boost::graph_traits<TriangleMesh>::face_descriptor,
+                                                       Vector> >& normals)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  // compute_vertex_normal(v, tm), with the face normals it would compute itself
+  normals.clear();
+  if(halfedge(v, tm) != boost::graph_traits<TriangleMesh>::null_halfedge())
+    for(face_descriptor f : CGAL::faces_around_target(halfedge(v, tm), tm))
+      if(f != boost::graph_traits<TriangleMesh>::null_face())
+        normals.emplace_back(f, Polygon_mesh_processing::compute_face_normal(f, tm));
+  const auto normal = Polygon_mesh_processing::compute_vertex_normal(v, tm,
+                        CGAL::parameters::face_normal_map(Local_face_normal_map<face_descriptor, Vector>{&normals}));
+  Eigen::Vector3d n(CGAL::to_double(normal.x()), CGAL::to_double(normal.y()),
+                    CGAL::to_double(normal.z()));
+  std::string what;
+  if(n.allFinite() && n.norm() > 0.5)
+  {
+    n.normalize();
+    const std::pair<double, double> l = tangent_plane_eigenvalues(M, n);
+    if(!M.allFinite() || !is_positive_definite_2(l, M.norm()))
+      what = "tensor of vertex " + std::to_string(i) + " is not positive definite in the "
+             "tangent plane (eigenvalues " + format_eigenvalues(l)
+             + " in the plane orthogonal to the vertex normal (" + format_number(n.x())
+             + ", " + format_number(n.y()) + ", " + format_number(n.z())
+             + "); the smaller must exceed 1e-12 times the larger)";
+  }
+  else
+  {
+    const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+                                M, Eigen::EigenvaluesOnly).eigenvalues();
+    const double tol = metric_positivity_tolerance * l(2);
+    if(!M.allFinite() || !(l(2) > 0.0 && l(0) >= -tol && l(1) > tol))
+      what = "tensor of vertex " + std::to_string(i) + " (a vertex without a normal) is not "
+             "positive semi-definite of rank at least 2";
+  }
+  return what;
+}
+
+} // namespace internal
+
+// The vertices are checked in parallel (when TBB is there), in blocks; the error names
+// the first bad vertex in index order, whatever the number of threads.
 template <typename TriangleMesh>
 void validate_metric_tensors(const TriangleMesh& tm,
                              const Metric_tensor_vector& tensors,
@@ -345,6 +547,8 @@ void validate_metric_tensors(const TriangleMesh& tm,
                              const std::vector<std::size_t>& line_numbers)
 {
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  typedef typename CGAL::GetGeomTraits<TriangleMesh>::type::Vector_3 Vector;
   const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
   if(tensors.size() != nv)
     throw Bad_input_error(file + ": " + std::to_string(tensors.size()) + " tensors for a mesh of "
@@ -353,40 +557,29 @@ void validate_metric_tensors(const TriangleMesh& tm,
     throw Bad_input_error(file + ": " + std::to_string(line_numbers.size())
                           + " line numbers for " + std::to_string(nv) + " tensors");
   const auto vimap = CGAL::get_initialized_vertex_index_map(tm);
+  std::vector<vertex_descriptor> vertex_of(nv); // in the order of the indices
   for(vertex_descriptor v : vertices(tm))
+    vertex_of[static_cast<std::size_t>(get(vimap, v))] = v;
+  const std::size_t block = 4096, blocks = (nv + block - 1) / block;
+  std::vector<std::size_t> first_bad(blocks, nv);
+  internal::parallel_for_each_index<CGAL::Parallel_if_available_tag>(blocks, [&](std::size_t b)
   {
-    const std::size_t i = static_cast<std::size_t>(get(vimap, v));
-    const Eigen::Matrix3d& M = tensors[i];
-    const auto normal = Polygon_mesh_processing::compute_vertex_normal(v, tm);
-    Eigen::Vector3d n(CGAL::to_double(normal.x()), CGAL::to_double(normal.y()),
-                      CGAL::to_double(normal.z()));
-    std::string what;
-    if(n.allFinite() && n.norm() > 0.5)
-    {
-      n.normalize();
-      const std::pair<double, double> l = internal::tangent_plane_eigenvalues(M, n);
-      if(!M.allFinite() || !internal::is_positive_definite_2(l, M.norm()))
-        what = "tensor of vertex " + std::to_string(i) + " is not positive definite in the "
-               "tangent plane (eigenvalues " + internal::format_eigenvalues(l)
-               + " in the plane orthogonal to the vertex normal (" + internal::format_number(n.x())
-               + ", " + internal::format_number(n.y()) + ", " + internal::format_number(n.z())
-               + "); the smaller must exceed 1e-12 times the larger)";
-    }
-    else
-    {
-      const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
-                                  M, Eigen::EigenvaluesOnly).eigenvalues();
-      const double tol = metric_positivity_tolerance * l(2);
-      if(!M.allFinite() || !(l(2) > 0.0 && l(0) >= -tol && l(1) > tol))
-        what = "tensor of vertex " + std::to_string(i) + " (a vertex without a normal) is not "
-               "positive semi-definite of rank at least 2";
-    }
-    if(what.empty())
-      continue;
-    if(line_numbers.empty() || line_numbers[i] == 0)
-      throw Bad_input_error(file + ": " + what);
-    throw Bad_input_error(file, line_numbers[i], what);
-  }
+    std::vector<std::pair<face_descriptor, Vector> > normals;
+    for(std::size_t i = b * block, end = (std::min)(nv, i + block); i < end; ++i)
+      if(!internal::metric_tensor_defect(tm, vertex_of[i], i, tensors[i], normals).empty())
+      {
+        first_bad[b] = i;
+        return;
+      }
+  }, 1);
+  const std::size_t i = blocks > 0 ? *std::min_element(first_bad.begin(), first_bad.end()) : nv;
+  if(i == nv)
+    return;
+  std::vector<std::pair<face_descriptor, Vector> > normals;
+  const std::string what = internal::metric_tensor_defect(tm, vertex_of[i], i, tensors[i], normals);
+  if(line_numbers.empty() || line_numbers[i] == 0)
+    throw Bad_input_error(file + ": " + what);
+  throw Bad_input_error(file, line_numbers[i], what);
 }
 
 inline Eigen::Matrix3d parse_uniform_metric_spec(const std::string& spec, bool planar)
