@@ -8,6 +8,10 @@
 #include <CGAL/Anisotropic_particle_remeshing/internal/metric_field_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
 
+#include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -17,6 +21,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Random.h>
 #include <CGAL/number_utils.h>
+#include <CGAL/spatial_sort.h>
 #include <CGAL/tags.h>
 
 #include <Eigen/Core>
@@ -123,7 +128,7 @@ struct Hausdorff_options
   /// seed of the random sampling, so that results are reproducible
   unsigned int random_seed = 0;
   /// random points sampled on the faces, and again on the edges, of each mesh, in
-  /// addition to its vertices; 0 means CGAL's default (as many as the mesh has vertices)
+  /// addition to its vertices; 0 means as many as the coarser mesh has vertices
   std::size_t number_of_samples = 0;
 };
 
@@ -504,22 +509,38 @@ inline bool same_topology(const Topology_summary& a, const Topology_summary& b)
 /// returns the two-sided Hausdorff distance between `a` (the output) and `b` (the input)
 /// in percent of the length of the diagonal of the bounding box of `b`.
 ///
-/// Uses `PMP::approximate_symmetric_Hausdorff_distance()` (random uniform sampling of
-/// vertices, edges and faces, then exact closest points in an AABB tree) with a fixed
-/// seed, so the result is reproducible and a lower bound of the true distance.  \cgal 5.5
-/// uses the seed only to choose the sampled faces and draws the points inside the faces
-/// and edges from `CGAL::get_default_random()`: this function reseeds that (thread-local)
-/// generator with the same seed first, without which the distance depended on what had
-/// used the generator before (cyclide, 2,000 vertices: 0.1027 to 0.1088 % from run to
-/// run, and different on every call in one process).
+/// Samples each mesh as `PMP::approximate_symmetric_Hausdorff_distance()` does (its
+/// vertices, and random uniform points on its faces and on its edges, from
+/// `PMP::sample_triangle_mesh()`) with a fixed seed, then takes the largest exact distance
+/// from a sample of one mesh to the other (closest points in an AABB tree): the result is
+/// reproducible and a lower bound of the true distance.  \cgal 5.5 uses the seed only to
+/// choose the sampled faces and draws the points inside the faces and edges from
+/// `CGAL::get_default_random()`: this function reseeds that (thread-local) generator with
+/// the same seed first, without which the distance depended on what had used the
+/// generator before (cyclide, 2,000 vertices: 0.1027 to 0.1088 % from run to run, and
+/// different on every call in one process).
+///
+/// How many points: `options.number_of_samples` on the faces and again on the edges of
+/// each mesh; 0 (the default) means as many as the coarser of the two meshes has
+/// vertices, on each mesh.  The distance between two triangulations of a surface varies
+/// at the scale of the larger triangles, and every vertex of the finer one is a sample
+/// anyway, so sampling the finer mesh more densely only repeats the same distances:
+/// against CGAL's default (as many points as each mesh has vertices), the 129,600-vertex
+/// cyclide remeshed to 8,000 vertices takes 170,000 queries instead of 414,000, for the
+/// same distance here.  Samples are given as counts, never as a density per area unit,
+/// whose Monte-Carlo default 2 / (shortest edge)^2 explodes on one tiny edge.
+///
+/// The queries run in fixed blocks of spatially sorted samples, each block starting from
+/// the closest point of its first sample (found in a chain from block to block) and
+/// following its samples with the previous answer as the hint, in parallel over the
+/// blocks with `Parallel_tag`; the blocks do not depend on the number of threads, nor
+/// does the result.
 /// `PMP::bounded_error_symmetric_Hausdorff_distance()` was measured too slow to be the
 /// default: on a 40,962-vertex icosphere against an 8,066-vertex UV sphere it took 5 s
 /// with an error bound of 1e-3 of the diagonal (and returned the bound, 0.1 %, not the
-/// 0.017 % distance) and 48 s with 1e-4, against 0.7 s here (default sampling, sequential
-/// or parallel alike on two busy cores; 3 s with 200,000 samples) for the same 0.0173 %.
-/// The paper's distances are about 1e-3 % (Table 3), far below any affordable bound.  Samples
-/// are given as counts (CGAL's default: as many as vertices), never as a density per
-/// area unit, whose Monte-Carlo default 2 / (shortest edge)^2 explodes on one tiny edge.
+/// 0.017 % distance) and 48 s with 1e-4, against 0.7 s for the sampling of CGAL's
+/// default.  The paper's distances are about 1e-3 % (Table 3), far below any affordable
+/// bound.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
 ///         `CGAL::Parallel_if_available_tag` (the distance queries run in parallel)
@@ -532,21 +553,76 @@ inline bool same_topology(const Topology_summary& a, const Topology_summary& b)
 ///         that diagonal is 0)
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename TriangleMesh>
 double hausdorff_percent_bbox_diagonal(const TriangleMesh& a, const TriangleMesh& b,
-                                       const Hausdorff_options& options = Hausdorff_options())
+                                       const Hausdorff_options& options = Hausdorff_options());
+
+namespace internal {
+
+// The largest distance from `samples` to `tm` (see hausdorff_percent_bbox_diagonal()).
+template <typename ConcurrencyTag, typename TriangleMesh, typename Point>
+double max_distance_in_blocks(std::vector<Point>& samples, const TriangleMesh& tm)
+{
+  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type Vpm;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, Vpm> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive> > Tree;
+  if(samples.empty())
+    return 0.;
+  CGAL::spatial_sort(samples.begin(), samples.end());
+  Tree tree(faces(tm).first, faces(tm).second, tm, get(CGAL::vertex_point, tm));
+  tree.do_not_accelerate_distance_queries();
+  tree.build();
+  // the closest points of the first samples of the blocks, in a chain along the sort
+  const std::size_t block = 2048, blocks = (samples.size() + block - 1) / block;
+  std::vector<Point> first_hint(blocks);
+  Point hint = get(CGAL::vertex_point, tm, *vertices(tm).first);
+  for(std::size_t k = 0; k < blocks; ++k)
+    first_hint[k] = hint = tree.closest_point(samples[k * block], hint);
+  std::vector<double> largest(blocks, 0.);
+  parallel_for_each_index<ConcurrencyTag>(blocks, [&](std::size_t k)
+  {
+    const std::size_t begin = k * block, end = (std::min)(samples.size(), begin + block);
+    Point hint = first_hint[k];
+    double d = 0.;
+    for(std::size_t i = begin; i < end; ++i)
+    {
+      hint = tree.closest_point(samples[i], hint);
+      d = (std::max)(d, CGAL::to_double(CGAL::squared_distance(hint, samples[i])));
+    }
+    largest[k] = d;
+  }, 1);
+  return std::sqrt(*std::max_element(largest.begin(), largest.end()));
+}
+
+} // namespace internal
+
+template <typename ConcurrencyTag, typename TriangleMesh>
+double hausdorff_percent_bbox_diagonal(const TriangleMesh& a, const TriangleMesh& b,
+                                       const Hausdorff_options& options)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef typename boost::property_traits<typename boost::property_map<
+            TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type Point;
   const CGAL::Bbox_3 box = PMP::bbox(b);
   const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin())
                                   + CGAL::square(box.ymax() - box.ymin())
                                   + CGAL::square(box.zmax() - box.zmin()));
   if(!(diagonal > 0.))
     return 0.;
-  CGAL::get_default_random() = CGAL::Random(options.random_seed);
+  const std::size_t n = options.number_of_samples != 0
+                          ? options.number_of_samples
+                          : static_cast<std::size_t>((std::min)(num_vertices(a), num_vertices(b)));
   const auto np = CGAL::parameters::random_seed(options.random_seed)
-                    .number_of_points_on_faces(options.number_of_samples)
-                    .number_of_points_on_edges(options.number_of_samples);
-  const double d = PMP::approximate_symmetric_Hausdorff_distance<ConcurrencyTag>(a, b, np, np);
-  return 100. * d / diagonal;
+                    .number_of_points_on_faces(n)
+                    .number_of_points_on_edges(n);
+  // the calls to the generator in the order of PMP::approximate_symmetric_Hausdorff_distance()
+  CGAL::get_default_random() = CGAL::Random(options.random_seed);
+  std::vector<Point> samples;
+  PMP::sample_triangle_mesh(a, std::back_inserter(samples), np);
+  const double d_ab = internal::max_distance_in_blocks<ConcurrencyTag>(samples, b);
+  samples.clear();
+  PMP::sample_triangle_mesh(b, std::back_inserter(samples), np);
+  const double d_ba = internal::max_distance_in_blocks<ConcurrencyTag>(samples, a);
+  return 100. * (std::max)(d_ab, d_ba) / diagonal;
 }
 
 } // namespace Anisotropic_particle_remeshing
