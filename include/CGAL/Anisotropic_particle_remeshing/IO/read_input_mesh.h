@@ -18,7 +18,10 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/internal/helpers.h>
+#include <CGAL/use.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -975,14 +978,169 @@ bool is_clean_triangle_soup(const std::vector<Point>& points, const PolygonRange
   return true;
 }
 
-// Builds `tm` from a clean soup (is_clean_triangle_soup()) as the repair path would: the
-// repairs leave such a soup unchanged.  The file order is the mesh order.
+// CGAL::Euler::add_face() for a triangle, the same operations in the same order (so the
+// same mesh, down to the halfedge indices and the halfedge of each vertex), without the
+// three vectors it allocates on each call.  Returns false where add_face() returns the
+// null face.
+template <typename Graph>
+bool add_triangle(const std::array<typename boost::graph_traits<Graph>::vertex_descriptor, 3>& vertices,
+                  Graph& g)
+{
+  typedef typename boost::graph_traits<Graph>::vertex_descriptor   vertex_descriptor;
+  typedef typename boost::graph_traits<Graph>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<Graph>::face_descriptor     face_descriptor;
+  typedef typename boost::graph_traits<Graph>::edge_descriptor     edge_descriptor;
+  const unsigned int n = 3;
+  if(vertices[0] == vertices[1] || vertices[1] == vertices[2] || vertices[2] == vertices[0])
+    return false;
+  std::array<halfedge_descriptor, 3> halfedges;
+  std::array<bool, 3> is_new;
+  for(unsigned int i = 0, ii = 1; i < n; ++i, ++ii, ii %= n)
+  {
+    if(!CGAL::internal::is_isolated(vertices[i], g) && !is_border(vertices[i], g))
+      return false;
+    std::pair<halfedge_descriptor, bool> he = halfedge(vertices[i], vertices[ii], g);
+    halfedges[i] = he.first;
+    is_new[i] = !(he.second);
+    if(!is_new[i] && !is_border(halfedges[i], g))
+      return false;
+  }
+  halfedge_descriptor inner_next, inner_prev, outer_next, outer_prev, border_next, border_prev,
+                      patch_start, patch_end;
+  typedef std::pair<halfedge_descriptor, halfedge_descriptor> NextCacheEntry;
+  std::array<NextCacheEntry, 18> next_cache; // at most 3 n (relinks) + 3 n (links) entries
+  std::size_t cached = 0;
+  // re-link patches if necessary
+  for(unsigned int i = 0, ii = 1; i < n; ++i, ++ii, ii %= n)
+  {
+    if(!is_new[i] && !is_new[ii])
+    {
+      inner_prev = halfedges[i];
+      inner_next = halfedges[ii];
+      if(next(inner_prev, g) != inner_next)
+      {
+        outer_prev = opposite(inner_next, g);
+        outer_next = opposite(inner_prev, g);
+        border_prev = outer_prev;
+        do
+          border_prev = opposite(next(border_prev, g), g);
+        while(!is_border(border_prev, g) || border_prev == inner_prev);
+        border_next = next(border_prev, g);
+        if(border_next == inner_next)
+          return false;
+        patch_start = next(inner_prev, g);
+        patch_end = prev(inner_next, g);
+        next_cache[cached++] = NextCacheEntry(border_prev, patch_start);
+        next_cache[cached++] = NextCacheEntry(patch_end, border_next);
+        next_cache[cached++] = NextCacheEntry(inner_prev, inner_next);
+      }
+    }
+  }
+  // create missing edges
+  for(unsigned int i = 0, ii = 1; i < n; ++i, ++ii, ii %= n)
+    if(is_new[i])
+    {
+      edge_descriptor ne = CGAL::Euler::add_edge(vertices[i], vertices[ii], g);
+      halfedges[i] = halfedge(ne, g);
+      set_face(opposite(halfedges[i], g), boost::graph_traits<Graph>::null_face(), g);
+    }
+  // create the face
+  face_descriptor f = add_face(g);
+  set_halfedge(f, halfedges[n - 1], g);
+  // setup halfedges
+  for(unsigned int i = 0, ii = 1; i < n; ++i, ++ii, ii %= n)
+  {
+    vertex_descriptor v = vertices[ii];
+    inner_prev = halfedges[i];
+    inner_next = halfedges[ii];
+    unsigned int id = 0;
+    if(is_new[i]) id |= 1;
+    if(is_new[ii]) id |= 2;
+    if(id)
+    {
+      outer_prev = opposite(inner_next, g);
+      outer_next = opposite(inner_prev, g);
+      switch(id)
+      {
+      case 1: // prev is new, next is old
+        border_prev = prev(inner_next, g);
+        next_cache[cached++] = NextCacheEntry(border_prev, outer_next);
+        set_halfedge(v, border_prev, g);
+        break;
+      case 2: // next is new, prev is old
+        border_next = next(inner_prev, g);
+        next_cache[cached++] = NextCacheEntry(outer_prev, border_next);
+        set_halfedge(v, outer_prev, g);
+        break;
+      case 3: // both are new
+        {
+          halfedge_descriptor hv = halfedge(v, g);
+          if(hv != boost::graph_traits<Graph>::null_halfedge() && !is_border(hv, g))
+          {
+            for(halfedge_descriptor h_around_v : halfedges_around_target(hv, g))
+              if(is_border(h_around_v, g))
+              {
+                hv = h_around_v;
+                break;
+              }
+            if(!is_border(hv, g))
+              hv = boost::graph_traits<Graph>::null_halfedge();
+          }
+          if(hv == boost::graph_traits<Graph>::null_halfedge())
+          {
+            set_halfedge(v, outer_prev, g);
+            next_cache[cached++] = NextCacheEntry(outer_prev, outer_next);
+          }
+          else
+          {
+            border_prev = hv;
+            border_next = next(border_prev, g);
+            next_cache[cached++] = NextCacheEntry(border_prev, outer_next);
+            next_cache[cached++] = NextCacheEntry(outer_prev, border_next);
+          }
+          break;
+        }
+      }
+      // set inner link
+      next_cache[cached++] = NextCacheEntry(inner_prev, inner_next);
+    }
+    set_face(halfedges[i], f, g);
+  }
+  for(std::size_t k = 0; k < cached; ++k)
+    set_next(next_cache[k].first, next_cache[k].second, g);
+  for(unsigned int i = 0; i < n; ++i)
+    CGAL::internal::adjust_incoming_halfedge(vertices[i], g);
+  return true;
+}
+
+// Builds `tm` from a clean soup (is_clean_triangle_soup()) as the repair path would (the
+// repairs leave such a soup unchanged): polygon_soup_to_polygon_mesh(), whose loop of
+// add_vertex() and Euler::add_face() this is, with add_triangle().  The file order is the
+// mesh order.
 template <typename TriangleMesh, typename Point, typename PolygonRange>
 void build_clean_mesh(const std::vector<Point>& points, const PolygonRange& polygons,
                       TriangleMesh& tm, Input_vertex_origin* origin)
 {
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::vertices_size_type vertices_size_type;
+  typedef typename boost::graph_traits<TriangleMesh>::edges_size_type edges_size_type;
+  typedef typename boost::graph_traits<TriangleMesh>::faces_size_type faces_size_type;
   CGAL::clear(tm);
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tm);
+  reserve(tm, static_cast<vertices_size_type>(points.size()), static_cast<edges_size_type>(2 * polygons.size()),
+          static_cast<faces_size_type>(polygons.size()));
+  const auto vpm = get(CGAL::vertex_point, tm);
+  std::vector<vertex_descriptor> vertex_of(points.size());
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    vertex_of[i] = add_vertex(tm);
+    put(vpm, vertex_of[i], points[i]);
+  }
+  for(const auto& t : polygons)
+  {
+    const bool added = add_triangle<TriangleMesh>({{vertex_of[t[0]], vertex_of[t[1]], vertex_of[t[2]]}}, tm);
+    CGAL_assertion(added); // the soup is clean
+    CGAL_USE(added);
+  }
   if(origin != nullptr)
   {
     origin->number_of_file_vertices = points.size();
