@@ -121,7 +121,7 @@ int main(int argc, char* argv[])
     if(builtin)
     {
       // the built-in cyclide, measured: G_avg 0.945, theta_min 40.3 (in 6D), Hausdorff
-      // distance 0.102 % of the diagonal against 0.145 % for the isotropic mesh
+      // distance 0.109 % of the diagonal against 0.148 % for the isotropic mesh
       auto check = [&ok](bool condition, const char* what)
       { if(!condition) { std::cerr << "Check failed: " << what << std::endl; ok = false; } };
       check(num_vertices(output) == n, "exactly the requested vertex count");
