@@ -18,12 +18,16 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/internal/helpers.h>
+#include <CGAL/use.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -33,8 +37,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -163,7 +169,14 @@ Metric_tensor_vector read_metric_file_for_mesh(const std::string& path,
                                           : static_cast<std::size_t>(num_vertices(tm));
   std::vector<std::size_t> lines;
   Metric_tensor_vector tensors = read_metric_file(path, n, planar, &lines);
+  bool identity = true; // file order = mesh order: nothing to reorder
   if(origin != nullptr)
+  {
+    identity = origin->file_vertex.size() == n;
+    for(std::size_t i = 0; identity && i < n; ++i)
+      identity = origin->file_vertex[i] == i;
+  }
+  if(!identity)
   {
     tensors = to_mesh_vertex_order(tensors, *origin);
     lines = to_mesh_vertex_order(lines, *origin);
@@ -712,6 +725,436 @@ void check_final_mesh(const std::string& path, const TriangleMesh& tm)
                           + " left after the repairs");
 }
 
+
+// ---- The fast path: inputs that need no repair ---------------------------------------
+//
+// Most inputs are clean: no duplicate point, no degenerate or duplicate face, a manifold
+// and consistently oriented triangle mesh.  For them every repair step above changes
+// nothing, so the mesh they give is polygon_soup_to_polygon_mesh() of the file's soup
+// and the file order is the mesh order.  is_clean_triangle_soup() recognizes them in
+// linear time (a hash table for the points, counting sort of the corners by vertex),
+// and read_input_mesh() then skips the repairs, whose sorting, maps and sets dominated
+// the load.  Anything else takes the repair path, unchanged.
+
+// the white space of std::isspace() in the C locale
+inline bool is_blank_char(char c)
+{
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
+
+// Reads a text OFF file of triangles in the plain layout CGAL writes: the line "OFF", a
+// line with the three counts, then one vertex (three finite numbers) or triangle ("3 i j
+// k") per line, with blank lines and '#' comments where CGAL's reader skips them.  Values
+// are parsed with std::from_chars, correctly rounded like the sscanf() of CGAL's reader,
+// so the points are the same.  Returns false, leaving the decision to CGAL's reader (and
+// its messages to diagnose_text_off()), on anything else: other headers, other counts of
+// values, signs '+', numbers out of range, polygons, colors, a truncated file.  The file
+// goes through a Line_reader: no copy of it in memory.
+template <typename Point, typename Index>
+bool read_plain_off_triangles(const std::string& path, std::vector<Point>& points,
+                              std::vector<std::array<Index, 3> >& triangles)
+{
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  if(!in)
+    return false;
+  Line_reader reader(in);
+  const char* first = nullptr;
+  const char* last = nullptr;
+  auto skip_blanks = [](const char* s, const char* e) {
+    while(s < e && is_blank_char(*s)) ++s;
+    return s;
+  };
+  auto trim = [&]() {
+    first = skip_blanks(first, last);
+    while(last > first && is_blank_char(last[-1])) --last;
+  };
+  // the header: "OFF" alone on the first line, the counts alone on the second
+  if(!reader.next(first, last))
+    return false;
+  trim();
+  if(last - first != 3 || std::memcmp(first, "OFF", 3) != 0 || !reader.next(first, last))
+    return false;
+  unsigned long long counts[3] = {0, 0, 0};
+  for(unsigned long long& c : counts)
+  {
+    first = skip_blanks(first, last);
+    const std::from_chars_result r = std::from_chars(first, last, c);
+    if(r.ec != std::errc() || (r.ptr != last && !is_blank_char(*r.ptr)))
+      return false;
+    first = r.ptr;
+  }
+  if(skip_blanks(first, last) != last || counts[0] > 0x7fffffffull || counts[1] > 0x7fffffffull
+     || counts[0] > std::numeric_limits<Index>::max())
+    return false; // CGAL reads the counts as int
+  const std::size_t nv = static_cast<std::size_t>(counts[0]), nf = static_cast<std::size_t>(counts[1]);
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if(ec || 5.0 * double(nv) + 2.0 * double(nf) > double(size))
+    return false;
+  // the line of the next element: blank lines and '#' lines skipped (CGAL's
+  // skip_comment_OFF()), its comment cut
+  auto next_element = [&]() {
+    do
+    {
+      if(!reader.next(first, last))
+        return false;
+      first = skip_blanks(first, last);
+    }
+    while(first == last || *first == '#');
+    const void* hash = std::memchr(first, '#', static_cast<std::size_t>(last - first));
+    if(hash != nullptr)
+      last = static_cast<const char*>(hash);
+    return true;
+  };
+  points.clear();
+  points.reserve(nv);
+  triangles.clear();
+  triangles.reserve(nf);
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    if(!next_element())
+      return false;
+    double x[3];
+    for(double& c : x)
+    {
+      first = skip_blanks(first, last);
+      const std::from_chars_result r = std::from_chars(first, last, c, std::chars_format::general);
+      if(r.ec != std::errc() || !std::isfinite(c) || (r.ptr != last && !is_blank_char(*r.ptr)))
+        return false;
+      first = r.ptr;
+    }
+    if(skip_blanks(first, last) != last)
+      return false;
+    points.emplace_back(x[0], x[1], x[2]);
+  }
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    if(!next_element())
+      return false;
+    unsigned long long k[4];
+    for(unsigned long long& c : k)
+    {
+      first = skip_blanks(first, last);
+      const std::from_chars_result r = std::from_chars(first, last, c);
+      if(r.ec != std::errc() || (r.ptr != last && !is_blank_char(*r.ptr)))
+        return false;
+      first = r.ptr;
+    }
+    if(skip_blanks(first, last) != last || k[0] != 3 || k[1] >= nv || k[2] >= nv || k[3] >= nv)
+      return false;
+    triangles.push_back({{static_cast<Index>(k[1]), static_cast<Index>(k[2]), static_cast<Index>(k[3])}});
+  }
+  return !reader.bad();
+}
+
+// true if the points are pairwise distinct (as Less_xyz_3 compares them: 0 equals -0)
+template <typename Point>
+bool has_distinct_points(const std::vector<Point>& points)
+{
+  auto bits = [](double x) {
+    if(x == 0.0)
+      x = 0.0; // -0 hashes as 0
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  std::size_t size = 16;
+  while(size < 2 * points.size())
+    size *= 2;
+  std::vector<std::uint32_t> table(size, 0); // point index + 1, 0: empty
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Point& q = points[i];
+    std::uint64_t hash = bits(q.x()) * 0x9E3779B97F4A7C15ull;
+    hash = (hash ^ (hash >> 29) ^ bits(q.y())) * 0xBF58476D1CE4E5B9ull;
+    hash = (hash ^ (hash >> 32) ^ bits(q.z())) * 0x94D049BB133111EBull;
+    hash ^= hash >> 31;
+    for(std::size_t slot = static_cast<std::size_t>(hash) & (size - 1);; slot = (slot + 1) & (size - 1))
+    {
+      if(table[slot] == 0)
+      {
+        table[slot] = static_cast<std::uint32_t>(i + 1);
+        break;
+      }
+      const Point& o = points[table[slot] - 1];
+      if(o.x() == q.x() && o.y() == q.y() && o.z() == q.z())
+        return false;
+    }
+  }
+  return true;
+}
+
+// true if the soup is a non-empty set of triangles that every repair step of
+// read_input_mesh() leaves as it is: distinct points, each used by a triangle; three
+// distinct corners per triangle, none of zero area (collinear, exactly); no two
+// triangles on the same three points; each directed edge in at most one triangle (so
+// the orientations agree and no edge has more than two triangles); and the triangles
+// around each vertex form a single fan or umbrella (manifold).  Linear time but for the
+// sort of the few corners of each vertex.
+template <typename Point, typename PolygonRange>
+bool is_clean_triangle_soup(const std::vector<Point>& points, const PolygonRange& polygons)
+{
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  const std::size_t nv = points.size(), nf = polygons.size();
+  if(nf == 0 || nv == 0 || nf > 0x3fffffffull)
+    return false;
+  std::vector<std::uint32_t> offset(nv + 1, 0); // corners of vertex v: [offset[v], offset[v+1])
+  const typename Kernel::Collinear_3 collinear = Kernel().collinear_3_object();
+  for(const auto& t : polygons)
+  {
+    if(t.size() != 3)
+      return false;
+    const std::size_t a = t[0], b = t[1], c = t[2];
+    if(a >= nv || b >= nv || c >= nv || a == b || b == c || c == a
+       || collinear(points[a], points[b], points[c]))
+      return false;
+    ++offset[a + 1];
+    ++offset[b + 1];
+    ++offset[c + 1];
+  }
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    if(offset[v + 1] == 0)
+      return false; // a point used by no face
+    offset[v + 1] += offset[v];
+  }
+  if(!has_distinct_points(points))
+    return false;
+  // the corners of each vertex, as 3 f + k for corner k of triangle f
+  std::vector<std::uint32_t> corners(3 * nf);
+  for(std::size_t f = 0; f < nf; ++f)
+    for(std::size_t k = 0; k < 3; ++k)
+      corners[offset[polygons[f][k]]++] = static_cast<std::uint32_t>(3 * f + k);
+  for(std::size_t v = nv; v > 0; --v) // offset[v] moved to the end of v's corners: back
+    offset[v] = offset[v - 1];
+  offset[0] = 0;
+  // around each vertex v: the previous and the next vertex of each of its triangles
+  struct Corner { std::uint32_t prev, next; };
+  std::vector<Corner> by_next, by_prev;
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    by_next.clear();
+    for(std::uint32_t i = offset[v]; i < offset[v + 1]; ++i)
+    {
+      const auto& t = polygons[corners[i] / 3];
+      const std::uint32_t k = corners[i] % 3;
+      by_next.push_back(Corner{static_cast<std::uint32_t>(t[(k + 2) % 3]), static_cast<std::uint32_t>(t[(k + 1) % 3])});
+    }
+    const std::size_t d = by_next.size();
+    const Corner* const c = by_next.data();
+    const Corner* const c_end = c + d;
+    std::sort(by_next.begin(), by_next.end(), [](const Corner& x, const Corner& y) { return x.next < y.next; });
+    for(std::size_t i = 1; i < d; ++i)
+      if(c[i].next == c[i - 1].next)
+        return false; // the edge v -> next in two triangles
+    by_prev.assign(c, c_end);
+    std::sort(by_prev.begin(), by_prev.end(), [](const Corner& x, const Corner& y) { return x.prev < y.prev; });
+    // the corner after x around v: the triangle on the other side of the edge (v, x.next)
+    auto successor = [&](const Corner& x) -> const Corner* {
+      const auto it = std::lower_bound(by_prev.begin(), by_prev.end(), x.next,
+                                       [](const Corner& y, std::uint32_t n) { return y.prev < n; });
+      return it != by_prev.end() && it->prev == x.next ? &*it : nullptr;
+    };
+    auto has_predecessor = [&](const Corner& x) {
+      const Corner* it = std::lower_bound(c, c_end, x.prev,
+                                          [](const Corner& y, std::uint32_t p) { return y.next < p; });
+      return it != c_end && it->next == x.prev;
+    };
+    const Corner* start = by_prev.data();
+    for(const Corner& x : by_prev)
+    {
+      const Corner* s = successor(x);
+      if(s != nullptr && s->next == x.prev)
+        return false; // the same triangle twice, in opposite orientations
+      if(!has_predecessor(x))
+        start = &x; // the first triangle of a fan
+    }
+    std::size_t visited = 1;
+    for(const Corner* x = successor(*start); x != nullptr && x != start && visited <= d; x = successor(*x))
+      ++visited;
+    if(visited != d)
+      return false; // several fans or umbrellas: a non-manifold vertex
+  }
+  return true;
+}
+
+// CGAL::Euler::add_face() for a triangle, the same operations in the same order (so the
+// same mesh, down to the halfedge indices and the halfedge of each vertex), without the
+// three vectors it allocates on each call.  Returns false where add_face() returns the
+// null face.
+template <typename Graph>
+bool add_triangle(const std::array<typename boost::graph_traits<Graph>::vertex_descriptor, 3>& vertices,
+                  Graph& g)
+{
+  typedef typename boost::graph_traits<Graph>::vertex_descriptor   vertex_descriptor;
+  typedef typename boost::graph_traits<Graph>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<Graph>::face_descriptor     face_descriptor;
+  typedef typename boost::graph_traits<Graph>::edge_descriptor     edge_descriptor;
+  const unsigned int n = 3;
+  if(vertices[0] == vertices[1] || vertices[1] == vertices[2] || vertices[2] == vertices[0])
+    return false;
+  std::array<halfedge_descriptor, 3> halfedges;
+  std::array<bool, 3> is_new;
+  for(unsigned int i = 0, ii = 1; i < n; ++i, ++ii, ii %= n)
+  {
+    if(!CGAL::internal::is_isolated(vertices[i], g) && !is_border(vertices[i], g))
+      return false;
+    std::pair<halfedge_descriptor, bool> he = halfedge(vertices[i], vertices[ii], g);
+    halfedges[i] = he.first;
+    is_new[i] = !(he.second);
+    if(!is_new[i] && !is_border(halfedges[i], g))
+      return false;
+  }
+  halfedge_descriptor inner_next, inner_prev, outer_next, outer_prev, border_next, border_prev,
+                      patch_start, patch_end;
+  typedef std::pair<halfedge_descriptor, halfedge_descriptor> NextCacheEntry;
+  std::array<NextCacheEntry, 18> next_cache; // at most 3 n (relinks) + 3 n (links) entries
+  std::size_t cached = 0;
+  // re-link patches if necessary
+  for(unsigned int i = 0, ii = 1; i < n; ++i, ++ii, ii %= n)
+  {
+    if(!is_new[i] && !is_new[ii])
+    {
+      inner_prev = halfedges[i];
+      inner_next = halfedges[ii];
+      if(next(inner_prev, g) != inner_next)
+      {
+        outer_prev = opposite(inner_next, g);
+        outer_next = opposite(inner_prev, g);
+        border_prev = outer_prev;
+        do
+          border_prev = opposite(next(border_prev, g), g);
+        while(!is_border(border_prev, g) || border_prev == inner_prev);
+        border_next = next(border_prev, g);
+        if(border_next == inner_next)
+          return false;
+        patch_start = next(inner_prev, g);
+        patch_end = prev(inner_next, g);
+        next_cache[cached++] = NextCacheEntry(border_prev, patch_start);
+        next_cache[cached++] = NextCacheEntry(patch_end, border_next);
+        next_cache[cached++] = NextCacheEntry(inner_prev, inner_next);
+      }
+    }
+  }
+  // create missing edges
+  for(unsigned int i = 0, ii = 1; i < n; ++i, ++ii, ii %= n)
+    if(is_new[i])
+    {
+      edge_descriptor ne = CGAL::Euler::add_edge(vertices[i], vertices[ii], g);
+      halfedges[i] = halfedge(ne, g);
+      set_face(opposite(halfedges[i], g), boost::graph_traits<Graph>::null_face(), g);
+    }
+  // create the face
+  face_descriptor f = add_face(g);
+  set_halfedge(f, halfedges[n - 1], g);
+  // setup halfedges
+  for(unsigned int i = 0, ii = 1; i < n; ++i, ++ii, ii %= n)
+  {
+    vertex_descriptor v = vertices[ii];
+    inner_prev = halfedges[i];
+    inner_next = halfedges[ii];
+    unsigned int id = 0;
+    if(is_new[i]) id |= 1;
+    if(is_new[ii]) id |= 2;
+    if(id)
+    {
+      outer_prev = opposite(inner_next, g);
+      outer_next = opposite(inner_prev, g);
+      switch(id)
+      {
+      case 1: // prev is new, next is old
+        border_prev = prev(inner_next, g);
+        next_cache[cached++] = NextCacheEntry(border_prev, outer_next);
+        set_halfedge(v, border_prev, g);
+        break;
+      case 2: // next is new, prev is old
+        border_next = next(inner_prev, g);
+        next_cache[cached++] = NextCacheEntry(outer_prev, border_next);
+        set_halfedge(v, outer_prev, g);
+        break;
+      case 3: // both are new
+        {
+          halfedge_descriptor hv = halfedge(v, g);
+          if(hv != boost::graph_traits<Graph>::null_halfedge() && !is_border(hv, g))
+          {
+            for(halfedge_descriptor h_around_v : halfedges_around_target(hv, g))
+              if(is_border(h_around_v, g))
+              {
+                hv = h_around_v;
+                break;
+              }
+            if(!is_border(hv, g))
+              hv = boost::graph_traits<Graph>::null_halfedge();
+          }
+          if(hv == boost::graph_traits<Graph>::null_halfedge())
+          {
+            set_halfedge(v, outer_prev, g);
+            next_cache[cached++] = NextCacheEntry(outer_prev, outer_next);
+          }
+          else
+          {
+            border_prev = hv;
+            border_next = next(border_prev, g);
+            next_cache[cached++] = NextCacheEntry(border_prev, outer_next);
+            next_cache[cached++] = NextCacheEntry(outer_prev, border_next);
+          }
+          break;
+        }
+      }
+      // set inner link
+      next_cache[cached++] = NextCacheEntry(inner_prev, inner_next);
+    }
+    set_face(halfedges[i], f, g);
+  }
+  for(std::size_t k = 0; k < cached; ++k)
+    set_next(next_cache[k].first, next_cache[k].second, g);
+  for(unsigned int i = 0; i < n; ++i)
+    CGAL::internal::adjust_incoming_halfedge(vertices[i], g);
+  return true;
+}
+
+// Builds `tm` from a clean soup (is_clean_triangle_soup()) as the repair path would (the
+// repairs leave such a soup unchanged): polygon_soup_to_polygon_mesh(), whose loop of
+// add_vertex() and Euler::add_face() this is, with add_triangle().  The file order is the
+// mesh order.
+template <typename TriangleMesh, typename Point, typename PolygonRange>
+void build_clean_mesh(const std::vector<Point>& points, const PolygonRange& polygons,
+                      TriangleMesh& tm, Input_vertex_origin* origin)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::vertices_size_type vertices_size_type;
+  typedef typename boost::graph_traits<TriangleMesh>::edges_size_type edges_size_type;
+  typedef typename boost::graph_traits<TriangleMesh>::faces_size_type faces_size_type;
+  CGAL::clear(tm);
+  reserve(tm, static_cast<vertices_size_type>(points.size()), static_cast<edges_size_type>(2 * polygons.size()),
+          static_cast<faces_size_type>(polygons.size()));
+  const auto vpm = get(CGAL::vertex_point, tm);
+  std::vector<vertex_descriptor> vertex_of(points.size());
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    vertex_of[i] = add_vertex(tm);
+    put(vpm, vertex_of[i], points[i]);
+  }
+  for(const auto& t : polygons)
+  {
+    const bool added = add_triangle<TriangleMesh>({{vertex_of[t[0]], vertex_of[t[1]], vertex_of[t[2]]}}, tm);
+    CGAL_assertion(added); // the soup is clean
+    CGAL_USE(added);
+  }
+  if(origin != nullptr)
+  {
+    origin->number_of_file_vertices = points.size();
+    origin->file_vertex.resize(points.size());
+    for(std::size_t i = 0; i < points.size(); ++i)
+      origin->file_vertex[i] = i;
+  }
+}
+
+// the fast path handles points of double coordinates (hashing their bits)
+template <typename Point>
+struct Has_double_coordinates
+  : std::is_same<typename CGAL::Kernel_traits<Point>::Kernel::FT, double> {};
+
 } // namespace internal
 
 template <typename TriangleMesh>
@@ -734,8 +1177,31 @@ void read_input_mesh(const std::string& path,
 
   std::vector<Point> points;
   std::vector<std::vector<std::size_t> > polygons;
+  if constexpr(internal::Has_double_coordinates<Point>::value)
+  {
+    if(ext == "off")
+    { // a plain text OFF file of a clean mesh: read, checked and built in linear time
+      internal::check_off_header_against_file_size(path);
+      std::vector<std::array<std::uint32_t, 3> > triangles;
+      if(internal::read_plain_off_triangles(path, points, triangles)
+         && internal::is_clean_triangle_soup(points, triangles))
+      {
+        internal::build_clean_mesh(points, triangles, tm, origin);
+        return;
+      }
+      points.clear();
+    }
+  }
   internal::read_soup(path, ext, points, polygons);
   internal::check_soup(path, ext, points, polygons);
+  if constexpr(internal::Has_double_coordinates<Point>::value)
+  {
+    if(internal::is_clean_triangle_soup(points, polygons))
+    { // any format: a clean soup needs no repair
+      internal::build_clean_mesh(points, polygons, tm, origin);
+      return;
+    }
+  }
   const std::size_t file_vertices = points.size(), file_polygons = polygons.size();
   const std::vector<Point> file_points = points;
   const internal::File_vertex_lookup<Point> file_vertex(file_points);
