@@ -11,7 +11,7 @@
 # output's edges, largest distance from an input corner to an output vertex, in % of the
 # bounding-box diagonal; output area over input area), the quality in the metric (Sec. 4.5),
 # the Hausdorff distance, the time of the remeshing, and the same run without features
-# (--no-features: the paper's method) for its time and conformity.
+# (without --features: the paper's method, the program's default) for its time and conformity.
 set -euo pipefail
 PROGRAM="$(realpath "${1:?usage: run_features.sh PROGRAM [OUT_DIR]}")"
 OUT="${2:-$(mktemp -d)}"
@@ -27,13 +27,13 @@ if [ -z "$DATA" ] && [ -f /usr/share/doc/libcgal-dev/data.tar.gz ]; then
   [ -f "$OUT/data/meshes/fandisk.off" ] && DATA="$OUT/data/meshes"
 fi
 
-row() {   # name input n metric [extra options...]
+row() {   # name input n metric [extra options of the run with features...]
   local name="$1" input="$2" n="$3" metric="$4"; shift 4
   local r="$OUT/$name.json" r0="$OUT/${name}_nofeatures.json"
-  "$PROGRAM" "$input" -n "$n" --metric "$metric" -o "$OUT/$name.off" --report "$r" --quiet "$@" \
+  "$PROGRAM" "$input" -n "$n" --metric "$metric" -o "$OUT/$name.off" --report "$r" --quiet --features "$@" \
     || { echo "$name: exit $?"; return 0; }
   "$PROGRAM" "$input" -n "$n" --metric "$metric" -o "$OUT/${name}_nofeatures.off" --report "$r0" --quiet \
-    --no-features "$@" || true
+    "$@" || true
   python3 - "$name" "$r" "$r0" <<'EOF'
 import json, sys, os
 name, r, r0 = sys.argv[1:4]

@@ -203,7 +203,8 @@ public:
   ///       feature curves: sampled first by 1D particle systems (their particles are the first
   ///       ones, `number_of_feature_particles()`), kept by `optimize()` and by the output of
   ///       `extract_mesh()` (see the user manual, "Boundaries, Corners and Sharp Creases")}
-  ///     \cgalParamType{bool} \cgalParamDefault{true}
+  ///     \cgalParamType{bool} \cgalParamDefault{`true` if `sharp_angle`, `edge_is_constrained_map` or
+  ///       `vertex_is_constrained_map` is given, else `false` (the paper's method)}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{edge_is_constrained_map}
   ///     \cgalParamDescription{a property map telling which edges of the input are feature edges,
@@ -651,7 +652,11 @@ private:
     typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
     typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
     APR::internal::Feature_settings fset;
-    fset.enabled = choose_parameter(get_parameter(np, APR::internal_np::features), true);
+    // on when asked, or when a sharp angle or a constrained edge or vertex map is given
+    const bool asked = !(CGAL::parameters::is_default_parameter<NamedParameters, APR::internal_np::sharp_angle_t>::value
+                         && CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value
+                         && CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_is_constrained_t>::value);
+    fset.enabled = choose_parameter(get_parameter(np, APR::internal_np::features), asked);
     fset.sharp_angle = choose_parameter(get_parameter(np, APR::internal_np::sharp_angle), 180.0);
     if(!(fset.sharp_angle > 0.0) || !(fset.sharp_angle <= 180.0))
       throw APR::Bad_input_error("the sharp angle must be in (0, 180] degrees");

@@ -119,7 +119,7 @@ TEST(Features, PlanarSquareBorderAndCornersAreKept)
   // stretch 5 across x: short edges along x
   const APR::Uniform_metric_field field(Domain::tensor(25.0, 0.0, 1.0));
   CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
-  r.initialize_particles(800, CGAL::parameters::random_seed(2));
+  r.initialize_particles(800, APR::parameters::features(true, CGAL::parameters::random_seed(2)));
   EXPECT_EQ(r.number_of_feature_curves(), 4u);   // the border, split at its four corners
   EXPECT_EQ(r.number_of_corners(), 4u);
   r.optimize(CGAL::parameters::number_of_iterations(80));
@@ -220,6 +220,20 @@ TEST(Features, TooFewVerticesForTheFeaturesIsBadInput)
   CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(cube, field);
   // 8 corners take more than 6 vertices
   EXPECT_THROW(r.initialize_particles(6, APR::parameters::sharp_angle(60.0)), APR::Bad_input_error);
+}
+
+TEST(Features, OffUnlessAsked)
+{
+  // without features(true), sharp_angle or a constrained map: the paper's method
+  Mesh square;
+  APR::make_planar_rectangle(square, 1.0, 1.0, 10, 10);
+  const APR::Uniform_metric_field field;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(square, field);
+  r.initialize_particles(50);
+  EXPECT_EQ(r.number_of_feature_particles(), 0u);
+  r.initialize_particles(50, APR::parameters::features(true));
+  EXPECT_EQ(r.number_of_corners(), 4u);
+  EXPECT_GT(r.number_of_feature_particles(), 4u);
 }
 
 } // namespace

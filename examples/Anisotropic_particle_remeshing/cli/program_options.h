@@ -51,7 +51,7 @@ struct Options
   bool post_pass = true;
   unsigned int smoothing = 1;
   double sharp_angle = 180.0;      // dihedral angle of a sharp edge (180: none)
-  bool features = true;            // borders and sharp edges as feature curves
+  bool features = false;           // borders and sharp edges as feature curves
 };
 
 struct Usage_error : std::runtime_error
@@ -221,10 +221,10 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
      "guarded metric smoothing steps after the flips (higher G and angles, slightly less even areas)")
     ("no-post-pass", "skip the metric edge flips and smoothing after the dual")
     ("sharp-angle", po::value<double>(&opt.sharp_angle)->default_value(180.0, "180"),
-     "edges whose dihedral angle exceeds this many degrees are feature curves, sampled by particles "
-     "and kept by the mesh, for example 60 on a CAD part (180: none; borders always are)")
-    ("no-features", "no feature curves at all, borders included (the paper's method: particles "
-     "projected onto the surface)");
+     "with --features: edges whose dihedral angle exceeds this many degrees are feature curves too, "
+     "for example 60 on a CAD part (180: none); an angle below 180 implies --features")
+    ("features", "borders (and the edges of --sharp-angle) are feature curves: sampled by 1D particle "
+     "systems, kept by the mesh (default: off, the paper's method, particles projected onto the surface)");
   po::options_description hidden;
   hidden.add_options()("input", po::value<std::string>(&opt.input));
   po::options_description all;
@@ -254,7 +254,7 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
                                                             "an integer between 0 and 1000"));
     opt.metric = parse_metric_spec(metric);
     opt.post_pass = vm.count("no-post-pass") == 0;
-    opt.features = vm.count("no-features") == 0;
+    opt.features = vm.count("features") > 0 || opt.sharp_angle < 180.0;
     if(!(opt.sharp_angle > 0.0 && opt.sharp_angle <= 180.0))
       throw Usage_error("--sharp-angle must be a number of degrees in (0, 180]");
     if(!(opt.kernel_width_factor > 0.0) || !std::isfinite(opt.kernel_width_factor))
