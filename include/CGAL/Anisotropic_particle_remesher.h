@@ -372,8 +372,14 @@ public:
     run_in_arena(np, [&]
     {
       auto sys = make_system<Force>(skin);
+      // with features, the extra runs stay within the iteration budget (until the sliding
+      // starts, without the iterations reserved for it)
+      const int slide_iterations = has_features() ? s.max_iterations / 5 : 0;
+      int budget = s.max_iterations - slide_iterations;
       auto relax = [&](int iterations)
       {
+        if(has_features()) iterations = std::min(iterations, budget - res.iterations);
+        if(iterations <= 0) return;
         APR::internal::Lbfgs_settings rs = s;
         rs.max_iterations = iterations;
         const Optimization_result r2 = APR::internal::lbfgs_optimize(sys, m_state, rs, visitor);
@@ -389,7 +395,9 @@ public:
       // with features, the curve particles first stay where initialize_particles() put
       // them, equally spaced (the 1D systems at rest), while the surface particles spread
       set_sliding(false);
-      res = APR::internal::lbfgs_optimize(sys, m_state, s, visitor);
+      APR::internal::Lbfgs_settings main_run = s;
+      main_run.max_iterations = budget;
+      res = APR::internal::lbfgs_optimize(sys, m_state, main_run, visitor);
       // Particles projected onto the same convex corner of the surface coincide, and
       // the Gaussian force vanishes at zero distance: they would stay together.  Move
       // the extra ones to random points of their faces (deterministic) and relax; the
@@ -428,7 +436,8 @@ public:
       // around them (so that the rows on both sides of a narrow part interleave)
       if(res.stop_reason == "visitor") return;
       set_sliding(true);
-      relax(std::max(10, s.max_iterations / 5));
+      budget = s.max_iterations;
+      relax(slide_iterations);
       release(8);
     });
     for(std::size_t i = 0; i < m_feature_sites.size(); ++i)   // where the curve particles slid to

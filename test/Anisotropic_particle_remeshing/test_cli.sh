@@ -848,6 +848,28 @@ assert n['parameters']['post_pass'] is False and n['extraction']['flips'] == 0 a
 EOF
 
 # ------------------------------------------------------------------------------------
+# features: --features keeps the border and the corners of the square exactly,
+# --sharp-angle must be in (0, 180]
+
+fails 2 "--sharp-angle must be a number of degrees in \(0, 180\]" square.off --sharp-angle 0 "${O[@]}"
+fails 2 "--sharp-angle must be a number of degrees in \(0, 180\]" square.off --sharp-angle 200 "${O[@]}"
+if succeeds square.off --metric isotropic -n 120 --iterations 30 --features -o feat.off --report feat.json --quiet \
+   && succeeds square.off --metric isotropic -n 120 --iterations 30 -o nofeat.off --report nofeat.json --quiet; then
+  pycheck "--features: 4 curves, 4 corners, the border kept exactly, the area of the square" <<'EOF'
+import check as c
+f, n = c.report('feat.json'), c.report('nofeat.json')
+F, N = f['features'], n['features']
+assert F['enabled'] is True and N['enabled'] is False, (F, N)
+assert F['curves'] == 4 and F['corners'] == 4 and F['curve_particles'] > 4, F
+k = F['conformity']
+assert k['max_corner_distance_percent'] < 1e-9 and k['max_feature_distance_percent'] < 1e-9, k
+assert abs(k['area_ratio'] - 1.0) < 1e-9, k
+assert N['curves'] == 0 and N['conformity']['area_ratio'] < 1.0 - 1e-6, N   # the paper's method shrinks
+assert f['output']['vertices'] == 120 + f['extraction']['inserted_particles']
+EOF
+fi
+
+# ------------------------------------------------------------------------------------
 # outputs: an existing file is replaced whole, links are followed, sub-folders work
 
 echo "old content" > out.off
