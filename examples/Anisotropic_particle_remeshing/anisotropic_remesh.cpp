@@ -110,8 +110,11 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
   APR::Hausdorff_options ho;
   ho.random_seed = opt.seed;
   report.hausdorff = APR::hausdorff_percent_bbox_diagonal(output, input, ho);
-  // how the output follows the borders and sharp edges (also without --features, to compare)
-  if(report.feature_curves > 0 || !opt.features)
+  // how the output follows the borders and sharp edges the remesher kept (without
+  // --features, those of --sharp-angle, to compare)
+  if(opt.features)
+    report.conformity = remesher.feature_conformity(output);
+  else
     report.conformity = APR::compute_feature_conformity(input, output, opt.sharp_angle);
   report.timing["measures"] = seconds_since(t);   // quality, topology, Hausdorff distance
   if(!APR::same_topology(report.topology_input, report.topology_output))

@@ -7,6 +7,7 @@
 
 #include <CGAL/Anisotropic_particle_remeshing/Triangle_mesh_surface_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/errors.h>
+#include <CGAL/Anisotropic_particle_remeshing/feature_conformity.h>
 #include <CGAL/Anisotropic_particle_remeshing/force_policies.h>
 #include <CGAL/Anisotropic_particle_remeshing/parameters.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Initialization.h>
@@ -223,7 +224,10 @@ public:
   ///   \cgalParamNBegin{sharp_angle}
   ///     \cgalParamDescription{edges whose dihedral angle exceeds this many degrees are feature
   ///       edges too (`CGAL::Polygon_mesh_processing::detect_sharp_edges()`), and a vertex where a
-  ///       feature curve turns by more than it (60 degrees when it is 180) is a corner}
+  ///       feature curve turns by more than it (60 degrees when it is 180) is a corner; a chain
+  ///       of sharp edges shorter than two particle spacings that ends at a vertex of no other
+  ///       feature edge, or closes on itself, is not a feature (noise of the tessellation on
+  ///       organic meshes; borders and constrained edges always are)}
   ///     \cgalParamType{double, in (0, 180]} \cgalParamDefault{180 (no sharp edge)}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
@@ -264,7 +268,7 @@ public:
                                    + std::to_string(m_embedded_area) + ": the metric collapses the surface");
       m_kernel_width = m_kernel_width_factor * std::sqrt(m_embedded_area / double(number_of_vertices));
 
-      detect_features(np);
+      detect_features(np, number_of_vertices);
       State st;
       const std::size_t nf = place_feature_particles(st, number_of_vertices);
       State free_st;
@@ -603,6 +607,16 @@ public:
   /// \return the number of particles on the features (corners, seams and curve
   ///         particles): the first ones, which `optimize()` does not move
   std::size_t number_of_feature_particles() const { return m_feature_sites.size(); }
+  /// measures how `output` (for example the result of `extract_mesh()`) follows the
+  /// features this remesher samples: the borders, constrained edges and vertices and the
+  /// sharp edges it kept (see `compute_feature_conformity()`, which takes every sharp edge)
+  template <typename OutputMesh>
+  Anisotropic_particle_remeshing::Feature_conformity feature_conformity(const OutputMesh& output) const
+  {
+    namespace APR = Anisotropic_particle_remeshing;
+    return APR::internal::feature_conformity(m_surface->mesh(), m_features ? *m_features : APR::internal::Surface_features(),
+                                             output);
+  }
   /// @}
 
   /// \name Modification
@@ -653,7 +667,7 @@ private:
 
   // the feature curves of the input (Surface_features.h) from the named parameters
   template <typename NamedParameters>
-  void detect_features(const NamedParameters& np)
+  void detect_features(const NamedParameters& np, std::size_t n)
   {
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
@@ -673,8 +687,14 @@ private:
                                       CGAL::Static_boolean_property_map<edge_descriptor, false>());
     const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
                                       CGAL::Static_boolean_property_map<vertex_descriptor, false>());
+    // sharp chains shorter than two spacings of n hexagonal cells (Eq. 26's area) that end
+    // nowhere or close on themselves are noise (internal::prune_short_sharp_chains())
+    fset.min_sharp_length = 2.0 * std::sqrt(2.0 * m_embedded_area / (std::sqrt(3.0) * double(n)));
     m_features = std::make_shared<APR::internal::Surface_features>();
-    APR::internal::detect_features(*m_surface, fset, ecm, vcm, *m_features);
+    constexpr bool with_embedding = APR::internal::Has_embedding<MetricField, Location, Point_3>::value;
+    APR::internal::detect_features(*m_surface, fset, ecm, vcm, *m_features, [&](int f, int ka, int kb) {
+      return APR::internal::segment_metric_length<Surface_traits, MetricField, with_embedding>(*m_surface, *m_metric, f, ka, kb);
+    });
     m_feature_sites = APR::internal::Feature_sites();
     if(m_features->empty()) m_features.reset();
   }

@@ -213,6 +213,54 @@ TEST(Features, SameResultForAnyNumberOfThreads)
   EXPECT_EQ(run(1), run(2));
 }
 
+TEST(Features, ShortSharpChainsThatEndNowhereArePruned)
+{
+  // the cube's 12 edges, plus chains marked sharp by hand: an isolated path of two edges
+  // and a spur of one edge from a cube edge into a face, and a triangle's loop
+  const Mesh cube = make_cube(0.1);
+  std::vector<char> sharp(num_edges(cube), 0), kept(num_edges(cube), 0), constrained(num_vertices(cube), 0);
+  auto sharp_map = boost::make_iterator_property_map(sharp.begin(), get(boost::edge_index, cube));
+  PMP::detect_sharp_edges(cube, 60.0, sharp_map);
+  const std::vector<char> cube_edges = sharp;
+  auto nearest = [&](const Point& p) {
+    Mesh::Vertex_index best;
+    for(auto v : vertices(cube))
+      if(best == Mesh::null_vertex() || CGAL::squared_distance(cube.point(v), p) < CGAL::squared_distance(cube.point(best), p)) best = v;
+    return best; };
+  auto is_interior = [&](Mesh::Vertex_index v) { const Point& p = cube.point(v); return p.x() > 0.01 && p.x() < 0.99 && p.y() > 0.01 && p.y() < 0.99; };
+  std::size_t marked = 0;
+  // a path of two edges on the face z = 0
+  Mesh::Halfedge_index h = halfedge(nearest(Point(0.5, 0.5, 0.0)), cube);
+  sharp[edge(h, cube)] = 1;
+  sharp[edge(next(h, cube), cube)] = 1;
+  marked += 2;
+  // a spur from the edge y = z = 0 into the face z = 0
+  for(auto g : CGAL::halfedges_around_source(nearest(Point(0.5, 0.0, 0.0)), cube))
+    if(is_interior(target(g, cube)) && cube.point(target(g, cube)).z() == 0.0) { sharp[edge(g, cube)] = 1; ++marked; break; }
+  // a triangle of the face z = 1
+  h = halfedge(face(halfedge(nearest(Point(0.5, 0.5, 1.0)), cube), cube), cube);
+  for(int k = 0; k < 3; ++k, h = next(h, cube)) sharp[edge(h, cube)] = 1;
+  marked += 3;
+  ASSERT_EQ(marked, 6u);
+  auto length = [&](Mesh::Halfedge_index g) { return std::sqrt(CGAL::squared_distance(cube.point(source(g, cube)), cube.point(target(g, cube)))); };
+  const auto eimap = get(boost::edge_index, cube);
+  const auto vimap = get(boost::vertex_index, cube);
+  // shorter than 0.05: every chain is longer, nothing goes
+  std::vector<char> s = sharp;
+  APR::internal::prune_short_sharp_chains(cube, eimap, vimap, kept, constrained, 0.05, length, s);
+  EXPECT_EQ(s, sharp);
+  // shorter than 0.5: the hand-made chains go, the cube's edges (1 long, between corners) stay
+  s = sharp;
+  APR::internal::prune_short_sharp_chains(cube, eimap, vimap, kept, constrained, 0.5, length, s);
+  EXPECT_EQ(s, cube_edges);
+  // through the remesher: the cube keeps its 12 curves and 8 corners
+  const APR::Uniform_metric_field field;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(cube, field);
+  r.initialize_particles(400, APR::parameters::sharp_angle(60.0));
+  EXPECT_EQ(r.number_of_feature_curves(), 12u);
+  EXPECT_EQ(r.number_of_corners(), 8u);
+}
+
 TEST(Features, TooFewVerticesForTheFeaturesIsBadInput)
 {
   const Mesh cube = make_cube(0.1);

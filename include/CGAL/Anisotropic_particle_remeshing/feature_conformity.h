@@ -46,21 +46,12 @@ struct Feature_conformity
   double area_ratio = 0.0;
 };
 
-/// \ingroup PkgAnisotropicParticleRemeshingRef
-/// measures how `output` follows the features of `input`: its borders and its edges whose
-/// dihedral angle exceeds `sharp_angle` degrees (as `CGAL::Polygon_mesh_processing::detect_sharp_edges()`
-/// finds them), and their corners (vertices of feature degree other than 2 and vertices where a
-/// feature curve turns by more than `sharp_angle`), the definitions the remesher uses.
-/// \tparam TriangleMesh a model of `FaceListGraph` with triangle faces
-/// \param input the input surface
-/// \param output the remeshed surface
-/// \param sharp_angle the dihedral angle of a sharp edge, in degrees (180: borders only)
-template <typename TriangleMesh>
-Feature_conformity compute_feature_conformity(const TriangleMesh& input, const TriangleMesh& output,
-                                              double sharp_angle = 60.0)
+namespace internal {
+
+/// the conformity of `output` to the features `F` of `input` (Surface_features.h)
+template <typename TriangleMesh, typename OutputMesh>
+Feature_conformity feature_conformity(const TriangleMesh& input, const Surface_features& F, const OutputMesh& output)
 {
-  typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   typedef Triangle_mesh_surface_traits<TriangleMesh> Traits;
   typedef typename Traits::Geom_traits K;
   typedef typename K::Point_3 Point;
@@ -71,11 +62,6 @@ Feature_conformity compute_feature_conformity(const TriangleMesh& input, const T
 
   Feature_conformity r;
   const Traits in(input);
-  internal::Feature_settings settings;
-  settings.sharp_angle = sharp_angle;
-  internal::Surface_features F;
-  internal::detect_features(in, settings, CGAL::Static_boolean_property_map<edge_descriptor, false>(),
-                            CGAL::Static_boolean_property_map<vertex_descriptor, false>(), F);
   const double diag = in.bbox_diagonal();
   const double to_percent = diag > 0.0 ? 100.0 / diag : 0.0;
   const auto& opm = get(CGAL::vertex_point, output);
@@ -130,6 +116,35 @@ Feature_conformity compute_feature_conformity(const TriangleMesh& input, const T
     r.max_corner_distance = std::max(r.max_corner_distance, std::sqrt(best) * to_percent);
   }
   return r;
+}
+
+} // namespace internal
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+/// measures how `output` follows the features of `input`: its borders and its edges whose
+/// dihedral angle exceeds `sharp_angle` degrees (as `CGAL::Polygon_mesh_processing::detect_sharp_edges()`
+/// finds them), and their corners (vertices of feature degree other than 2 and vertices where a
+/// feature curve turns by more than `sharp_angle`), the definitions the remesher uses.  Every
+/// sharp edge counts here, also the short chains that the remesher leaves out as noise;
+/// `Anisotropic_particle_remesher::feature_conformity()` measures against the features the
+/// remesher kept.
+/// \tparam TriangleMesh a model of `FaceListGraph` with triangle faces
+/// \param input the input surface
+/// \param output the remeshed surface
+/// \param sharp_angle the dihedral angle of a sharp edge, in degrees (180: borders only)
+template <typename TriangleMesh>
+Feature_conformity compute_feature_conformity(const TriangleMesh& input, const TriangleMesh& output,
+                                              double sharp_angle = 60.0)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  internal::Feature_settings settings;
+  settings.sharp_angle = sharp_angle;
+  internal::Surface_features F;
+  internal::detect_features(Triangle_mesh_surface_traits<TriangleMesh>(input), settings,
+                            CGAL::Static_boolean_property_map<edge_descriptor, false>(),
+                            CGAL::Static_boolean_property_map<vertex_descriptor, false>(), F);
+  return internal::feature_conformity(input, F, output);
 }
 
 } // namespace Anisotropic_particle_remeshing

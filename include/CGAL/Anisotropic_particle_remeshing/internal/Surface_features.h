@@ -58,6 +58,11 @@ struct Feature_settings
 {
   bool enabled = true;              // border edges and constrained edges are features
   double sharp_angle = 180.0;       // dihedral angle (degrees) above which an edge is sharp; 180: none
+  // a chain of sharp edges shorter than this (in the length the caller measures edges
+  // with) that ends nowhere (at a vertex of feature degree 1) or closes on itself is not a
+  // feature: on organic meshes such chains are noise of the tessellation, and the particles
+  // could not resolve them anyway (prune_short_sharp_chains()); 0: keep every sharp edge
+  double min_sharp_length = 0.0;
 };
 
 class Surface_features
@@ -103,12 +108,90 @@ struct Feature_sites
   std::size_t size() const { return curve.size(); }
 };
 
+/// Removes from `sharp` the chains of sharp edges that are shorter than `min_length` and
+/// either end nowhere (a vertex of feature degree 1, not constrained: a crease that fades
+/// out, or a spike of the tessellation) or close on themselves.  A chain runs between
+/// vertices of feature degree other than 2 or constrained; it consists of sharp edges only
+/// (borders and constrained edges, `kept`, always stay).  Repeated until nothing changes, so
+/// that a tree of short spurs goes as a whole.  `length(h)` measures halfedge `h`.
+template <class Mesh, class EdgeIndexMap, class VertexIndexMap, class HalfedgeLength>
+void prune_short_sharp_chains(const Mesh& tm, EdgeIndexMap eimap, VertexIndexMap vimap,
+                              const std::vector<char>& kept, const std::vector<char>& constrained_vertex,
+                              double min_length, const HalfedgeLength& length, std::vector<char>& sharp)
+{
+  typedef boost::graph_traits<Mesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  if(!(min_length > 0.0)) return;
+  const std::size_t nv = num_vertices(tm);
+  auto is_feature = [&](halfedge_descriptor h) { const std::size_t e = get(eimap, edge(h, tm)); return sharp[e] || kept[e]; };
+  std::vector<int> degree(nv, 0);
+  for(auto e : edges(tm))
+    if(is_feature(halfedge(e, tm)))
+    {
+      ++degree[get(vimap, source(halfedge(e, tm), tm))];
+      ++degree[get(vimap, target(halfedge(e, tm), tm))];
+    }
+  auto is_node = [&](std::size_t v) { return constrained_vertex[v] || degree[v] != 2; };
+  // the feature halfedge out of the target of `from` (a vertex of degree 2) other than `from`'s edge
+  auto next_out = [&](halfedge_descriptor from) {
+    for(halfedge_descriptor h : CGAL::halfedges_around_source(target(from, tm), tm))
+      if(edge(h, tm) != edge(from, tm) && is_feature(h)) return h;
+    return from;
+  };
+  // walks the chain from h into `chain`; true when it is all sharp and shorter than min_length
+  std::vector<halfedge_descriptor> chain;
+  auto short_sharp_chain = [&](halfedge_descriptor h) {
+    chain.clear();
+    double L = 0.0;
+    const halfedge_descriptor first = h;
+    for(;;)
+    {
+      if(kept[get(eimap, edge(h, tm))]) return false;
+      chain.push_back(h);
+      L += length(h);
+      if(L >= min_length) return false;
+      if(is_node(get(vimap, target(h, tm)))) return true;
+      h = next_out(h);
+      if(h == first) return true;   // a closed loop
+    }
+  };
+  auto remove_chain = [&]() {
+    for(halfedge_descriptor h : chain)
+    {
+      sharp[get(eimap, edge(h, tm))] = 0;
+      --degree[get(vimap, source(h, tm))];
+      --degree[get(vimap, target(h, tm))];
+    }
+  };
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    for(auto v : vertices(tm))
+    {
+      const std::size_t vi = get(vimap, v);
+      if(constrained_vertex[vi] || degree[vi] == 0 || degree[vi] > 2) continue;
+      for(halfedge_descriptor h : CGAL::halfedges_around_source(v, tm))
+        if(is_feature(h))
+        {
+          // a spur from a free end, or a loop through a vertex of degree 2
+          const bool spur = degree[vi] == 1;
+          if(short_sharp_chain(h) && (spur || target(chain.back(), tm) == v)) { remove_chain(); changed = true; }
+          break;
+        }
+    }
+  }
+}
+
 /// The edges of `tm` that are features: borders, constrained edges, sharp edges; with
 /// `ecm` and `vcm` the user's maps (`Static_boolean_property_map` false when absent).
 /// Fills `features` (curves, anchors, patches, adjacency), metric lengths excepted.
-template <class SurfaceTraits, class EdgeConstrainedMap, class VertexConstrainedMap>
+///
+/// `length(f, ka, kb)` measures the edge between corners `ka` and `kb` of face `f` for
+/// `settings.min_sharp_length` (the remesher measures in the metric).
+template <class SurfaceTraits, class EdgeConstrainedMap, class VertexConstrainedMap, class EdgeLength>
 void detect_features(const SurfaceTraits& surface, const Feature_settings& settings,
-                     EdgeConstrainedMap ecm, VertexConstrainedMap vcm, Surface_features& features)
+                     EdgeConstrainedMap ecm, VertexConstrainedMap vcm, Surface_features& features,
+                     const EdgeLength& length)
 {
   typedef typename SurfaceTraits::Triangle_mesh Mesh;
   typedef boost::graph_traits<Mesh> GT;
@@ -127,17 +210,34 @@ void detect_features(const SurfaceTraits& surface, const Feature_settings& setti
     auto sharp_map = boost::make_iterator_property_map(sharp.begin(), eimap);
     CGAL::Polygon_mesh_processing::detect_sharp_edges(tm, settings.sharp_angle, sharp_map);
   }
-  std::vector<char> is_feature(ne, 0);
+  std::vector<char> kept(ne, 0);
+  for(edge_descriptor e : edges(tm))
+    kept[get(eimap, e)] = char(get(ecm, e) || CGAL::is_border(e, tm));
+  std::vector<char> constrained_vertex(nv, 0);
   bool any = false;
+  for(auto v : vertices(tm))
+    if(get(vcm, v)) { constrained_vertex[get(vimap, v)] = 1; any = true; }
+  const auto fimap = [&](typename GT::face_descriptor f) { return int(surface.face_index(f)); };
+  prune_short_sharp_chains(tm, eimap, vimap, kept, constrained_vertex, settings.min_sharp_length,
+                           [&](halfedge_descriptor h) {
+                             if(CGAL::is_border(h, tm)) h = opposite(h, tm);
+                             const int f = fimap(face(h, tm));
+                             const auto fv = surface.face_vertices(std::size_t(f));
+                             int ka = 0, kb = 0;
+                             for(int k = 0; k < 3; ++k)
+                             {
+                               if(fv[k] == source(h, tm)) ka = k;
+                               if(fv[k] == target(h, tm)) kb = k;
+                             }
+                             return length(f, ka, kb);
+                           }, sharp);
+  std::vector<char> is_feature(ne, 0);
   for(edge_descriptor e : edges(tm))
   {
     const std::size_t i = get(eimap, e);
-    is_feature[i] = char(sharp[i] || get(ecm, e) || CGAL::is_border(e, tm));
+    is_feature[i] = char(sharp[i] || kept[i]);
     any = any || is_feature[i];
   }
-  std::vector<char> constrained_vertex(nv, 0);
-  for(auto v : vertices(tm))
-    if(get(vcm, v)) { constrained_vertex[get(vimap, v)] = 1; any = true; }
   if(!any) return;
   // feature degree and the feature halfedges around each vertex
   std::vector<std::vector<halfedge_descriptor> > out(nv);
@@ -180,7 +280,6 @@ void detect_features(const SurfaceTraits& surface, const Feature_settings& setti
   }
   // curves: walk from every anchor along each feature halfedge; then the loops left
   std::vector<char> used(ne, 0);
-  const auto fimap = [&](typename GT::face_descriptor f) { return int(surface.face_index(f)); };
   auto walk = [&](halfedge_descriptor h) {
     Feature_curve c;
     c.vertices.push_back(int(get(vimap, source(h, tm))));
@@ -294,6 +393,17 @@ void detect_features(const SurfaceTraits& surface, const Feature_settings& setti
   features.number_patches = np;
 }
 
+/// the same, edges measured by their Euclidean length
+template <class SurfaceTraits, class EdgeConstrainedMap, class VertexConstrainedMap>
+void detect_features(const SurfaceTraits& surface, const Feature_settings& settings,
+                     EdgeConstrainedMap ecm, VertexConstrainedMap vcm, Surface_features& features)
+{
+  detect_features(surface, settings, ecm, vcm, features, [&](int f, int ka, int kb) {
+    const auto pts = surface.face_points(std::size_t(f));
+    return std::sqrt(CGAL::to_double(CGAL::squared_distance(pts[ka], pts[kb])));
+  });
+}
+
 /// The length of the segment (a, b) of input face `f` (corners `ka`, `kb`) in the metric:
 /// with an explicit embedding the chord |phi(b) - phi(a)| in R^6, else
 /// sqrt(e^T M e) with M the mean of the metric at both ends (the metric is affine along
@@ -339,10 +449,15 @@ void measure_curves(const SurfaceTraits& surface, const MetricField& metric, Sur
 /// sqrt(8 eps / kappa) apart (Euclidean), so that the chord between them stays within eps
 /// of the curve.  The particles of a curve are spread evenly in U, the arc length in which
 /// a segment of Euclidean length l counts max(its metric length, h l / sqrt(8 eps / kappa)),
-/// which is the metric arc length u where the curve is straight enough.
+/// which is the metric arc length u where the curve is straight enough, and at most twice
+/// that where it bends (a tight fillet gets half the spacing of the surface, not less: the
+/// surface particles next to it keep their spacing, and a curve much denser than them
+/// makes fans of thin triangles; the chord error there is then h^2 kappa / 32 in the
+/// metric's units).
 template <class SurfaceTraits>
 void adapt_curves(const SurfaceTraits& surface, Surface_features& features, double h, double eps)
 {
+  const double max_density = 2.0;
   for(Feature_curve& fc : features.curves)
   {
     const std::size_t m = fc.vertices.size();
@@ -371,7 +486,9 @@ void adapt_curves(const SurfaceTraits& surface, Surface_features& features, doub
     {
       const double l = (p[i + 1] - p[i]).norm(), k = std::max(kappa[i], kappa[i + 1]);
       const double metric = fc.u[i + 1] - fc.u[i];
-      const double chord = k > 0.0 ? h * l / std::sqrt(8.0 * eps / k) : 0.0;
+      // at most twice as dense as the surface next to it: denser, the chord bound would
+      // fan thin triangles out of the surface particle nearest to a tight arc (fillets)
+      const double chord = k > 0.0 ? std::min(h * l / std::sqrt(8.0 * eps / k), max_density * metric) : 0.0;
       fc.bent[i] = char(chord > metric);
       fc.U[i + 1] = fc.U[i] + std::max(metric, chord);
     }
