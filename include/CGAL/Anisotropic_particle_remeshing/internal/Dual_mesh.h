@@ -37,6 +37,7 @@ struct Dual_mesh
   // with features: the features, the patch of each vertex (-1 for a feature particle) and
   // the feature edges of the output (consecutive particles of a curve, keys (min, max))
   const Surface_features* features = nullptr;
+  const Feature_sites* feature_sites = nullptr;   // the curve and arc length of each feature particle
   std::vector<int> patch;
   std::vector<std::uint64_t> feature_edges;
   bool is_feature_edge(int a, int b) const;

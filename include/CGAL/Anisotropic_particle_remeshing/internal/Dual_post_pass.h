@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
@@ -293,6 +294,168 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
     }
     moves += moved;
     if(moved == 0) break;
+  }
+  return moves;
+}
+
+/// Raises the worst stars: every free vertex whose incident triangles have a smallest
+/// quality G (the guard's, in the metric, Sec. 4.5) below `threshold` moves to the best of
+/// 8 points around it in its tangent plane (a compass search: the step starts at a quarter
+/// of its shortest edge and halves when no point is better), projected onto the surface
+/// in its own patch, while that raises the smallest quality of its star.  The metric
+/// centroid of `smooth_vertices()` is not the best place for a vertex next to a feature
+/// curve or corner (half cells, fixed neighbours at another spacing); the smallest quality
+/// only grows, so orientations and the topology are kept.  A particle of a feature curve
+/// (not an anchor) moves the same way along its curve, at most half-way to its neighbours
+/// on it, so that it stays on the curve and the curve stays a chain of output edges in
+/// the same order.  Vertices in the order of their index, one after the other
+/// (deterministic).  Updates `locations`; returns the moves.
+template <class SurfaceTraits, class MetricField>
+std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, const MetricField& metric,
+                                std::vector<typename SurfaceTraits::Location>& locations, double threshold,
+                                const std::vector<char>& frozen, const Surface_flip_guard<SurfaceTraits>& guard)
+{
+  typedef typename SurfaceTraits::Point_3 Point_3;
+  typedef typename SurfaceTraits::Location Location;
+  const int nv = int(m.points.size());
+  std::vector<int> first(nv + 1, 0);
+  for(const auto& t : m.triangles) for(int v : t) ++first[v + 1];
+  for(int v = 0; v < nv; ++v) first[v + 1] += first[v];
+  std::vector<int> inc(first[nv]);
+  {
+    std::vector<int> pos(first.begin(), first.end() - 1);
+    for(std::size_t t = 0; t < m.triangles.size(); ++t)
+      for(int v : m.triangles[t]) inc[pos[v]++] = int(t);
+  }
+  // vertices on a border of the dual or on a feature stay
+  std::vector<std::uint64_t> directed;
+  for(const auto& t : m.triangles)
+    for(int k = 0; k < 3; ++k) directed.push_back(edge_key(t[k], t[(k + 1) % 3]));
+  std::sort(directed.begin(), directed.end());
+  std::vector<char> fixed(nv, 0);
+  for(const auto& t : m.triangles)
+    for(int k = 0; k < 3; ++k)
+      if(!std::binary_search(directed.begin(), directed.end(), edge_key(t[(k + 1) % 3], t[k])))
+        fixed[t[k]] = fixed[t[(k + 1) % 3]] = 1;
+  for(int v = 0; v < nv && !m.patch.empty(); ++v)
+    if(m.patch[v] < 0) fixed[v] = 1;
+  auto star_quality = [&](int v) {
+    double r = std::numeric_limits<double>::infinity();
+    for(int i = first[v]; i < first[v + 1]; ++i)
+    {
+      const auto& t = m.triangles[inc[i]];
+      r = std::min(r, guard.quality(t[0], t[1], t[2]));
+    }
+    return r; };
+  // places vertex v at `loc` (point, normal, metric, embedding)
+  auto place = [&](int v, const Location& loc) {
+    const Point_3 pt = surface.point(loc);
+    m.points[v] = Vector3(CGAL::to_double(pt.x()), CGAL::to_double(pt.y()), CGAL::to_double(pt.z()));
+    m.normals[v] = surface.normal(loc);
+    m.metrics[v] = guarded_metric(Matrix3(metric(loc, pt)), m.normals[v]);
+    if constexpr(Has_embedding<MetricField, Location, Point_3>::value)
+      if(!m.phi.empty()) m.phi[v] = metric.embedding(loc, pt);
+  };
+  std::size_t moves = 0;
+  // the particles of the curves, along them
+  if(m.feature_sites != nullptr && m.features != nullptr)
+  {
+    const Feature_sites& fs = *m.feature_sites;
+    const std::size_t nfs = std::min(fs.size(), std::size_t(nv));
+    std::vector<double> s(fs.s.begin(), fs.s.begin() + std::ptrdiff_t(nfs));
+    // per curve, its particles in the order of arc length
+    std::vector<std::vector<int> > along(m.features->curves.size());
+    for(std::size_t v = 0; v < nfs; ++v)
+      if(fs.curve[v] >= 0) along[std::size_t(fs.curve[v])].push_back(int(v));
+    for(std::size_t c = 0; c < along.size(); ++c)
+    {
+      std::vector<int>& a = along[c];
+      std::sort(a.begin(), a.end(), [&](int x, int y) { return s[std::size_t(x)] < s[std::size_t(y)]; });
+      const double L = m.features->curves[c].length();
+      for(std::size_t j = 0; j < a.size(); ++j)
+      {
+        const int v = a[j];
+        if(first[v] == first[v + 1] || (!frozen.empty() && frozen[std::size_t(v)])) continue;
+        double q = star_quality(v);
+        if(!(q < threshold)) continue;
+        const double lo = j == 0 ? 0.0 : s[std::size_t(a[j - 1])], hi = j + 1 == a.size() ? L : s[std::size_t(a[j + 1])];
+        const double smin = 0.5 * (lo + s[std::size_t(v)]), smax = 0.5 * (s[std::size_t(v)] + hi);
+        double step = 0.25 * std::min(s[std::size_t(v)] - lo, hi - s[std::size_t(v)]);
+        for(int round = 0; round < 8 && step > 0.0; ++round)
+        {
+          const Vector3 p = m.points[v], n0 = m.normals[v];
+          const Matrix3 M = m.metrics[v];
+          const Vector6 phi = m.phi.empty() ? Vector6::Zero() : m.phi[v];
+          double best = q, best_s = s[std::size_t(v)];
+          for(double ds : {-step, step})
+          {
+            const double sc = std::clamp(s[std::size_t(v)] + ds, smin, smax);
+            place(v, curve_location(surface, *m.features, int(c), sc));
+            const double qc = star_quality(v);
+            if(qc > best) { best = qc; best_s = sc; }
+          }
+          m.points[v] = p; m.normals[v] = n0; m.metrics[v] = M;
+          if(!m.phi.empty()) m.phi[v] = phi;
+          if(best > q)
+          {
+            q = best;
+            s[std::size_t(v)] = best_s;
+            locations[v] = curve_location(surface, *m.features, int(c), best_s);
+            place(v, locations[v]);
+            ++moves;
+          }
+          else step *= 0.5;
+        }
+      }
+    }
+  }
+  for(int v = 0; v < nv; ++v)
+  {
+    if(fixed[v] || first[v] == first[v + 1] || (!frozen.empty() && frozen[std::size_t(v)])) continue;
+    double q = star_quality(v);
+    if(!(q < threshold)) continue;
+    double step = std::numeric_limits<double>::infinity();
+    for(int i = first[v]; i < first[v + 1]; ++i)
+      for(int w : m.triangles[inc[i]])
+        if(w != v) step = std::min(step, (m.points[w] - m.points[v]).norm());
+    step *= 0.25;
+    const Vector3 n = m.normals[v].normalized();
+    Vector3 e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+    for(int round = 0; round < 8 && step > 0.0; ++round)
+    {
+      const Vector3 p = m.points[v], nv0 = m.normals[v];
+      const Matrix3 M = m.metrics[v];
+      const Vector6 phi = m.phi.empty() ? Vector6::Zero() : m.phi[v];
+      double best = q;
+      Vector3 best_p = p, best_n = nv0;
+      Matrix3 best_M = M;
+      Vector6 best_phi = phi;
+      Location best_loc = locations[v];
+      for(int k = 0; k < 8; ++k)
+      {
+        const double a = 0.25 * 3.14159265358979323846 * k;
+        const Vector3 c = p + step * (std::cos(a) * e1 + std::sin(a) * e2);
+        const auto pl = surface.project(Point_3(c.x(), c.y(), c.z()), locations[v]);
+        if(m.features != nullptr && m.features->patch_of_face(surface.face_index(pl.second.first)) != m.patch[v])
+          continue;   // across a feature
+        m.points[v] = Vector3(CGAL::to_double(pl.first.x()), CGAL::to_double(pl.first.y()), CGAL::to_double(pl.first.z()));
+        m.normals[v] = surface.normal(pl.second);
+        m.metrics[v] = guarded_metric(Matrix3(metric(pl.second, pl.first)), m.normals[v]);
+        if constexpr(Has_embedding<MetricField, Location, Point_3>::value)
+          if(!m.phi.empty()) m.phi[v] = metric.embedding(pl.second, pl.first);
+        const double qc = star_quality(v);
+        if(qc > best)
+        {
+          best = qc; best_p = m.points[v]; best_n = m.normals[v]; best_M = m.metrics[v];
+          if(!m.phi.empty()) best_phi = m.phi[v];
+          best_loc = pl.second;
+        }
+      }
+      m.points[v] = best_p; m.normals[v] = best_n; m.metrics[v] = best_M;
+      if(!m.phi.empty()) m.phi[v] = best_phi;
+      if(best > q) { q = best; locations[v] = best_loc; ++moves; }
+      else step *= 0.5;
+    }
   }
   return moves;
 }
