@@ -61,6 +61,18 @@ bool is_planar(const Mesh& mesh)
   return num_vertices(mesh) > 0;
 }
 
+// The metric at the particles, the vertices of the output in their index order.
+template <typename Remesher>
+APR::Metric_tensor_vector output_metric(const Remesher& remesher)
+{
+  const auto points = remesher.particle_points();
+  const auto& locations = remesher.particle_locations();
+  APR::Metric_tensor_vector tensors(points.size());
+  for(std::size_t i = 0; i < points.size(); ++i)
+    tensors[i] = remesher.metric()(locations[i], points[i]);
+  return tensors;
+}
+
 // Runs the remesher with a concrete metric type and fills the report.
 template <typename Metric>
 int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI::Report& report,
@@ -118,7 +130,10 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
     throw APR::Meshing_failure("the output's topology differs from the input's");
 
   progress.stage("write");
-  CLI::write_outputs(output, report, opt);
+  APR::Metric_tensor_vector output_tensors; // the metric at the output vertices
+  if(!opt.output_metric.empty())
+    output_tensors = output_metric(remesher);
+  CLI::write_outputs(output, report, opt, output_tensors, is_planar(input));
   report.output_vertices = num_vertices(output);
   report.output_faces = num_faces(output);
   return 0;

@@ -11,6 +11,7 @@ add_executable(test_apr_core
   test_optimizer.cpp
   test_analytic_surfaces.cpp
   test_input.cpp
+  test_medit_io.cpp
   test_curvature_metric.cpp)
 # Mesh extraction (restricted Voronoi dual) and its guarantees.
 add_executable(test_apr_mesh

@@ -913,7 +913,150 @@ else
   skip "progress display (no working 'script' command to provide a terminal)"
 fi
 
-for f in square.off cylinder.off quads.off x100.txt cyl_rank2.txt; do
+# ------------------------------------------------------------------------------------
+# Medit interop: .mesh input and output, .sol metrics in (--metric file:PATH.sol) and
+# out (--output-metric)
+
+# the square as a Medit mesh (same vertices and triangles), and as 4 quadrilaterals
+awk 'NR == 2 { printf "MeshVersionFormatted 2\n# the square\nDimension 3\nVertices\n%d\n", $1 }
+     NR > 2 && NF == 3 { print $0, 0 }
+     NR > 2 && NF == 4 { if(!t) { printf "Triangles\n8\n"; t = 1 } print $2 + 1, $3 + 1, $4 + 1, 0 }
+     END { print "End" }' square.off > square.mesh
+{ printf 'MeshVersionFormatted 1\nDimension 2\nVertices\n9\n'; awk 'NR > 2 && NF == 3 { print $1, $2, 7 }' square.off
+  printf 'Edges\n2\n1 2 1\n2 3 1\nQuadrilaterals\n4\n1 2 5 4 0\n2 3 6 5 0\n4 5 8 7 0\n5 6 9 8 0\nEnd\n'; } > quads.mesh
+sol() { printf 'MeshVersionFormatted 2\nDimension %s\nSolAtVertices\n%s\n1 %s\n' "$1" "$2" "$3"; }
+{ sol 2 9 3; repeat 9 "100 0 1"; echo End; } > x100.sol                 # = x100.txt
+{ sol 3 9 3; repeat 9 "100 0 1 0 0 1"; echo End; } > x100_3d.sol        # Dimension 3, Medit order
+{ sol 2 9 1; repeat 9 "0.5"; echo End; } > h05.sol                      # M = I / 0.25
+repeat 9 "4 0 4" > four.txt
+{ sol 2 9 3; repeat 4 "100 0 1"; echo "nan 0 1"; repeat 4 "100 0 1"; } > nan.sol        # line 10
+{ sol 2 9 3; repeat 8 "100 0 1"; echo "1 0 -1"; } > nonpositive.sol                     # line 14
+{ sol 2 8 3; repeat 8 "100 0 1"; } > count.sol                                          # line 4
+{ sol 2 9 3; repeat 7 "100 0 1"; echo End; } > short.sol                                # line 13
+{ sol 2 9 3; repeat 10 "100 0 1"; } > long.sol                                          # line 15
+{ sol 2 9 2; repeat 9 "1 0"; } > vector.sol                                             # line 5
+printf 'MeshVersionFormatted 9\n' > version.sol
+{ sol 2 312 1; repeat 312 1; } > cyl_2d.sol                                             # line 2
+{ sol 3 312 3; repeat 20 "1 0 1 0 0 1"; echo "0 0 0 0 0 1"; repeat 291 "1 0 1 0 0 1"; } > cyl_tangent.sol  # line 26
+{ printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n9\n'; awk 'NR > 2 && NF == 3 { print $0, 0 }' square.off | head -n 8
+  printf 'Triangles\n1\n1 2 3 0\n'; } > count.mesh                                     # line 13
+sed 's/^0.5 0.5 0 0$/0.5 nan 0 0/' square.mesh > nan.mesh                             # line 10
+sed 's/^MeshVersionFormatted 2$/MeshVersionFormatted 3.5/' square.mesh > version.mesh # line 1
+cp x100.sol pristine/
+
+run --help
+for w in "--output-metric" "\.sol: a Medit solution" ".off .obj .ply .stl .ts .mesh"; do
+  check "--help mentions '$w'" grep -Eq -- "$w" stdout.txt
+done
+fails 2 "--output-metric needs a file name"                     square.off --output-metric "" --quiet
+fails 2 "--report and --output-metric name the same file 'm\.sol'" square.off --report m.sol --output-metric m.sol --quiet
+fails 3 "the output metric 'x100\.sol' is the input file 'x100\.sol'" \
+        square.off --metric file:x100.sol -o out.off --output-metric x100.sol --quiet
+fails 3 "cannot write the output metric 'nofolder/m\.sol': folder 'nofolder' does not exist" \
+        square.off -o out.off --output-metric nofolder/m.sol --quiet
+fails 3 "nan\.sol:10: value is not a finite number: 'nan' \(value 1 of 3\)" square.off --metric file:nan.sol "${O[@]}"
+fails 3 "nonpositive\.sol:14: tensor is not positive definite in the plane" square.off --metric file:nonpositive.sol "${O[@]}"
+fails 3 "count\.sol:4: the SolAtVertices section announces 8 solutions but the mesh has 9 vertices" \
+        square.off --metric file:count.sol "${O[@]}"
+fails 3 "short\.sol:13: the SolAtVertices section announces 9 solutions but has only 7 \('End' follows\)" \
+        square.off --metric file:short.sol "${O[@]}"
+fails 3 "long\.sol:15: the SolAtVertices section announces 9 solutions but has more values" \
+        square.off --metric file:long.sol "${O[@]}"
+fails 3 "vector\.sol:5: the field is of type 2 \(a vector\)" square.off --metric file:vector.sol "${O[@]}"
+fails 3 "version\.sol:1: unsupported MeshVersionFormatted 9" square.off --metric file:version.sol "${O[@]}"
+fails 3 "cyl_2d\.sol:2: a Dimension 2 solution is for a planar domain" cylinder.off --metric file:cyl_2d.sol "${O[@]}"
+fails 3 "cyl_tangent\.sol:26: tensor of vertex 20 is not positive definite in the tangent plane" \
+        cylinder.off --metric file:cyl_tangent.sol "${O[@]}"
+fails 3 "count\.mesh:13: the Vertices section announces 9 vertices but has only 8 \('Triangles' follows\)" count.mesh "${O[@]}"
+fails 3 "nan\.mesh:10: vertex 5: value is not a finite number: 'nan'" nan.mesh "${O[@]}"
+fails 3 "version\.mesh:1: expected the version \(a non-negative integer\) after 'MeshVersionFormatted', got '3\.5'" \
+        version.mesh "${O[@]}"
+
+R=(-n 100 --iterations 30 --quiet)
+remesh square.off "${R[@]}" --metric file:x100.txt -o md_off.off || bad "square.off with x100.txt: exit $?"
+remesh square.mesh "${R[@]}" --metric file:x100.txt -o md_mesh.off || bad "square.mesh: exit $?"
+check "a .mesh input gives the mesh of the same .off input" cmp -s md_off.off md_mesh.off
+for m in x100.sol x100_3d.sol; do
+  remesh square.off "${R[@]}" --metric "file:$m" -o "md_$m.off" || bad "--metric file:$m: exit $?"
+  check "--metric file:$m gives the mesh of the same tensor file" cmp -s md_off.off "md_$m.off"
+done
+remesh square.off "${R[@]}" --metric file:h05.sol -o md_h.off || bad "--metric file:h05.sol: exit $?"
+remesh square.off "${R[@]}" --metric file:four.txt -o md_four.off || bad "--metric file:four.txt: exit $?"
+check "a .sol of sizes h is the tensor I / h^2" cmp -s md_h.off md_four.off
+succeeds quads.mesh -n 100 --iterations 20 -o md_quads.off
+check ".mesh quadrilaterals: a warning says they were split" \
+      grep -q "warning: quads\.mesh: split 4 quadrilaterals into two triangles, along the shorter diagonal" stderr.txt
+check ".mesh: a warning names the ignored sections" grep -q "warning: quads\.mesh: ignored the section Edges " stderr.txt
+check ".mesh with quadrilaterals: the summary counts the 8 triangles" grep -q "^input: *quads\.mesh (9 vertices, 8 faces)" stdout.txt
+
+# the output metric: our tensor file, and .sol for MMG with a .mesh output; read back
+succeeds square.off "${R[@]}" --metric file:x100.sol -o rt.mesh --output-metric rt.sol --report rt.json
+succeeds square.off "${R[@]}" --metric file:x100.sol -o rt.off --output-metric rt.txt
+succeeds rt.mesh "${R[@]}" --metric file:rt.sol -o rt2.off --output-metric rt2.txt
+succeeds cylinder.off -n 200 --iterations 20 --quiet --metric file:cyl_z100.txt -o cy_rt.mesh --output-metric cy_rt.sol
+pycheck "--output-metric: the tensors at the output vertices, exact in our format, unit edges in .sol" <<'EOF'
+import math
+import check as c
+def tokens(path):
+    return [t for line in open(path) for t in line.split('#')[0].split()]
+def read_mesh(path):
+    t = tokens(path); i = t.index('Dimension'); d = int(t[i + 1])
+    i = t.index('Vertices'); n = int(t[i + 1]); i += 2; V = []
+    for k in range(n):
+        V.append([float(x) for x in t[i:i + d]] + [0.0] * (3 - d)); i += d + 1
+    i = t.index('Triangles'); m = int(t[i + 1]); i += 2; F = []
+    for k in range(m):
+        F.append([int(x) - 1 for x in t[i:i + 3]]); i += 4
+    return d, V, F
+def read_sol(path):
+    t = tokens(path)
+    assert t[:2] == ['MeshVersionFormatted', '2'] and t[2] == 'Dimension', t[:4]
+    d = int(t[3]); assert t[4] == 'SolAtVertices'
+    n = int(t[5]); assert t[6:8] == ['1', '3'], t[6:8]
+    w = 3 if d == 2 else 6
+    vals = [float(x) for x in t[8:8 + n * w]]
+    assert t[8 + n * w:] == ['End'], t[8 + n * w:]
+    S = []
+    for k in range(n):
+        v = vals[k * w:(k + 1) * w]
+        if d == 2: S.append([[v[0], v[1], 0], [v[1], v[2], 0], [0, 0, 0]])
+        else: S.append([[v[0], v[1], v[3]], [v[1], v[2], v[4]], [v[3], v[4], v[5]]])
+    return d, S
+def rms_edge_length(V, F, S):
+    E = set(tuple(sorted((f[i], f[(i + 1) % 3]))) for f in F for i in range(3))
+    s = 0.0
+    for a, b in E:
+        e = [V[b][i] - V[a][i] for i in range(3)]
+        M = [[0.5 * (S[a][i][j] + S[b][i][j]) for j in range(3)] for i in range(3)]
+        s += sum(e[i] * M[i][j] * e[j] for i in range(3) for j in range(3))
+    return math.sqrt(s / len(E))
+d, V, F = read_mesh('rt.mesh')
+assert d == 2 and len(V) == 100 and len(F) == c.report('rt.json')['output']['faces'], (d, len(V), len(F))
+ds, S = read_sol('rt.sol')
+assert ds == 2 and len(S) == 100
+s = S[0][1][1]
+for M in S:   # s diag(100, 1): the constant metric, scaled
+    assert abs(M[0][0] / (100 * s) - 1) < 1e-12 and abs(M[1][1] / s - 1) < 1e-12 and abs(M[0][1]) < 1e-12 * s, M
+assert abs(rms_edge_length(V, F, S) - 1) < 1e-12, rms_edge_length(V, F, S)
+for f in ('rt.txt', 'rt2.txt'):   # our format, 3 values a line, the metric as the run used it
+    T = [[float(x) for x in l.split()] for l in open(f)]
+    assert len(T) == 100 and all(len(t) == 3 for t in T), f
+    k = 1.0 if f == 'rt.txt' else s
+    for t in T:
+        assert abs(t[0] / (100 * k) - 1) < 1e-12 and abs(t[2] / k - 1) < 1e-12 and abs(t[1]) < 1e-12 * k, (f, t)
+Vo, Fo = c.read_off('rt.off')
+assert len(Vo) == 100 and [list(v[:2]) for v in Vo] == [list(v[:2]) for v in V], 'the .mesh and .off outputs differ'
+d, V, F = read_mesh('cy_rt.mesh')
+ds, S = read_sol('cy_rt.sol')
+assert d == 3 and ds == 3 and len(V) == len(S) == 200
+assert abs(rms_edge_length(V, F, S) - 1) < 1e-12
+for M in S:   # full rank: positive definite (the normal direction gets the larger tangent eigenvalue)
+    det = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] ** 2) - M[0][1] * (M[0][1] * M[2][2] - M[1][2] * M[0][2])
+           + M[0][2] * (M[0][1] * M[1][2] - M[1][1] * M[0][2]))
+    assert M[0][0] > 0 and M[0][0] * M[1][1] - M[0][1] ** 2 > 0 and det > 1e-3 * (sum(M[i][i] for i in range(3)) / 3) ** 3, M
+EOF
+
+for f in square.off cylinder.off quads.off x100.txt cyl_rank2.txt x100.sol; do
   check "the input $f was never modified" cmp -s "$f" "pristine/$f"
 done
 

@@ -8,6 +8,9 @@
 
 #include <CGAL/Anisotropic_particle_remesher.h>
 #include <CGAL/Anisotropic_particle_remeshing/feature_conformity.h>
+#include <CGAL/Anisotropic_particle_remeshing/IO/write_medit_mesh.h>
+#include <CGAL/Anisotropic_particle_remeshing/IO/write_medit_sol.h>
+#include <CGAL/Anisotropic_particle_remeshing/IO/write_metric_file.h>
 #include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
 #include <CGAL/IO/Color.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -84,7 +87,7 @@ inline void check_output_paths(const Options& opt)
   if(opt.metric.kind == Metric_spec::FILE) inputs.push_back(opt.metric.argument);
   const std::pair<const char*, std::string> outputs[] = {
     {"the output mesh", opt.output}, {"the report", opt.report}, {"the SVG picture", opt.svg},
-    {"the histogram", opt.histogram}};
+    {"the histogram", opt.histogram}, {"the output metric", opt.output_metric}};
   for(const auto& o : outputs)
   {
     if(o.second.empty()) continue;
@@ -244,13 +247,49 @@ inline CGAL::IO::Color quality_color(double t)
   return CGAL::IO::Color(c.r, c.g, c.b);
 }
 
-// Stages the mesh (with per-face G and G_area for PLY) and the pictures.
-template <typename Mesh>
-void write_outputs(Mesh& output, Report& report, const Options& opt)
+inline std::string lower_case_extension(const std::string& path)
 {
-  namespace fs = std::filesystem;
-  std::string ext = fs::path(opt.output).extension().string();
+  std::string ext = std::filesystem::path(path).extension().string();
   for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// Stages the metric at the output vertices (--output-metric): a tensor file, or a
+// Medit .sol for MMG (full rank, unit edge lengths: make_unit_edge_metric()).
+template <typename Mesh>
+void write_output_metric(const Mesh& output, const Metric_tensor_vector& tensors, bool planar,
+                         Report& report, const Options& opt)
+{
+  const std::string tmp = report.staged.stage(opt.output_metric);
+  errno = 0;
+  std::ofstream os(tmp);
+  if(lower_case_extension(opt.output_metric) == ".sol")
+    write_medit_sol(os, make_unit_edge_metric(output, tensors, planar), planar);
+  else
+    write_metric_file(os, tensors, planar);
+  os.close();
+  if(os.fail())
+    throw write_failure("the output metric", opt.output_metric);
+}
+
+// Writes a mesh by the extension of `path`: Medit .mesh here, the others by CGAL.
+template <typename Mesh>
+bool write_mesh_file(const std::string& path, const std::string& ext, const Mesh& output, bool planar)
+{
+  if(ext != ".mesh")
+    return CGAL::IO::write_polygon_mesh(path, output, CGAL::parameters::stream_precision(17));
+  std::ofstream os(path);
+  write_medit_mesh(os, output, planar);
+  os.close();
+  return !os.fail();
+}
+
+// Stages the mesh (with per-face G and G_area for PLY), the pictures and the metric.
+template <typename Mesh>
+void write_outputs(Mesh& output, Report& report, const Options& opt,
+                   const Metric_tensor_vector& output_tensors, bool planar)
+{
+  const std::string ext = lower_case_extension(opt.output);
   if(ext == ".ply")
   {
     auto G = output.template add_property_map<typename Mesh::Face_index, double>("f:G", 0.0).first;
@@ -265,7 +304,7 @@ void write_outputs(Mesh& output, Report& report, const Options& opt)
   }
   const std::string tmp = report.staged.stage(opt.output);
   errno = 0;
-  if(!CGAL::IO::write_polygon_mesh(tmp, output, CGAL::parameters::stream_precision(17)))
+  if(!write_mesh_file(tmp, ext, output, planar))
     throw write_failure("the output mesh", opt.output);
   errno = 0;
   if(!opt.histogram.empty() && !svg::write_histogram(report.staged.stage(opt.histogram), report.quality))
@@ -273,6 +312,8 @@ void write_outputs(Mesh& output, Report& report, const Options& opt)
   errno = 0;
   if(!opt.svg.empty() && !svg::write_planar_mesh(report.staged.stage(opt.svg), output, report.quality))
     throw write_failure("the SVG picture", opt.svg);
+  if(!opt.output_metric.empty())
+    write_output_metric(output, output_tensors, planar, report, opt);
 }
 
 // Writes the report, renames every staged file, prints the summary.
@@ -300,6 +341,7 @@ inline void finish(Report& report, const Options& opt)
   if(!opt.report.empty()) std::cout << "report:  " << opt.report << "\n";
   if(!opt.svg.empty()) std::cout << "picture: " << opt.svg << "\n";
   if(!opt.histogram.empty()) std::cout << "angles:  " << opt.histogram << "\n";
+  if(!opt.output_metric.empty()) std::cout << "metric:  " << opt.output_metric << "\n";
   std::printf("quality: G_min %.4f  G_avg %.4f  theta_min %.2f  theta_avg %.2f  <30deg %.4f%%  "
               "G_area std %.4f  Hausdorff %.5f%% of bbox diagonal\n",
               q.G_min, q.G_avg, q.theta_min_deg, q.theta_avg_deg, q.percent_min_angle_below_30,

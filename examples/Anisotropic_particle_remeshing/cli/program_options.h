@@ -44,6 +44,7 @@ struct Options
   unsigned int seed = 0;
   int threads = 0;
   std::string report, svg, histogram;
+  std::string output_metric;       // the metric at the output vertices (.sol: for MMG)
   bool quiet = false;
   bool show_progress = false;
   double kernel_width_factor = 0.3;
@@ -142,7 +143,7 @@ inline Metric_spec parse_metric_spec(const std::string& s)
 inline bool is_mesh_output_extension(std::string ext)
 {
   for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".ts";
+  return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".ts" || ext == ".mesh";
 }
 
 // `path` with its extension replaced by `ext`
@@ -159,7 +160,9 @@ inline const char* usage_examples()
          "  uniform:m00,m01,m02,m11,m12,m22\n"
          "                             one tensor everywhere (planar: uniform:m00,m01,m11)\n"
          "  file:PATH                  one tensor per input vertex, a line each:\n"
-         "                             m00 m01 m02 m11 m12 m22 (planar: m00 m01 m11)\n"
+         "                             m00 m01 m02 m11 m12 m22 (planar: m00 m01 m11);\n"
+         "                             PATH.sol: a Medit solution (MMG's metric input),\n"
+         "                             SolAtVertices of type 3 (tensor) or 1 (size h: I/h^2)\n"
          "  curvature[:max_stretch=R]  Eq. 30 from the principal curvatures, stretch\n"
          "                             clamped to R (default 10)\n"
          "  density                    isotropic, graded by the curvature (Eq. 3)\n"
@@ -175,6 +178,8 @@ inline const char* usage_examples()
          "  anisotropic_remesh head.obj --metric density -n 10000 --histogram angles.svg\n"
          "  anisotropic_remesh part.off --metric file:part_metric.txt --threads 1 --seed 3\n"
          "  anisotropic_remesh fandisk.off --metric 6d:0.03 -n 4000\n"
+         "  anisotropic_remesh part.mesh --metric file:part.sol -o out.mesh --output-metric out.sol\n"
+         "                                          Medit in and out: mmgs -in out.mesh -sol out.sol\n"
          "\n"
          "Exit codes: 0 success, 2 bad command line, 3 bad input (unreadable, invalid or unsupported\n"
          "mesh, bad metric file, impossible request, unwritable output), 4 no valid mesh produced.\n";
@@ -194,14 +199,14 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
   po::options_description desc("Usage: anisotropic_remesh [INPUT] [options]\n\n"
     "Particle-based anisotropic remeshing (Zhong et al. 2013) of a triangulated surface or\n"
     "planar domain (all z = 0) under a Riemannian metric, with a target vertex count.\n"
-    "INPUT: .off .obj .ply .stl .ts; polygons are triangulated (with a warning).\n"
+    "INPUT: .off .obj .ply .stl .ts .mesh (Medit); polygons are triangulated (with a warning).\n"
     "Without INPUT: the built-in ellipsoid (10,1,1) with its exact curvature metric, and the\n"
     "report is written next to the output mesh unless --report is given.\n\nOptions");
   std::string metric = "curvature", vertices = "8000", iterations = "100", seed = "0", threads = "0",
               smoothing = "1";
   desc.add_options()
     ("help,h", "print this help and exit")
-    ("output,o", po::value<std::string>(&opt.output), "output mesh, format by extension (.off .obj .ply .stl .ts; "
+    ("output,o", po::value<std::string>(&opt.output), "output mesh, format by extension (.off .obj .ply .stl .ts .mesh; "
                                                       ".ply carries per-face G, G_area and a color); "
                                                       "default: <input name>_remeshed.off")
     ("vertices,n", po::value<std::string>(&vertices)->default_value(vertices), "target number of output vertices")
@@ -212,6 +217,10 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     ("report", po::value<std::string>(&opt.report), "write the JSON report to this file")
     ("svg", po::value<std::string>(&opt.svg), "planar domains: SVG picture of the mesh colored by quality")
     ("histogram", po::value<std::string>(&opt.histogram), "SVG plot of the angle histogram")
+    ("output-metric", po::value<std::string>(&opt.output_metric),
+     "the metric at the output vertices, in the output's vertex order: a tensor file (as file:PATH "
+     "reads), or with the extension .sol a Medit solution for MMG (full rank, scaled so that the "
+     "output's edges have unit length in it)")
     ("quiet", po::bool_switch(&opt.quiet), "no progress display, no warnings and no summary")
     ("kernel-width-factor", po::value<double>(&opt.kernel_width_factor)->default_value(0.3, "0.3"),
      "c_sigma in sigma = c_sigma sqrt(embedded area / n) (Sec. 4.1)")
@@ -263,7 +272,7 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
       throw Usage_error("--force must be eq21, eq24 or eq25, got '" + opt.force + "'");
     if(vm.count("input") && opt.input.empty())
       throw Usage_error("the input file name is empty");
-    for(const char* o : {"output", "report", "svg", "histogram"})
+    for(const char* o : {"output", "report", "svg", "histogram", "output-metric"})
       if(vm.count(o) && vm[o].as<std::string>().empty())
         throw Usage_error(std::string("--") + o + " needs a file name");
   }
@@ -288,12 +297,13 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
   const std::string ext = std::filesystem::path(opt.output).extension().string();
   if(!is_mesh_output_extension(ext))
     return usage_error("--output '" + opt.output + "': " + (ext.empty() ? std::string("no extension")
-                       : "unknown mesh format '" + ext + "'") + " (use .off, .obj, .ply, .stl or .ts)");
+                       : "unknown mesh format '" + ext + "'") + " (use .off, .obj, .ply, .stl, .ts or .mesh)");
   if(opt.input.empty() && opt.report.empty()) // the main job says what it did
     opt.report = with_extension(opt.output, ".json");
   // two outputs under one name: the later rename would silently replace the former
   const std::vector<std::pair<const char*, std::string> > outputs = {
-    {"--output", opt.output}, {"--report", opt.report}, {"--svg", opt.svg}, {"--histogram", opt.histogram}};
+    {"--output", opt.output}, {"--report", opt.report}, {"--svg", opt.svg}, {"--histogram", opt.histogram},
+    {"--output-metric", opt.output_metric}};
   for(std::size_t i = 0; i < outputs.size(); ++i)
     for(std::size_t j = i + 1; j < outputs.size(); ++j)
       if(!outputs[i].second.empty() && !outputs[j].second.empty()

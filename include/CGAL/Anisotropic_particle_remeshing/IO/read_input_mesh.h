@@ -5,6 +5,8 @@
 #ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_READ_INPUT_MESH_H
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_READ_INPUT_MESH_H
 
+#include <CGAL/Anisotropic_particle_remeshing/IO/read_medit_mesh.h>
+#include <CGAL/Anisotropic_particle_remeshing/IO/read_medit_sol.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
 #include <CGAL/Anisotropic_particle_remeshing/errors.h>
 
@@ -107,7 +109,8 @@ std::vector<T, Allocator> to_mesh_vertex_order(const std::vector<T, Allocator>& 
 ///
 /// Reads a mesh file the way user input should be read: any format
 /// `CGAL::IO::read_polygon_soup()` reads, chosen by the extension (`.off`, `.obj`,
-/// `.ply`, `.stl`, `.ts`, any letter case), as a polygon soup that is then checked,
+/// `.ply`, `.stl`, `.ts`, any letter case), or a Medit `.mesh` file
+/// (`read_medit_mesh()`), as a polygon soup that is then checked,
 /// repaired and turned into a valid, manifold, oriented triangle mesh:
 ///
 /// 1. coordinates must be finite numbers;
@@ -148,7 +151,9 @@ void read_input_mesh(const std::string& path,
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
 /// Reads a metric file written for the vertices of the mesh file that `tm` was read
-/// from by `read_input_mesh()` (one line per vertex of the file, in file order), brings
+/// from by `read_input_mesh()` (one line per vertex of the file, in file order; a file
+/// whose extension is `.sol`, any letter case, is a Medit solution read by
+/// `read_medit_sol()`), brings
 /// it to mesh vertex order with `origin` (null: the file order is the mesh order) and
 /// validates it with `validate_metric_tensors()`.  A point that appears several times
 /// in the mesh file takes the tensor of its first occurrence.
@@ -168,7 +173,11 @@ Metric_tensor_vector read_metric_file_for_mesh(const std::string& path,
   const std::size_t n = origin != nullptr ? origin->number_of_file_vertices
                                           : static_cast<std::size_t>(num_vertices(tm));
   std::vector<std::size_t> lines;
-  Metric_tensor_vector tensors = read_metric_file(path, n, planar, &lines);
+  std::string ext = std::filesystem::path(path).extension().string();
+  for(char& c : ext)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  Metric_tensor_vector tensors = ext == ".sol" ? read_medit_sol(path, n, planar, &lines)
+                                               : read_metric_file(path, n, planar, &lines);
   bool identity = true; // file order = mesh order: nothing to reorder
   if(origin != nullptr)
   {
@@ -205,6 +214,7 @@ inline std::string mesh_format_name(const std::string& ext)
   if(ext == "ply") return "PLY";
   if(ext == "stl") return "STL";
   if(ext == "ts") return "GOCAD";
+  if(ext == "mesh") return "Medit";
   return "";
 }
 
@@ -1173,7 +1183,7 @@ void read_input_mesh(const std::string& path,
   const std::string ext = internal::lower_case_extension(path);
   if(internal::mesh_format_name(ext).empty())
     throw Bad_input_error(path + ": unknown mesh file extension '" + ext
-                          + "' (supported: .off .obj .ply .stl .ts)");
+                          + "' (supported: .off .obj .ply .stl .ts .mesh)");
 
   std::vector<Point> points;
   std::vector<std::vector<std::size_t> > polygons;
@@ -1192,7 +1202,10 @@ void read_input_mesh(const std::string& path,
       points.clear();
     }
   }
-  internal::read_soup(path, ext, points, polygons);
+  if(ext == "mesh") // checked with the lines of its problems
+    read_medit_mesh(path, points, polygons, warnings);
+  else
+    internal::read_soup(path, ext, points, polygons);
   internal::check_soup(path, ext, points, polygons);
   if constexpr(internal::Has_double_coordinates<Point>::value)
   {
