@@ -26,7 +26,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/aabb_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
@@ -165,7 +165,7 @@ int measure(int argc, char** argv)
     std::cerr << "benchmark_tools: warning: " << w << std::endl;
 
   typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+  typedef CGAL::AABB_tree<CGAL::Anisotropic_particle_remeshing::internal::AABB_traits_t<K, Primitive> > Tree;
   Tree tree;
   PMP::build_AABB_tree(input, tree);
   std::vector<Eigen::Matrix3d> metric_at(num_vertices(output));

@@ -30,7 +30,7 @@ target_precompile_headers(${apr_pch_owner} PRIVATE
   <CGAL/Exact_predicates_inexact_constructions_kernel.h>
   <CGAL/Surface_mesh.h>
   <CGAL/AABB_tree.h>
-  <CGAL/AABB_traits.h>
+  <CGAL/Anisotropic_particle_remeshing/internal/aabb_traits.h>
   <CGAL/AABB_face_graph_triangle_primitive.h>
   <CGAL/Polygon_mesh_processing/locate.h>
   <CGAL/Polygon_mesh_processing/compute_normal.h>

@@ -8,7 +8,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/aabb_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Default.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -106,7 +106,7 @@ public:
 
 private:
   typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, Vertex_point_map> Primitive;
-  typedef CGAL::AABB_traits<Geom_traits, Primitive>                                AABB_traits;
+  typedef internal::AABB_traits_t<Geom_traits, Primitive>                         AABB_traits;
   typedef CGAL::AABB_tree<AABB_traits>                                             AABB_tree;
 
 public:

@@ -8,8 +8,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/Triangle_mesh_surface_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Surface_features.h>
 
-#include <CGAL/AABB_segment_primitive.h>
-#include <CGAL/AABB_traits.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/aabb_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/property_map.h>
@@ -66,8 +65,8 @@ Feature_conformity compute_feature_conformity(const TriangleMesh& input, const T
   typedef typename K::Point_3 Point;
   typedef typename K::Segment_3 Segment;
   typedef typename std::vector<Segment>::const_iterator Iterator;
-  typedef CGAL::AABB_segment_primitive<K, Iterator> Primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+  typedef internal::AABB_segment_primitive_t<K, Iterator> Primitive;
+  typedef CGAL::AABB_tree<internal::AABB_traits_t<K, Primitive> > Tree;
 
   Feature_conformity r;
   const Traits in(input);

@@ -10,7 +10,7 @@
 
 #include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/aabb_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
@@ -564,7 +564,7 @@ double max_distance_in_blocks(std::vector<Point>& samples, const TriangleMesh& t
   typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type Vpm;
   typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
   typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, Vpm> Primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive> > Tree;
+  typedef CGAL::AABB_tree<internal::AABB_traits_t<Kernel, Primitive> > Tree;
   if(samples.empty())
     return 0.;
   CGAL::spatial_sort(samples.begin(), samples.end());

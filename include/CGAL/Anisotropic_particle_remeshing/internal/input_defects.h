@@ -6,7 +6,7 @@
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_INPUT_DEFECTS_H
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/aabb_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
@@ -107,7 +107,7 @@ std::string thin_part_note(const SurfaceTraits& surface, const std::array<double
     typedef typename boost::property_traits<Vpm>::value_type Point;
     typedef typename CGAL::Kernel_traits<Point>::Kernel K;
     typedef CGAL::AABB_face_graph_triangle_primitive<Mesh, Vpm> Primitive;
-    typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+    typedef CGAL::AABB_tree<AABB_traits_t<K, Primitive> > Tree;
     const Vpm vpm = surface.vertex_point_map();
     const double diagonal = surface.bbox_diagonal(), radius = 0.01 * diagonal;
     const auto closest = surface.project(typename SurfaceTraits::Point_3(p[0], p[1], p[2]));
