@@ -17,7 +17,8 @@ set(APR_EXAMPLES
   remesh_planar_domain
   remesh_with_visitor
   remesh_6d_embedding
-  remesh_with_features)
+  remesh_with_features
+  remesh_one_call)
 foreach(example ${APR_EXAMPLES})
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL::Anisotropic_particle_remeshing)

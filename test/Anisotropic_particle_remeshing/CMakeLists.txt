@@ -17,7 +17,8 @@ add_executable(test_apr_core
 add_executable(test_apr_mesh
   test_dual.cpp
   test_features.cpp
-  test_quality.cpp)
+  test_quality.cpp
+  test_one_call.cpp)
 
 foreach(t test_apr_core test_apr_mesh)
   target_link_libraries(${t} PRIVATE CGAL::Anisotropic_particle_remeshing GTest::gtest_main)

@@ -382,6 +382,54 @@ adds `features` in front of the named parameters `np`.
 template <typename T, typename NamedParameters>
 unspecified_type features(const T& value, const NamedParameters& np);
 
+/*!
+\ingroup PkgAnisotropicParticleRemeshingNamedParameters
+starts a sequence of named parameters with `number_of_vertices`: the number of output
+vertices of `CGAL::anisotropic_particle_remeshing()`; default: the input's number of vertices.
+
+\tparam T `std::size_t`
+\param value the value of the parameter
+\return a named parameter pack holding `value`, to which CGAL's named parameters can be
+        chained (`number_of_vertices(8000).number_of_iterations(50)`)
+*/
+template <typename T>
+unspecified_type number_of_vertices(const T& value);
+
+/*!
+\ingroup PkgAnisotropicParticleRemeshingNamedParameters
+adds `number_of_vertices` in front of the named parameters `np`.
+
+\tparam T as for the first overload
+\tparam NamedParameters a sequence of named parameters
+\param value the value of the parameter
+\param np the named parameters to extend
+\return a named parameter pack holding `value` and the contents of `np`
+*/
+template <typename T, typename NamedParameters>
+unspecified_type number_of_vertices(const T& value, const NamedParameters& np);
+
+/*!
+\ingroup PkgAnisotropicParticleRemeshingNamedParameters
+an output parameter: `CGAL::anisotropic_particle_remeshing()` copies the
+`Extraction_statistics` of its mesh extraction into `stats` (held by reference); with
+`np`, adds it in front of the named parameters `np`.
+
+\param stats the statistics to fill
+\return a named parameter pack holding a reference to `stats`
+*/
+unspecified_type extraction_statistics(Extraction_statistics& stats);
+
+/*!
+\ingroup PkgAnisotropicParticleRemeshingNamedParameters
+an output parameter: `CGAL::anisotropic_particle_remeshing()` copies the
+`Optimization_result` of its optimization into `result` (held by reference); with `np`,
+adds it in front of the named parameters `np`.
+
+\param result the result to fill
+\return a named parameter pack holding a reference to `result`
+*/
+unspecified_type optimization_result(Optimization_result& result);
+
 } // namespace parameters
 } // namespace Anisotropic_particle_remeshing
 } // namespace CGAL

@@ -7,6 +7,8 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <functional>
+
 namespace CGAL {
 namespace Anisotropic_particle_remeshing {
 
@@ -29,6 +31,9 @@ enum post_pass_t                { post_pass };
 enum topology_repairs_t         { topology_repairs };
 enum sharp_angle_t              { sharp_angle };
 enum features_t                 { features };
+enum number_of_vertices_t       { number_of_vertices };
+enum extraction_statistics_t    { extraction_statistics };
+enum optimization_result_t      { optimization_result };
 } // namespace internal_np
 
 namespace parameters {
@@ -77,10 +82,35 @@ CGAL_APR_ADD_NAMED_PARAMETER(topology_repairs_t, topology_repairs)
 CGAL_APR_ADD_NAMED_PARAMETER(sharp_angle_t, sharp_angle)
 /// whether borders and constrained edges are followed as feature curves; default true
 CGAL_APR_ADD_NAMED_PARAMETER(features_t, features)
+/// the number of output vertices of `CGAL::anisotropic_particle_remeshing()`; default: the input's
+CGAL_APR_ADD_NAMED_PARAMETER(number_of_vertices_t, number_of_vertices)
 
 /// \endcond
 
 #undef CGAL_APR_ADD_NAMED_PARAMETER
+
+// Output parameters: the object is filled by the call, so it is held by reference
+// (CGAL's `get_parameter_reference()` returns `T&` for a `std::reference_wrapper<T>`).
+#define CGAL_APR_ADD_OUTPUT_PARAMETER(TAG, NAME)                                         \
+  template <typename K>                                                                  \
+  CGAL::Named_function_parameters<std::reference_wrapper<K>, internal_np::TAG>           \
+  NAME(K& k)                                                                             \
+  { return CGAL::Named_function_parameters<std::reference_wrapper<K>, internal_np::TAG>(std::ref(k)); } \
+  template <typename K, typename T, typename Tag, typename Base>                         \
+  CGAL::Named_function_parameters<std::reference_wrapper<K>, internal_np::TAG,           \
+                                  CGAL::Named_function_parameters<T, Tag, Base> >        \
+  NAME(K& k, const CGAL::Named_function_parameters<T, Tag, Base>& np)                    \
+  { return CGAL::Named_function_parameters<std::reference_wrapper<K>, internal_np::TAG,  \
+                                  CGAL::Named_function_parameters<T, Tag, Base> >(std::ref(k), np); }
+
+/// \cond SKIP_IN_MANUAL
+/// an `Extraction_statistics` that `CGAL::anisotropic_particle_remeshing()` fills
+CGAL_APR_ADD_OUTPUT_PARAMETER(extraction_statistics_t, extraction_statistics)
+/// an `Optimization_result` that `CGAL::anisotropic_particle_remeshing()` fills
+CGAL_APR_ADD_OUTPUT_PARAMETER(optimization_result_t, optimization_result)
+/// \endcond
+
+#undef CGAL_APR_ADD_OUTPUT_PARAMETER
 
 } // namespace parameters
 } // namespace Anisotropic_particle_remeshing
