@@ -79,4 +79,9 @@ if(DOXYGEN_FOUND)
   add_custom_target(doc COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
                     COMMAND ${CMAKE_COMMAND} -E cat ${DOC_OUT}/doxygen_warnings.log
                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} COMMENT "Building the documentation")
+else()
+  # without doxygen the target still exists, and says how to get it
+  add_custom_target(doc COMMAND ${CMAKE_COMMAND} -E echo
+                    "doxygen was not found: 'bash scripts/setup.sh doc' installs it and builds the documentation"
+                    COMMAND ${CMAKE_COMMAND} -E false VERBATIM)
 endif()

@@ -4,6 +4,8 @@
 #   bash scripts/setup.sh [--with-doc]           install the Debian packages the build needs
 #   bash scripts/setup.sh [--with-doc] build     ... then configure Release into ./build and build
 #   bash scripts/setup.sh [--with-doc] test      ... then build and run the test suite
+#   bash scripts/setup.sh doc                    install doxygen too, configure ./build and
+#                                                build the documentation only (build/doc/html)
 #
 # Missing packages are detected with dpkg-query.  As root they are installed with
 # apt-get (the only network use); otherwise the exact command is printed and the script
@@ -23,7 +25,7 @@ readonly PACKAGES=(cmake g++ make libcgal-dev libeigen3-dev libtbb-dev libboost-
 readonly DOC_PACKAGES=(doxygen)
 
 usage() {
-  sed -n '2,16s/^# \{0,1\}//p' "${BASH_SOURCE[0]}"
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"
 }
 
 die() {
@@ -72,11 +74,21 @@ install_packages() {
   [ "${#missing[@]}" -eq 0 ] || die "still missing after apt-get: ${missing[*]}"
 }
 
-build() {
+configure() {
   local extra=()
   # shellcheck disable=SC2206  # CMAKE_ARGS is a space-separated list by design
   [ -n "${CMAKE_ARGS:-}" ] && extra=(${CMAKE_ARGS})
   cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release "${extra[@]}"
+}
+
+build_doc() {
+  configure
+  cmake --build "$BUILD_DIR" --target doc
+  echo "setup.sh: the documentation is in $BUILD_DIR/doc/html/index.html" >&2
+}
+
+build() {
+  configure
   cmake --build "$BUILD_DIR" -j "$JOBS"
   if [ "$WITH_DOC" = 1 ]; then
     cmake --build "$BUILD_DIR" --target doc
@@ -95,6 +107,7 @@ for arg in "$@"; do
   case "$arg" in
     --with-doc) WITH_DOC=1 ;;
     deps|build|test) MODE="$arg" ;;
+    doc) MODE=doc; WITH_DOC=1 ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument '$arg'" ;;
   esac
@@ -108,5 +121,6 @@ install_packages
 case "$MODE" in
   deps) ;;
   build) build ;;
+  doc) build_doc ;;
   test) build; run_tests ;;
 esac
