@@ -450,7 +450,9 @@ Topology_summary topology_summary(const TriangleMesh& tm)
   for(vertex_descriptor v : vertices(tm))
     if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge())
       ++t.isolated_vertices;
-  t.valid = CGAL::is_valid_polygon_mesh(tm);
+  // CGAL 5.5 rejects isolated vertices in is_valid_polygon_mesh(), CGAL 6 accepts them;
+  // the traversals below need a halfedge at every vertex, so they make the mesh invalid here
+  t.valid = t.isolated_vertices == 0 && CGAL::is_valid_polygon_mesh(tm);
   if(!t.valid) // the traversals below may not terminate on an invalid structure
     return t;
   std::vector<halfedge_descriptor> nm; // one halfedge per umbrella of a non-manifold vertex
