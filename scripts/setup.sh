@@ -15,6 +15,15 @@
 # Environment: BUILD_DIR (default <repo>/build), JOBS (default: number of cores),
 # CMAKE_ARGS (extra configure arguments, split on spaces), CTEST_TIMEOUT (seconds per
 # test, default 300).
+#
+# CGAL 6: in test mode, when APR_CGAL6=1 and the CGAL 6.1.1 headers tarball is there
+# (CGAL6_TARBALL, default <repo>/../shared/third_party/CGAL-6.1.1-headers.tar.xz), the
+# unit tests are also built against those headers in a second build folder
+# (<BUILD_DIR>-cgal6), with CGAL_NO_DEPRECATED_CODE (a deprecated CGAL header is an error)
+# and -Werror=cpp, and run.  APR_CGAL6=auto runs it only if the tarball exists; the
+# default, 0, skips it.  Cost, measured: 13.9 CPU minutes to build the two test programs
+# (17.5 min wall with -j1 on the shared, loaded 2-core machine; about 8 min with -j2 on
+# an idle one), 21 s to run them.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -101,6 +110,28 @@ run_tests() {
         -j "$JOBS" --timeout "$CTEST_TIMEOUT"
 }
 
+# The unit tests against the CGAL 6.1.1 headers (see the header of this file).
+test_cgal6() {
+  local tarball="${CGAL6_TARBALL:-$ROOT/../shared/third_party/CGAL-6.1.1-headers.tar.xz}"
+  case "${APR_CGAL6:-0}" in
+    0) return 0 ;;
+    auto) [ -f "$tarball" ] || { echo "setup.sh: no $tarball: CGAL 6 stage skipped" >&2; return 0; } ;;
+    1) [ -f "$tarball" ] || die "APR_CGAL6=1 but there is no $tarball" ;;
+    *) die "APR_CGAL6 must be 0, 1 or auto, got '${APR_CGAL6}'" ;;
+  esac
+  local dir="$BUILD_DIR-cgal6"
+  mkdir -p "$dir/cgal"
+  [ -f "$dir/cgal/CGAL-6.1.1/CGALConfig.cmake" ] || tar xJf "$tarball" -C "$dir/cgal"
+  local started=$SECONDS
+  cmake -S "$ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCGAL_DIR="$dir/cgal/CGAL-6.1.1" \
+        -DAPR_BUILD_EXAMPLES=OFF -DAPR_BUILD_BENCHMARKS=OFF \
+        -DCMAKE_CXX_FLAGS="-DCGAL_NO_DEPRECATED_CODE -Werror=cpp"
+  cmake --build "$dir" -j "$JOBS" --target test_apr_core test_apr_mesh
+  ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS" \
+        --timeout "$CTEST_TIMEOUT" -E '^install_and_find_package$'
+  echo "setup.sh: CGAL 6.1.1 stage: $((SECONDS - started)) s" >&2
+}
+
 WITH_DOC=0
 MODE=deps
 for arg in "$@"; do
@@ -122,5 +153,5 @@ case "$MODE" in
   deps) ;;
   build) build ;;
   doc) build_doc ;;
-  test) build; run_tests ;;
+  test) build; run_tests; test_cgal6 ;;
 esac
