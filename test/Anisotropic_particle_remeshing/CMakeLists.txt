@@ -11,12 +11,14 @@ add_executable(test_apr_core
   test_optimizer.cpp
   test_analytic_surfaces.cpp
   test_input.cpp
+  test_medit_io.cpp
   test_curvature_metric.cpp)
 # Mesh extraction (restricted Voronoi dual) and its guarantees.
 add_executable(test_apr_mesh
   test_dual.cpp
   test_features.cpp
-  test_quality.cpp)
+  test_quality.cpp
+  test_one_call.cpp)
 
 foreach(t test_apr_core test_apr_mesh)
   target_link_libraries(${t} PRIVATE CGAL::Anisotropic_particle_remeshing GTest::gtest_main)

@@ -10,7 +10,7 @@
 
 #include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/aabb_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
@@ -450,7 +450,9 @@ Topology_summary topology_summary(const TriangleMesh& tm)
   for(vertex_descriptor v : vertices(tm))
     if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge())
       ++t.isolated_vertices;
-  t.valid = CGAL::is_valid_polygon_mesh(tm);
+  // CGAL 5.5 rejects isolated vertices in is_valid_polygon_mesh(), CGAL 6 accepts them;
+  // the traversals below need a halfedge at every vertex, so they make the mesh invalid here
+  t.valid = t.isolated_vertices == 0 && CGAL::is_valid_polygon_mesh(tm);
   if(!t.valid) // the traversals below may not terminate on an invalid structure
     return t;
   std::vector<halfedge_descriptor> nm; // one halfedge per umbrella of a non-manifold vertex
@@ -564,7 +566,7 @@ double max_distance_in_blocks(std::vector<Point>& samples, const TriangleMesh& t
   typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type Vpm;
   typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
   typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, Vpm> Primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive> > Tree;
+  typedef CGAL::AABB_tree<internal::AABB_traits_t<Kernel, Primitive> > Tree;
   if(samples.empty())
     return 0.;
   CGAL::spatial_sort(samples.begin(), samples.end());
