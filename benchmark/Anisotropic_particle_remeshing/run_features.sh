@@ -33,7 +33,7 @@ row() {   # name input n metric [extra options of the run with features...]
   "$PROGRAM" "$input" -n "$n" --metric "$metric" -o "$OUT/$name.off" --report "$r" --quiet --features "$@" \
     || { echo "$name: exit $?"; return 0; }
   "$PROGRAM" "$input" -n "$n" --metric "$metric" -o "$OUT/${name}_nofeatures.off" --report "$r0" --quiet \
-    "$@" || true
+    --no-features "$@" || true
   python3 - "$name" "$r" "$r0" <<'EOF'
 import json, sys, os
 name, r, r0 = sys.argv[1:4]

@@ -853,6 +853,15 @@ EOF
 
 fails 2 "--sharp-angle must be a number of degrees in \(0, 180\]" square.off --sharp-angle 0 "${O[@]}"
 fails 2 "--sharp-angle must be a number of degrees in \(0, 180\]" square.off --sharp-angle 200 "${O[@]}"
+fails 2 "--features and --no-features exclude each other" square.off --features --no-features "${O[@]}"
+if succeeds square.off --metric isotropic -n 60 --iterations 10 --sharp-angle 60 --no-features -o nf.off --report nf.json --quiet; then
+  pycheck "--no-features: the paper's method with --sharp-angle, which only measures" <<'EOF'
+import check as c
+r = c.report('nf.json')
+assert r['features']['enabled'] is False and r['features']['curves'] == 0, r['features']
+assert r['features']['conformity']['corners'] == 4 and r['features']['conformity']['max_corner_distance_percent'] > 0.0, r['features']
+EOF
+fi
 if succeeds square.off --metric isotropic -n 120 --iterations 30 --features -o feat.off --report feat.json --quiet \
    && succeeds square.off --metric isotropic -n 120 --iterations 30 -o nofeat.off --report nofeat.json --quiet; then
   pycheck "--features: 4 curves, 4 corners, the border kept exactly, the area of the square" <<'EOF'

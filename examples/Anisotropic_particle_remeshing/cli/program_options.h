@@ -233,7 +233,9 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
      "with --features: edges whose dihedral angle exceeds this many degrees are feature curves too, "
      "for example 60 on a CAD part (180: none); an angle below 180 implies --features")
     ("features", "borders (and the edges of --sharp-angle) are feature curves: sampled by 1D particle "
-     "systems, kept by the mesh (default: off, the paper's method, particles projected onto the surface)");
+     "systems, kept by the mesh (default: off, the paper's method, particles projected onto the surface)")
+    ("no-features", "the paper's method even with --sharp-angle, whose edges then only measure the "
+     "report's conformity (to compare with a run with features)");
   po::options_description hidden;
   hidden.add_options()("input", po::value<std::string>(&opt.input));
   po::options_description all;
@@ -264,6 +266,11 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     opt.metric = parse_metric_spec(metric);
     opt.post_pass = vm.count("no-post-pass") == 0;
     opt.features = vm.count("features") > 0 || opt.sharp_angle < 180.0;
+    if(vm.count("no-features"))
+    {
+      if(vm.count("features")) throw Usage_error("--features and --no-features exclude each other");
+      opt.features = false;
+    }
     if(!(opt.sharp_angle > 0.0 && opt.sharp_angle <= 180.0))
       throw Usage_error("--sharp-angle must be a number of degrees in (0, 180]");
     if(!(opt.kernel_width_factor > 0.0) || !std::isfinite(opt.kernel_width_factor))
