@@ -34,39 +34,46 @@ if [ ! -r "$tarball" ]; then
   exit 1
 fi
 meshes="sphere bunny00 elephant fandisk knot2 camel dino man blade double-torus-example
-        horizons elephant-with-holes armadillo mech-holes-shark triceratops rotor_small blobby_3cc femur"
+        horizons elephant-with-holes armadillo mech-holes-shark triceratops rotor_small blobby_3cc femur plane"
 members=""
 for m in $meshes; do members="$members data/meshes/$m.off"; done
 tar xzf "$tarball" $members || exit 1
 
 pass=0
 fail=0
-# run NAME VERTICES METRIC MIN_G_AVG MIN_THETA_MIN [INPUT]
+# run NAME VERTICES METRIC MIN_G_AVG MIN_THETA_MIN [INPUT] [OPTIONS]
+# with OPTIONS (features), the report must also show feature curves and every input
+# corner as an output vertex (max corner distance 0)
 run() {
-  local name="$1" n="$2" metric="$3" gavg="$4" tmin="$5" input="${6:-}"
+  local name="$1" n="$2" metric="$3" gavg="$4" tmin="$5" input="${6:-}" options="${7:-}"
   local out="$work/out.off" rep="$work/report.json" rc=0
   rm -f "$out" "$rep"
-  "$prog" $input -n "$n" --metric "$metric" --iterations 60 -o "$out" --report "$rep" --quiet 2> err.txt || rc=$?
+  "$prog" $input -n "$n" --metric "$metric" --iterations 60 $options -o "$out" --report "$rep" --quiet 2> err.txt || rc=$?
   if [ "$rc" -ne 0 ]; then
-    fail=$((fail + 1)); echo "FAILED: $name n=$n $metric: exit $rc: $(cat err.txt)"; return
+    fail=$((fail + 1)); echo "FAILED: $name n=$n $metric $options: exit $rc: $(cat err.txt)"; return
   fi
-  if python3 - "$rep" "$n" "$gavg" "$tmin" > check.txt 2>&1 <<'EOF'
+  if python3 - "$rep" "$n" "$gavg" "$tmin" "${options:+1}" > check.txt 2>&1 <<'EOF'
 import json, sys
 r = json.load(open(sys.argv[1]))
-n, gavg, tmin = int(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
-t, q, x = r["topology"], r["quality"], r["extraction"]
+n, gavg, tmin, with_features = int(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), sys.argv[5] == "1"
+t, q, x, f = r["topology"], r["quality"], r["extraction"], r["features"]
 assert t["manifold"] and t["matches_input"], t
 assert r["output"]["vertices"] == n + x["inserted_particles"], (r["output"], x)
 assert q["G_avg"] >= gavg, ("G_avg", q["G_avg"], gavg)
 assert q["theta_min_deg"] >= tmin, ("theta_min", q["theta_min_deg"], tmin)
-print("G_min %.3f G_avg %.3f theta_min %.1f <30 %.3f%% inserted %d hausdorff %.4f%%" % (
-      q["G_min"], q["G_avg"], q["theta_min_deg"], q["percent_min_angle_below_30"],
-      x["inserted_particles"], r["hausdorff_percent_bbox_diagonal"]))
+line = "G_min %.3f G_avg %.3f theta_min %.1f <30 %.3f%% inserted %d hausdorff %.4f%%" % (
+       q["G_min"], q["G_avg"], q["theta_min_deg"], q["percent_min_angle_below_30"],
+       x["inserted_particles"], r["hausdorff_percent_bbox_diagonal"])
+if with_features:
+    c = f["conformity"]
+    assert f["enabled"] and f["curves"] > 0 and c["max_corner_distance_percent"] < 1e-7, ("features", f)
+    line += " curves %d corners %d feature max %.4f%%" % (f["curves"], f["corners"], c["max_feature_distance_percent"])
+print(line)
 EOF
   then
-    pass=$((pass + 1)); echo "ok: $name n=$n $metric: $(cat check.txt)"
+    pass=$((pass + 1)); echo "ok: $name n=$n $metric $options: $(cat check.txt)"
   else
-    fail=$((fail + 1)); echo "FAILED: $name n=$n $metric: $(tail -1 check.txt)"
+    fail=$((fail + 1)); echo "FAILED: $name n=$n $metric $options: $(tail -1 check.txt)"
   fi
 }
 
@@ -85,9 +92,15 @@ rejects() {
   fi
 }
 
-# name vertices metric min_G_avg min_theta_min [exit4 | exit4-fold]
+# name vertices metric min_G_avg min_theta_min [exit4 | exit4-fold | features | sharp:DEG]
+# (features: --features, the borders are feature curves; sharp:DEG: --sharp-angle DEG)
 while read -r name n metric gavg tmin known; do
   [ -z "$name" ] || [ "${name#\#}" != "$name" ] && continue
+  options=""
+  case "$known" in
+    features) options="--features" ;;
+    sharp:*) options="--sharp-angle ${known#sharp:}" ;;
+  esac
   input=""
   [ "$name" = ellipsoid ] || input="data/meshes/$name.off"
   if [ "$known" = exit4 ]; then
@@ -98,7 +111,7 @@ while read -r name n metric gavg tmin known; do
     rejects "$name" "$n" "$metric" "$input" "near (.*note: there the surface comes back facing the other way" "fold"
     continue
   fi
-  run "$name" "$n" "$metric" "$gavg" "$tmin" "$input"
+  run "$name" "$n" "$metric" "$gavg" "$tmin" "$input" "$options"
 done <<'CASES'
 ellipsoid 2000 curvature 0.92 31.1
 # the issue's sphere target: isotropic, 2,000 vertices, G_avg >= 0.90, no angle below 25
@@ -193,6 +206,24 @@ blade 1000 6d:3.9 0.90 29.7
 blade 4000 6d:3.9 0.91 28.9
 double-torus-example 1000 6d:0.39 0.87 24.6
 double-torus-example 4000 6d:0.39 0.88 27.2
+# features (README, "Boundaries, corners and sharp creases"): every corner an output vertex
+# (checked), the same floors rule.  Sharp edges above 60 degrees on a CAD part, isotropic,
+# curvature and 6D; on organic meshes, where the short chains of sharp edges are left out
+# as noise (knot2: 40 of 648 chains kept); borders as features on open meshes (blade's
+# root and tip, the holes of mech-holes-shark and blobby_3cc, horizons' two sheets) and a
+# planar square (plane: 4 corners)
+fandisk 1000 isotropic 0.777 14.0 sharp:60
+fandisk 4000 isotropic 0.881 15.6 sharp:60
+fandisk 4000 curvature 0.778 10.9 sharp:60
+fandisk 1000 6d:0.044 0.784 18.7 sharp:60
+fandisk 4000 6d:0.044 0.888 16.2 sharp:60
+knot2 4000 isotropic 0.863 21.4 sharp:60
+elephant 4000 isotropic 0.865 18.2 sharp:60
+blade 4000 isotropic 0.838 7.9 features
+mech-holes-shark 4000 curvature 0.872 10.2 features
+blobby_3cc 4000 curvature 0.875 18.3 features
+horizons 4000 curvature 0.830 7.8 features
+plane 2000 isotropic 0.924 24.2 features
 CASES
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

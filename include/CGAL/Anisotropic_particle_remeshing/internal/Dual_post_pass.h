@@ -163,6 +163,38 @@ inline double metric_area(const Vector3& a, const Vector3& b, const Vector3& c, 
   return 0.5 * std::sqrt(std::max(0.0, l1 * l2 - g * g));
 }
 
+/// The triangles around each vertex of `m` (CSR: those of v are triangles[first[v] ..
+/// first[v + 1] - 1]) and the vertices that the smoothing passes leave in place: those on
+/// a border of the dual and the feature particles (they stay on their curves)
+struct Vertex_stars
+{
+  std::vector<int> first, triangles;
+  std::vector<char> fixed;
+
+  explicit Vertex_stars(const Dual_mesh& m)
+  {
+    const int nv = int(m.points.size());
+    first.assign(std::size_t(nv) + 1, 0);
+    for(const auto& t : m.triangles) for(int v : t) ++first[std::size_t(v) + 1];
+    for(int v = 0; v < nv; ++v) first[std::size_t(v) + 1] += first[std::size_t(v)];
+    triangles.resize(std::size_t(first[std::size_t(nv)]));
+    std::vector<int> pos(first.begin(), first.end() - 1);
+    for(std::size_t t = 0; t < m.triangles.size(); ++t)
+      for(int v : m.triangles[t]) triangles[std::size_t(pos[std::size_t(v)]++)] = int(t);
+    std::vector<std::uint64_t> directed;
+    for(const auto& t : m.triangles)
+      for(int k = 0; k < 3; ++k) directed.push_back(edge_key(t[k], t[(k + 1) % 3]));
+    std::sort(directed.begin(), directed.end());
+    fixed.assign(std::size_t(nv), 0);
+    for(const auto& t : m.triangles)
+      for(int k = 0; k < 3; ++k)
+        if(!std::binary_search(directed.begin(), directed.end(), edge_key(t[(k + 1) % 3], t[k])))
+          fixed[std::size_t(t[k])] = fixed[std::size_t(t[(k + 1) % 3])] = 1;
+    for(int v = 0; v < nv && !m.patch.empty(); ++v)
+      if(m.patch[std::size_t(v)] < 0) fixed[std::size_t(v)] = 1;
+  }
+};
+
 /// Moves every interior vertex a fraction `step` toward the metric-weighted centroid of
 /// its neighbours, x* = (sum M_ij)^-1 sum M_ij x_j with M_ij the mean of the two vertex
 /// metrics (the minimizer of the sum of squared metric edge lengths), projects it back
@@ -185,27 +217,10 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
   typedef typename SurfaceTraits::Point_3 Point_3;
   typedef typename SurfaceTraits::Location Location;
   const int nv = int(m.points.size());
-  // vertex -> incident triangles (CSR) and border vertices
-  std::vector<int> first(nv + 1, 0);
-  for(const auto& t : m.triangles) for(int v : t) ++first[v + 1];
-  for(int v = 0; v < nv; ++v) first[v + 1] += first[v];
-  std::vector<int> inc(first[nv]);
-  {
-    std::vector<int> pos(first.begin(), first.end() - 1);
-    for(std::size_t t = 0; t < m.triangles.size(); ++t)
-      for(int v : m.triangles[t]) inc[pos[v]++] = int(t);
-  }
-  std::vector<std::uint64_t> directed;
-  for(const auto& t : m.triangles)
-    for(int k = 0; k < 3; ++k) directed.push_back(edge_key(t[k], t[(k + 1) % 3]));
-  std::sort(directed.begin(), directed.end());
-  std::vector<char> fixed(nv, 0);
-  for(const auto& t : m.triangles)
-    for(int k = 0; k < 3; ++k)
-      if(!std::binary_search(directed.begin(), directed.end(), edge_key(t[(k + 1) % 3], t[k])))
-        fixed[t[k]] = fixed[t[(k + 1) % 3]] = 1;
-  for(int v = 0; v < nv && !m.patch.empty(); ++v)
-    if(m.patch[v] < 0) fixed[v] = 1;   // feature particles stay on their curves
+  const Vertex_stars stars(m);
+  const std::vector<int>& first = stars.first;
+  const std::vector<int>& inc = stars.triangles;
+  const std::vector<char>& fixed = stars.fixed;
   std::vector<double> q(m.triangles.size());
   parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), [&](std::size_t t) {
     q[t] = guard.quality(m.triangles[t][0], m.triangles[t][1], m.triangles[t][2]); });
@@ -298,14 +313,42 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
   return moves;
 }
 
-/// Raises the worst stars: every free vertex whose incident triangles have a smallest
-/// quality G (the guard's, in the metric, Sec. 4.5) below `threshold` moves to the best of
-/// 8 points around it in its tangent plane (a compass search: the step starts at a quarter
-/// of its shortest edge and halves when no point is better), projected onto the surface
-/// in its own patch, while that raises the smallest quality of its star.  The metric
-/// centroid of `smooth_vertices()` is not the best place for a vertex next to a feature
-/// curve or corner (half cells, fixed neighbours at another spacing); the smallest quality
-/// only grows, so orientations and the topology are kept.  A particle of a feature curve
+/// the smallest angle (degrees) of the triangle (a, b, c) of `m` in the mean metric of its
+/// vertices (in R^6 with an explicit embedding)
+inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c)
+{
+  const int v[3] = {a, b, c};
+  double cmax = -1.0;   // the cosine of the smallest angle
+  const Matrix3 M = (m.metrics[a] + m.metrics[b] + m.metrics[c]) / 3.0;
+  for(int k = 0; k < 3; ++k)
+  {
+    const int o = v[k], p = v[(k + 1) % 3], q = v[(k + 2) % 3];
+    double dot, l1, l2;
+    if(!m.phi.empty())
+    {
+      const Vector6 e1 = m.phi[p] - m.phi[o], e2 = m.phi[q] - m.phi[o];
+      dot = e1.dot(e2); l1 = e1.squaredNorm(); l2 = e2.squaredNorm();
+    }
+    else
+    {
+      const Vector3 e1 = m.points[p] - m.points[o], e2 = m.points[q] - m.points[o];
+      dot = e1.dot(M * e2); l1 = e1.dot(M * e1); l2 = e2.dot(M * e2);
+    }
+    if(!(l1 > 0.0 && l2 > 0.0)) return 0.0;
+    cmax = std::max(cmax, dot / std::sqrt(l1 * l2));
+  }
+  return std::acos(std::clamp(cmax, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+}
+
+/// Raises the worst stars next to the features: every free vertex of a star with a feature
+/// particle whose incident triangles have a smallest angle (in the metric, degrees) below
+/// `threshold` moves to the best of 8 points around it in its tangent plane (a compass
+/// search: the step starts at a quarter of its shortest edge and halves when no point is
+/// better), projected onto the surface in its own patch, while that raises the smallest
+/// angle of its star without lowering its smallest quality G (the guard's, Sec. 4.5).  The
+/// metric centroid of `smooth_vertices()` is not the best place for a vertex next to a
+/// feature curve or corner (half cells, fixed neighbours at another spacing); no triangle
+/// of a star gets flipped, so orientations and the topology are kept.  A particle of a feature curve
 /// (not an anchor) moves the same way along its curve, at most half-way to its neighbours
 /// on it, so that it stays on the curve and the curve stays a chain of output edges in
 /// the same order.  Vertices in the order of their index, one after the other
@@ -318,35 +361,32 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
   typedef typename SurfaceTraits::Point_3 Point_3;
   typedef typename SurfaceTraits::Location Location;
   const int nv = int(m.points.size());
-  std::vector<int> first(nv + 1, 0);
-  for(const auto& t : m.triangles) for(int v : t) ++first[v + 1];
-  for(int v = 0; v < nv; ++v) first[v + 1] += first[v];
-  std::vector<int> inc(first[nv]);
-  {
-    std::vector<int> pos(first.begin(), first.end() - 1);
-    for(std::size_t t = 0; t < m.triangles.size(); ++t)
-      for(int v : m.triangles[t]) inc[pos[v]++] = int(t);
-  }
-  // vertices on a border of the dual or on a feature stay
-  std::vector<std::uint64_t> directed;
-  for(const auto& t : m.triangles)
-    for(int k = 0; k < 3; ++k) directed.push_back(edge_key(t[k], t[(k + 1) % 3]));
-  std::sort(directed.begin(), directed.end());
-  std::vector<char> fixed(nv, 0);
-  for(const auto& t : m.triangles)
-    for(int k = 0; k < 3; ++k)
-      if(!std::binary_search(directed.begin(), directed.end(), edge_key(t[(k + 1) % 3], t[k])))
-        fixed[t[k]] = fixed[t[(k + 1) % 3]] = 1;
-  for(int v = 0; v < nv && !m.patch.empty(); ++v)
-    if(m.patch[v] < 0) fixed[v] = 1;
+  const Vertex_stars stars(m);
+  const std::vector<int>& first = stars.first;
+  const std::vector<int>& inc = stars.triangles;
+  const std::vector<char>& fixed = stars.fixed;
+  // the smallest angle (in the metric, degrees) and the smallest quality G of the star
+  // of v; the angle -1 when a triangle is flipped
+  struct Star { double angle, G; };
   auto star_quality = [&](int v) {
-    double r = std::numeric_limits<double>::infinity();
+    Star r{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     for(int i = first[v]; i < first[v + 1]; ++i)
     {
       const auto& t = m.triangles[inc[i]];
-      r = std::min(r, guard.quality(t[0], t[1], t[2]));
+      const double g = guard.quality(t[0], t[1], t[2]);
+      r.G = std::min(r.G, g);
+      r.angle = std::min(r.angle, g < 0.0 ? -1.0 : triangle_min_angle(m, t[0], t[1], t[2]));
     }
     return r; };
+  // a move must raise the smallest angle and keep the smallest quality
+  auto better = [](const Star& a, const Star& b) { return a.angle > b.angle && a.G >= b.G; };
+  // the stars next to a feature particle
+  auto near_feature = [&](int v) {
+    if(m.patch.empty()) return false;
+    for(int i = first[v]; i < first[v + 1]; ++i)
+      for(int w : m.triangles[inc[i]])
+        if(m.patch[w] < 0) return true;
+    return false; };
   // places vertex v at `loc` (point, normal, metric, embedding)
   auto place = [&](int v, const Location& loc) {
     const Point_3 pt = surface.point(loc);
@@ -376,8 +416,8 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
       {
         const int v = a[j];
         if(first[v] == first[v + 1] || (!frozen.empty() && frozen[std::size_t(v)])) continue;
-        double q = star_quality(v);
-        if(!(q < threshold)) continue;
+        Star q = star_quality(v);
+        if(!(q.angle < threshold)) continue;
         const double lo = j == 0 ? 0.0 : s[std::size_t(a[j - 1])], hi = j + 1 == a.size() ? L : s[std::size_t(a[j + 1])];
         const double smin = 0.5 * (lo + s[std::size_t(v)]), smax = 0.5 * (s[std::size_t(v)] + hi);
         double step = 0.25 * std::min(s[std::size_t(v)] - lo, hi - s[std::size_t(v)]);
@@ -386,17 +426,18 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
           const Vector3 p = m.points[v], n0 = m.normals[v];
           const Matrix3 M = m.metrics[v];
           const Vector6 phi = m.phi.empty() ? Vector6::Zero() : m.phi[v];
-          double best = q, best_s = s[std::size_t(v)];
+          Star best = q;
+          double best_s = s[std::size_t(v)];
           for(double ds : {-step, step})
           {
             const double sc = std::clamp(s[std::size_t(v)] + ds, smin, smax);
             place(v, curve_location(surface, *m.features, int(c), sc));
-            const double qc = star_quality(v);
-            if(qc > best) { best = qc; best_s = sc; }
+            const Star qc = star_quality(v);
+            if(better(qc, best)) { best = qc; best_s = sc; }
           }
           m.points[v] = p; m.normals[v] = n0; m.metrics[v] = M;
           if(!m.phi.empty()) m.phi[v] = phi;
-          if(best > q)
+          if(best_s != s[std::size_t(v)])
           {
             q = best;
             s[std::size_t(v)] = best_s;
@@ -411,9 +452,9 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
   }
   for(int v = 0; v < nv; ++v)
   {
-    if(fixed[v] || first[v] == first[v + 1] || (!frozen.empty() && frozen[std::size_t(v)])) continue;
-    double q = star_quality(v);
-    if(!(q < threshold)) continue;
+    if(fixed[v] || first[v] == first[v + 1] || (!frozen.empty() && frozen[std::size_t(v)]) || !near_feature(v)) continue;
+    Star q = star_quality(v);
+    if(!(q.angle < threshold)) continue;
     double step = std::numeric_limits<double>::infinity();
     for(int i = first[v]; i < first[v + 1]; ++i)
       for(int w : m.triangles[inc[i]])
@@ -426,7 +467,8 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
       const Vector3 p = m.points[v], nv0 = m.normals[v];
       const Matrix3 M = m.metrics[v];
       const Vector6 phi = m.phi.empty() ? Vector6::Zero() : m.phi[v];
-      double best = q;
+      Star best = q;
+      bool moved = false;
       Vector3 best_p = p, best_n = nv0;
       Matrix3 best_M = M;
       Vector6 best_phi = phi;
@@ -443,9 +485,10 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
         m.metrics[v] = guarded_metric(Matrix3(metric(pl.second, pl.first)), m.normals[v]);
         if constexpr(Has_embedding<MetricField, Location, Point_3>::value)
           if(!m.phi.empty()) m.phi[v] = metric.embedding(pl.second, pl.first);
-        const double qc = star_quality(v);
-        if(qc > best)
+        const Star qc = star_quality(v);
+        if(better(qc, best))
         {
+          moved = true;
           best = qc; best_p = m.points[v]; best_n = m.normals[v]; best_M = m.metrics[v];
           if(!m.phi.empty()) best_phi = m.phi[v];
           best_loc = pl.second;
@@ -453,7 +496,7 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
       }
       m.points[v] = best_p; m.normals[v] = best_n; m.metrics[v] = best_M;
       if(!m.phi.empty()) m.phi[v] = best_phi;
-      if(best > q) { q = best; locations[v] = best_loc; ++moves; }
+      if(moved) { q = best; locations[v] = best_loc; ++moves; }
       else step *= 0.5;
     }
   }

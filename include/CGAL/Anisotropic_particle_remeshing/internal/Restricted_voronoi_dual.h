@@ -71,9 +71,10 @@ struct Dual_options
   /// G_avg 0.905 -> 0.911 with G_area std 0.084 -> 0.088, ellipsoid G_area std
   /// 0.048 -> 0.055 (without the guard: 0.065)
   double smoothing_area_tolerance = 0.002;
-  /// with features, the vertices of a star whose worst triangle has a quality G below
-  /// this move where it rises (`improve_worst_stars()`); 0 disables it
-  double worst_star_quality = 0.6;
+  /// with features, the vertices of a star next to a feature whose smallest angle (in the
+  /// metric, degrees) is below this move where it rises (`improve_worst_stars()`); 0
+  /// disables it
+  double worst_star_angle = 30.0;
   /// refinement is abandoned (failure) beyond this number of small faces
   std::size_t max_refined_faces = 40000000;
 };
@@ -342,8 +343,8 @@ void post_pass(const SurfaceTraits& surface, const MetricField& metric, const Su
     st.smoothing_moves = smooth_vertices<ConcurrencyTag>(dm, surface, metric, locations,
                                                          options.smoothing_iterations, options.smoothing_step,
                                                          options.smoothing_area_tolerance, frozen, guard);
-    if(dm.features != nullptr && options.worst_star_quality > 0.0)
-      st.smoothing_moves += improve_worst_stars(dm, surface, metric, locations, options.worst_star_quality, frozen, guard);
+    if(dm.features != nullptr && options.worst_star_angle > 0.0)
+      st.smoothing_moves += improve_worst_stars(dm, surface, metric, locations, options.worst_star_angle, frozen, guard);
     st.flips = first_flips + (st.smoothing_moves > 0 ? flip_edges(dm, options.flip_passes, frozen, guard) : 0);
     std::vector<Dual_issue> found = issues();
     if(found.empty()) return;
