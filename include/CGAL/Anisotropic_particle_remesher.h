@@ -15,6 +15,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/internal/Particle_system.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Restricted_voronoi_dual.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Surface_features.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Thin_patches.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/input_defects.h>
 
 #include <CGAL/Default.h>
@@ -701,18 +702,45 @@ private:
 
   // places the anchors and the particles of the curves (the 1D particle systems, see
   // internal::curve_point()) at the spacing the surface particles will have next to them
-  // (internal::feature_spacing()); returns their number
+  // (internal::feature_spacing(); with thin patches internal::thin_patch_spacing(), and
+  // their rows staggered, Thin_patches.h); returns their number
   std::size_t place_feature_particles(State& st, std::size_t n)
   {
     namespace APR = Anisotropic_particle_remeshing;
     namespace APRi = Anisotropic_particle_remeshing::internal;
+    constexpr bool with_embedding = APRi::Has_embedding<MetricField, Location, Point_3>::value;
+    m_sampling_weights.clear();
     if(!has_features()) return 0;
     APRi::Surface_features& F = *m_features;
-    APRi::measure_curves<APRi::Has_embedding<MetricField, Location, Point_3>::value>(*m_surface, *m_metric, F);
+    APRi::measure_curves<with_embedding>(*m_surface, *m_metric, F);
     double h = APRi::feature_spacing(F, m_embedded_area, n);
     // chords within 0.015 % of the diagonal of the curves (issue target: 0.02 %)
     const double chord_tolerance = 1.5e-4 * m_surface->bbox_diagonal();
     APRi::adapt_curves(*m_surface, F, h, chord_tolerance);
+    const APRi::Patch_boundaries pb = APRi::measure_patches(F, m_face_weights, [&](int f, int ka, int kb) {
+      return APRi::segment_metric_length<Surface_traits, MetricField, with_embedding>(*m_surface, *m_metric, f, ka, kb);
+    });
+    const std::vector<char> thin = APRi::thin_patches(pb, h);
+    const bool any_thin = std::find(thin.begin(), thin.end(), char(1)) != thin.end();
+    double rest_area = 0.0;   // the area of the patches that are not thin
+    for(std::size_t p = 0; p < thin.size(); ++p) if(!thin[p]) rest_area += pb.area[p];
+    const std::vector<char> on_thin = any_thin ? APRi::curves_of_thin_patches(F, pb, thin)
+                                               : std::vector<char>(F.curves.size(), 0);
+    if(any_thin)
+    {
+      // without other patches, the rows take all but one particle (one at least is a
+      // surface particle) and those that the staggered rows add, one per pair of rows
+      std::size_t reserve = 0;
+      for(int round = 0; round < 4; ++round)   // the densities depend on h, h on them
+      {
+        if(round < 3) APRi::set_thin_densities(F, pb, thin, h);
+        h = APRi::thin_patch_spacing(*m_surface, F, pb, thin, rest_area > 0.0 ? n : n - 1 - reserve, h, chord_tolerance);
+        std::size_t rows = 0;
+        for(std::size_t c = 0; c < F.curves.size(); ++c)
+          if(on_thin[c] && APRi::curve_particle_count(F.curves[c], h) > 0) ++rows;
+        reserve = std::min((rows + 1) / 2, n / 4);
+      }
+    }
     // curves longer than the vertex count can sample at the spacing of the surface (a
     // strongly stretched metric across a border) take at most 90 % of the vertices: they
     // are sampled more coarsely than the surface next to them
@@ -734,27 +762,76 @@ private:
       locs.push_back(loc);
       fs.curve.push_back(-1); fs.anchor.push_back(int(a)); fs.s.push_back(0.0);
     }
+    // the rows of thin patches: one of two rows facing each other gets half intervals at its
+    // ends when that takes it further from the rows placed before it (in the metric), within
+    // the particles left for the surface
+    std::vector<std::vector<std::size_t> > thin_of_curve(F.curves.size());
+    for(std::size_t p = 0; p < thin.size(); ++p)
+      if(thin[p])
+        for(const auto& cl : pb.sides[p]) thin_of_curve[std::size_t(cl.first)].push_back(p);
+    std::vector<std::vector<Row_sample> > placed(thin.size());   // per thin patch
+    auto sample = [&](const Location& loc) {
+      const Point_3 pt = m_surface->point(loc);
+      Row_sample r;
+      r.x = Surface_traits::to_eigen(pt);
+      r.M = APRi::Matrix3(m_metric->operator()(loc, pt));
+      if constexpr(with_embedding) r.phi = m_metric->embedding(loc, pt);
+      return r; };
+    auto distance = [&](const Row_sample& a, const Row_sample& b) {
+      if constexpr(with_embedding) return (a.phi - b.phi).norm();
+      else return std::sqrt(std::max(0.0, (b.x - a.x).dot(a.M * (b.x - a.x)))); };
+    auto location_at = [&](const APRi::Feature_curve& fc, double s) {
+      const auto pt = APRi::curve_point(fc, s);
+      Location loc(m_surface->face(std::size_t(fc.segment_face[pt.first])), {{0.0, 0.0, 0.0}});
+      loc.second[fc.segment_corners[pt.first][0]] = 1.0 - pt.second;
+      loc.second[fc.segment_corners[pt.first][1]] = pt.second;
+      return loc; };
+    std::size_t extra = 0;   // particles the staggered rows may add
+    if(any_thin)
+    {
+      std::size_t total = F.number_of_anchors();
+      for(const APRi::Feature_curve& fc : F.curves) total += APRi::curve_particle_count(fc, h);
+      extra = total + 1 < n ? n - 1 - total : 0;
+      if(rest_area > 0.0) extra = std::min(extra, std::size_t(1) + (n - 1 - total) / 4);
+      for(std::size_t c = 0; c < F.curves.size(); ++c)
+        for(std::size_t p : thin_of_curve[c])
+          for(int a : {F.curves[c].first_anchor, F.curves[c].last_anchor}) placed[p].push_back(sample(locs[std::size_t(a)]));
+    }
     for(std::size_t c = 0; c < F.curves.size(); ++c)
     {
       const APRi::Feature_curve& fc = F.curves[c];
       const std::size_t k = APRi::curve_particle_count(fc, h);
-      for(std::size_t j = 1; j <= k; ++j)
+      std::vector<double> s = APRi::curve_sample_arc_lengths(fc, k, false);
+      if(on_thin[c] && k > 0)
       {
-        // evenly in U (adapt_curves()), then its metric arc length s
-        const double Us = fc.U.back() * double(j) / double(k + 1);
-        const auto it = std::upper_bound(fc.U.begin(), fc.U.end(), Us);
-        const std::size_t seg = std::min(std::size_t(std::max<std::ptrdiff_t>(1, it - fc.U.begin())) - 1, fc.U.size() - 2);
-        const double dU = fc.U[seg + 1] - fc.U[seg];
-        const double tt = dU > 0.0 ? std::clamp((Us - fc.U[seg]) / dU, 0.0, 1.0) : 0.5;
-        const double s = fc.u[seg] + tt * (fc.u[seg + 1] - fc.u[seg]);
-        m_feature_bent.push_back(fc.bent[seg]);
-        const auto pt = APRi::curve_point(fc, s);
-        Location loc(m_surface->face(std::size_t(fc.segment_face[pt.first])), {{0.0, 0.0, 0.0}});
-        loc.second[fc.segment_corners[pt.first][0]] = 1.0 - pt.second;
-        loc.second[fc.segment_corners[pt.first][1]] = pt.second;
-        locs.push_back(loc);
-        fs.curve.push_back(int(c)); fs.anchor.push_back(-1); fs.s.push_back(s);
+        std::vector<Row_sample> before, in_line, staggered;
+        for(std::size_t p : thin_of_curve[c]) before.insert(before.end(), placed[p].begin(), placed[p].end());
+        const std::vector<double> s_half = APRi::curve_sample_arc_lengths(fc, k, true);
+        for(double x : s) in_line.push_back(sample(location_at(fc, x)));
+        for(double x : s_half) staggered.push_back(sample(location_at(fc, x)));
+        if(extra > 0 && APRi::stagger_score(staggered, before, distance) > 1.01 * APRi::stagger_score(in_line, before, distance))
+        {
+          s = s_half;
+          in_line.swap(staggered);
+          --extra;
+        }
+        for(std::size_t p : thin_of_curve[c]) placed[p].insert(placed[p].end(), in_line.begin(), in_line.end());
       }
+      for(double x : s)
+      {
+        // the rows of thin patches do not slide (Thin_patches.h), nor those placed by the
+        // chord-error bound
+        m_feature_bent.push_back(char(on_thin[c] || fc.bent[APRi::curve_point(fc, x).first]));
+        locs.push_back(location_at(fc, x));
+        fs.curve.push_back(int(c)); fs.anchor.push_back(-1); fs.s.push_back(x);
+      }
+    }
+    // no surface particle in a thin patch, unless all patches are thin
+    if(any_thin && rest_area > 0.0)
+    {
+      m_sampling_weights = m_face_weights;
+      for(std::size_t f = 0; f < m_sampling_weights.size(); ++f)
+        if(thin[std::size_t(F.patch_of_face(f))]) m_sampling_weights[f] = 0.0;
     }
     // the feature particles next to each one along its curves
     m_feature_neighbors.assign(locs.size(), {});
@@ -947,7 +1024,8 @@ private:
   void place_particles(State& st, std::size_t n, unsigned int seed, CGAL::internal_np::Param_not_found)
   {
     const std::vector<Location> locs =
-      Anisotropic_particle_remeshing::internal::sample_locations(*m_surface, m_face_weights, n, seed);
+      Anisotropic_particle_remeshing::internal::sample_locations(
+        *m_surface, m_sampling_weights.empty() ? m_face_weights : m_sampling_weights, n, seed);
     st.resize(n);
     for(std::size_t i = 0; i < n; ++i)
     {
@@ -998,6 +1076,14 @@ private:
   const Surface_traits* m_surface;
   const MetricField* m_metric;
   std::vector<double> m_face_weights;
+  std::vector<double> m_sampling_weights;   // of the surface particles: without thin patches (empty: m_face_weights)
+  // a point of a row of curve particles with its metric (Thin_patches.h)
+  struct Row_sample
+  {
+    Eigen::Vector3d x;
+    Anisotropic_particle_remeshing::internal::Matrix3 M;
+    Anisotropic_particle_remeshing::internal::Vector6 phi = Anisotropic_particle_remeshing::internal::Vector6::Zero();
+  };
   double m_embedded_area = 0.0;
   double m_kernel_width = 0.0;
   double m_kernel_width_factor = 0.3;

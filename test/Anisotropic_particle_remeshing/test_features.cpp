@@ -142,6 +142,36 @@ TEST(Features, PlanarSquareBorderAndCornersAreKept)
   EXPECT_GT(q.theta_min_deg, 30.0);
 }
 
+TEST(Features, ThinStripIsTiledByTwoStaggeredRows)
+{
+  // Fig. 5 in small: the unit square under diag(60^2, 1) is, in the metric, a strip 60
+  // long and 1 wide; 120 vertices give a spacing about the width, so no row of surface
+  // particles fits between the two rows of the border (Thin_patches.h)
+  Mesh square;
+  APR::make_planar_rectangle(square, 1.0, 1.0, 60, 4);
+  typedef APR::Planar_domain_traits<Mesh> Domain;
+  const Domain domain(square);
+  const APR::Uniform_metric_field field(Domain::tensor(3600.0, 0.0, 1.0));
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
+  const std::size_t n = 120;
+  r.initialize_particles(n, APR::parameters::features(true, CGAL::parameters::random_seed(1)));
+  // all but the one surface particle the remesher keeps are on the border
+  EXPECT_GE(r.number_of_feature_particles(), n - 1);
+  r.optimize(CGAL::parameters::number_of_iterations(40));
+  Mesh out;
+  const auto st = r.extract_mesh(out);
+  ASSERT_TRUE(st.valid) << st.failure;
+  const APR::Feature_conformity c = APR::compute_feature_conformity(square, out, 60.0);
+  EXPECT_NEAR(c.area_ratio, 1.0, 1e-9);
+  EXPECT_LT(c.max_corner_distance, 1e-12);
+  // staggered rows 1 apart with spacing s ~ 1: near equilateral triangles (G = 0.957 for
+  // s = 1, 1 for s = 2 / sqrt 3); rows in line would make right isosceles ones (G = 0.717,
+  // 45 degrees)
+  const auto q = APR::compute_output_quality(out, r);
+  EXPECT_GT(q.G_avg, 0.9);
+  EXPECT_GT(q.theta_min_deg, 30.0);
+}
+
 TEST(Features, ConstrainedEdgesAreFollowed)
 {
   // a constrained polyline across the square (the diagonal y = x) and a constrained

@@ -340,19 +340,20 @@ inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c)
   return std::acos(std::clamp(cmax, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
 }
 
-/// Raises the worst stars next to the features: every free vertex of a star with a feature
-/// particle whose incident triangles have a smallest angle (in the metric, degrees) below
-/// `threshold` moves to the best of 8 points around it in its tangent plane (a compass
-/// search: the step starts at a quarter of its shortest edge and halves when no point is
-/// better), projected onto the surface in its own patch, while that raises the smallest
-/// angle of its star without lowering its smallest quality G (the guard's, Sec. 4.5).  The
-/// metric centroid of `smooth_vertices()` is not the best place for a vertex next to a
-/// feature curve or corner (half cells, fixed neighbours at another spacing); no triangle
-/// of a star gets flipped, so orientations and the topology are kept.  A particle of a feature curve
-/// (not an anchor) moves the same way along its curve, at most half-way to its neighbours
-/// on it, so that it stays on the curve and the curve stays a chain of output edges in
-/// the same order.  Vertices in the order of their index, one after the other
-/// (deterministic).  Updates `locations`; returns the moves.
+/// Raises the worst stars of a mesh with features: every free vertex whose incident
+/// triangles have a smallest angle (in the metric, degrees) below `threshold` moves to the
+/// best of 8 points around it in its tangent plane (a compass search: the step starts at a
+/// quarter of its shortest edge and halves when no point is better), projected onto the
+/// surface in its own patch, while that raises the smallest angle of its star without
+/// lowering its smallest quality G (the guard's, Sec. 4.5).  The metric centroid of
+/// `smooth_vertices()` is not the best place for a vertex next to a feature curve or corner
+/// (half cells, fixed neighbours at another spacing), nor one or two rows away from it,
+/// where the rows of different spacing meet; no triangle of a star gets flipped, so
+/// orientations and the topology are kept.  A particle of a feature curve (not an anchor)
+/// moves the same way along its curve, at most half-way to its neighbours on it, so that it
+/// stays on the curve and the curve stays a chain of output edges in the same order.
+/// Vertices in the order of their index, one after the other (deterministic).  Updates
+/// `locations`; returns the moves.
 template <class SurfaceTraits, class MetricField>
 std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, const MetricField& metric,
                                 std::vector<typename SurfaceTraits::Location>& locations, double threshold,
@@ -380,13 +381,6 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
     return r; };
   // a move must raise the smallest angle and keep the smallest quality
   auto better = [](const Star& a, const Star& b) { return a.angle > b.angle && a.G >= b.G; };
-  // the stars next to a feature particle
-  auto near_feature = [&](int v) {
-    if(m.patch.empty()) return false;
-    for(int i = first[v]; i < first[v + 1]; ++i)
-      for(int w : m.triangles[inc[i]])
-        if(m.patch[w] < 0) return true;
-    return false; };
   // places vertex v at `loc` (point, normal, metric, embedding)
   auto place = [&](int v, const Location& loc) {
     const Point_3 pt = surface.point(loc);
@@ -452,7 +446,7 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
   }
   for(int v = 0; v < nv; ++v)
   {
-    if(fixed[v] || first[v] == first[v + 1] || (!frozen.empty() && frozen[std::size_t(v)]) || !near_feature(v)) continue;
+    if(fixed[v] || first[v] == first[v + 1] || (!frozen.empty() && frozen[std::size_t(v)])) continue;
     Star q = star_quality(v);
     if(!(q.angle < threshold)) continue;
     double step = std::numeric_limits<double>::infinity();

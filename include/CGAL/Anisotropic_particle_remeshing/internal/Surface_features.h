@@ -48,6 +48,7 @@ struct Feature_curve
   std::vector<double> u;            // metric arc length at each vertex, u[0] = 0
   std::vector<double> U;            // the same with the chord-error bound (adapt_curves())
   std::vector<char> bent;           // per segment: the chord-error bound decides its density
+  double density = 1.0;             // particles per metric length, over the surface's (thin patches, Thin_patches.h)
   int first_anchor = -1, last_anchor = -1;
   bool on_border = true;            // every segment is a border edge
   double length() const { return u.empty() ? 0.0 : u.back(); }
@@ -450,7 +451,8 @@ void measure_curves(const SurfaceTraits& surface, const MetricField& metric, Sur
 /// of the curve.  The particles of a curve are spread evenly in U, the arc length in which
 /// a segment of Euclidean length l counts max(its metric length, h l / sqrt(8 eps / kappa)),
 /// which is the metric arc length u where the curve is straight enough, and at most twice
-/// that where it bends (a tight fillet gets half the spacing of the surface, not less: the
+/// that where it bends; a curve along a thin patch (Thin_patches.h) counts its metric
+/// length `density` times (a tight fillet gets half the spacing of the surface, not less: the
 /// surface particles next to it keep their spacing, and a curve much denser than them
 /// makes fans of thin triangles; the chord error there is then h^2 kappa / 32 in the
 /// metric's units).
@@ -489,8 +491,8 @@ void adapt_curves(const SurfaceTraits& surface, Surface_features& features, doub
       // at most twice as dense as the surface next to it: denser, the chord bound would
       // fan thin triangles out of the surface particle nearest to a tight arc (fillets)
       const double chord = k > 0.0 ? std::min(h * l / std::sqrt(8.0 * eps / k), max_density * metric) : 0.0;
-      fc.bent[i] = char(chord > metric);
-      fc.U[i + 1] = fc.U[i] + std::max(metric, chord);
+      fc.bent[i] = char(chord > fc.density * metric);
+      fc.U[i + 1] = fc.U[i] + std::max(fc.density * metric, chord);
     }
   }
 }
