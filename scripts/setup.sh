@@ -16,12 +16,12 @@
 # CMAKE_ARGS (extra configure arguments, split on spaces), CTEST_TIMEOUT (seconds per
 # test, default 300).
 #
-# CGAL 6: in test mode, when APR_CGAL6=1 and the CGAL 6.1.1 headers tarball is there
+# CGAL 6: in test mode, when the CGAL 6.1.1 headers tarball is there
 # (CGAL6_TARBALL, default <repo>/../shared/third_party/CGAL-6.1.1-headers.tar.xz), the
 # unit tests are also built against those headers in a second build folder
 # (<BUILD_DIR>-cgal6), with CGAL_NO_DEPRECATED_CODE (a deprecated CGAL header is an error)
-# and -Werror=cpp, and run.  APR_CGAL6=auto runs it only if the tarball exists; the
-# default, 0, skips it.  Cost, measured: 13.9 CPU minutes to build the two test programs
+# and -Werror=cpp, and run.  APR_CGAL6=auto (the default) runs it only if the tarball
+# exists, APR_CGAL6=1 fails without it, APR_CGAL6=0 skips it.  Cost, measured: 13.9 CPU minutes to build the two test programs
 # (17.5 min wall with -j1 on the shared, loaded 2-core machine; about 8 min with -j2 on
 # an idle one), 21 s to run them.
 set -euo pipefail
@@ -113,7 +113,7 @@ run_tests() {
 # The unit tests against the CGAL 6.1.1 headers (see the header of this file).
 test_cgal6() {
   local tarball="${CGAL6_TARBALL:-$ROOT/../shared/third_party/CGAL-6.1.1-headers.tar.xz}"
-  case "${APR_CGAL6:-0}" in
+  case "${APR_CGAL6:-auto}" in
     0) return 0 ;;
     auto) [ -f "$tarball" ] || { echo "setup.sh: no $tarball: CGAL 6 stage skipped" >&2; return 0; } ;;
     1) [ -f "$tarball" ] || die "APR_CGAL6=1 but there is no $tarball" ;;
