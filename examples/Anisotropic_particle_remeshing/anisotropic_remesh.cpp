@@ -8,9 +8,11 @@
 // exact curvature metric (Eq. 30), and writes the report next to the output mesh
 // unless --report is given.
 //
-// Exit codes: 0 success, 2 bad command line, 3 bad input (also: an output that cannot
-// be written), 4 no valid mesh produced.  Every error is one line on stderr, and no
-// output file appears (they are written under temporary names, renamed at the end).
+// Exit codes: 0 success, 2 bad command line (also when only the input shows it, as
+// `--metric uniform:` with the 3 values of a planar domain on a surface), 3 bad input
+// (also: an output that cannot be written), 4 no valid mesh produced.  Every error is
+// one line on stderr, and no output file appears (they are written under temporary
+// names, renamed at the end).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -193,6 +195,8 @@ int run(const CLI::Options& opt)
     timed(APR::Uniform_metric_field());
     break;
   case CLI::Metric_spec::UNIFORM:
+    CLI::check_uniform_metric_count(spec, planar, opt.input.empty() ? std::string("(the built-in ellipsoid)")
+                                                                    : "'" + opt.input + "'");
     timed(APR::Uniform_metric_field(APR::parse_uniform_metric_spec(spec.text, planar)));
     break;
   case CLI::Metric_spec::FILE:
@@ -253,6 +257,7 @@ int main(int argc, char** argv)
   {
     return run(opt);
   }
+  catch(const CLI::Usage_error& e) { return CLI::usage_error(e.what()); } // found after loading: 2
   catch(const APR::Bad_input_error& e) { return error(e, 3); }
   catch(const CLI::Output_error& e) { return error(e, 3); }
   catch(const APR::Meshing_failure& e) { return error(e, 4); }

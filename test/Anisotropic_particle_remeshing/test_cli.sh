@@ -297,8 +297,12 @@ fails 3 "metric specification 'uniform:1,0,-1': tensor is not positive definite 
         square.off --metric uniform:1,0,-1 "${O[@]}"
 fails 3 "metric specification 'uniform:1,0,0,0,0,0': the tensor must be positive semi-definite of rank at least 2" \
         cylinder.off --metric uniform:1,0,0,0,0,0 "${O[@]}"
-fails 3 "metric specification 'uniform:1,0,1': expected 6 comma-separated values" \
-        cylinder.off --metric uniform:1,0,1 "${O[@]}"
+# the 3 values of a planar domain on a surface: too few, a bad command line (exit 2)
+# even though only the input shows it
+fails 2 "--metric 'uniform:1,0,0': too few values, expected 6 comma-separated values .*for the surface 'cylinder\.off' .*\(see anisotropic_remesh --help\)$" \
+        cylinder.off --metric uniform:1,0,0 "${O[@]}"
+fails 2 "--metric 'uniform:1,0,1': too few values, expected 6 .*the built-in ellipsoid" \
+        --metric uniform:1,0,1 "${O[@]}"
 fails 2 "--metric 6d:S must be a positive number, got '0'"      cylinder.off --metric 6d:0 "${O[@]}"
 fails 2 "--metric 6d:S must be a positive number, got '-1'"     cylinder.off --metric 6d:-1 "${O[@]}"
 

@@ -30,6 +30,7 @@ struct Metric_spec
   Kind kind = CURVATURE;
   std::string text = "curvature";  // as given
   std::string argument;            // the part after "uniform:", "file:"
+  std::size_t uniform_values = 0;  // uniform: how many values were given (3 or 6)
   double max_stretch = 10.0;       // curvature[:max_stretch=R]
   double six_d_scale = 0.0;        // 6d:S
 };
@@ -83,10 +84,11 @@ inline unsigned long long parse_integer(const std::string& s, const std::string&
   return v;
 }
 
-// The syntax of `uniform:...`: 3 or 6 comma-separated finite numbers.  Whether the
-// tensor suits the input (planar or not, positive definite) is checked once the input
-// is read, by parse_uniform_metric_spec().
-inline void check_uniform_metric_syntax(const std::string& s, const std::string& values)
+// The syntax of `uniform:...`: 3 or 6 comma-separated finite numbers; returns how many.
+// Whether that count suits the input (3 only for a planar domain) is checked once the
+// input is read, by check_uniform_metric_count(), and whether the tensor is positive
+// definite on it by parse_uniform_metric_spec().
+inline std::size_t check_uniform_metric_syntax(const std::string& s, const std::string& values)
 {
   std::vector<std::string> fields(1);
   for(char c : values)
@@ -102,6 +104,18 @@ inline void check_uniform_metric_syntax(const std::string& s, const std::string&
     if(!internal::parse_finite_number(fields[i], v))
       throw Usage_error("--metric '" + s + "': value " + std::to_string(i + 1) + " is not a finite number: '"
                         + fields[i] + "'");
+  return fields.size();
+}
+
+// `uniform:` with 3 values (m00,m01,m11) is for a planar domain only: on a surface it
+// is a bad command line (too few values), found once the input is read.  `input_name`
+// names the input in the message.
+inline void check_uniform_metric_count(const Metric_spec& m, bool planar, const std::string& input_name)
+{
+  if(m.kind == Metric_spec::UNIFORM && m.uniform_values == 3 && !planar)
+    throw Usage_error("--metric '" + m.text + "': too few values, expected 6 comma-separated values "
+                      "m00,m01,m02,m11,m12,m22 for the surface " + input_name
+                      + " (3 values, m00,m01,m11, are for a planar domain, all z = 0)");
 }
 
 inline Metric_spec parse_metric_spec(const std::string& s)
@@ -125,7 +139,7 @@ inline Metric_spec parse_metric_spec(const std::string& s)
   else if(starts("uniform:"))
   {
     m.kind = Metric_spec::UNIFORM; m.argument = s.substr(8);
-    check_uniform_metric_syntax(s, m.argument);
+    m.uniform_values = check_uniform_metric_syntax(s, m.argument);
   }
   else if(starts("file:"))
   {
