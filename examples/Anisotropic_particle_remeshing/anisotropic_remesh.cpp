@@ -35,7 +35,12 @@
 #include <type_traits>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
 
 namespace APR = CGAL::Anisotropic_particle_remeshing;
 namespace CLI = APR::cli;
@@ -147,6 +152,15 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
 int run(const CLI::Options& opt)
 {
   const Clock::time_point t_start = Clock::now();
+#ifdef CGAL_LINKED_WITH_TBB
+  // --threads T: at most T threads in every parallel loop of the run (reading, metric,
+  // remeshing, measures), and T even above the number of cores, where TBB's default
+  // limit would cut the remesher's arena down with a warning on stderr (under --quiet too)
+  std::unique_ptr<tbb::global_control> parallelism;
+  if(opt.threads > 0)
+    parallelism = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                        static_cast<std::size_t>(opt.threads));
+#endif
   CLI::Report report(opt);
   CLI::Progress_visitor progress(opt.show_progress, opt.iterations, t_start);
 

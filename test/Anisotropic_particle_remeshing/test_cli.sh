@@ -738,6 +738,54 @@ succeeds square.off --metric isotropic -n 30 --iterations 5 --threads 0 -o out.o
 import check as c
 assert c.report('report.json')['parameters']['threads'] >= 1
 EOF
+
+# Determinism: bitwise-identical outputs (the mesh with its per-face quality, the metric
+# at the output vertices, the report but for its timings, thread count and output name)
+# for 1, 2 and 4 threads and for a repeated run, on a real mesh with a designed metric:
+# elephant.off of CGAL's data set (2,775 vertices; Debian's libcgal-demo, installed by
+# scripts/setup.sh; APR_CGAL_DATA names another copy of data.tar.gz), stretch 4 along a
+# direction that turns by 180 degrees in the xy plane over the mesh's x extent.
+data_tarball="${APR_CGAL_DATA:-/usr/share/doc/libcgal-dev/data.tar.gz}"
+if [ -r "$data_tarball" ] && tar xzf "$data_tarball" --strip-components=2 data/meshes/elephant.off 2> /dev/null; then
+  awk 'BEGIN { pi = atan2(0, -1) }
+       /^[ \t]*(#|$)/ { next }
+       state == 0 { state = 1; if(NF > 1) { nv = $2; state = 2 } next }   # "OFF" (with the counts or not)
+       state == 1 { nv = $1; state = 2; next }
+       state == 2 && n < nv { x[n++] = $1; if(n == 1 || $1 < lo) lo = $1; if(n == 1 || $1 > hi) hi = $1 }
+       END { for(i = 0; i < n; ++i) { a = pi * (x[i] - lo) / (hi - lo); c = cos(a); s = sin(a);
+               printf "%.17g %.17g 0 %.17g 0 1\n", 1 + 15 * c * c, 15 * c * s, 1 + 15 * s * s } }' \
+      elephant.off > elephant_metric.txt
+  det_ok=1
+  for run in 1 2 4 4b; do
+    remesh elephant.off --metric file:elephant_metric.txt -n 1000 --iterations 30 --seed 3 --threads "${run%b}" \
+           -o "det_$run.ply" --output-metric "det_$run.txt" --report "det_$run.json" --quiet 2> "det_$run.err" \
+      || { det_ok=0; bad "determinism: elephant.off with --threads ${run%b}: exit $?"; }
+  done
+  if [ "$det_ok" -eq 1 ]; then
+    check "elephant: the designed metric file has one tensor per vertex" [ "$(wc -l < elephant_metric.txt)" -eq 2775 ]
+    # more threads than cores (this machine has 2): no warning from TBB under --quiet
+    check "--threads 4 --quiet: nothing on stderr" [ ! -s det_4.err ]
+    for run in 2 4 4b; do
+      check "determinism: --threads ${run%b} gives the mesh of --threads 1, bit for bit ($run)" cmp -s det_1.ply "det_$run.ply"
+      check "determinism: --threads ${run%b} gives the output metric of --threads 1, bit for bit ($run)" \
+            cmp -s det_1.txt "det_$run.txt"
+    done
+    pycheck "determinism: the reports of 1, 2, 4 and 4 threads agree but for their timings and thread counts" <<'EOF'
+import check as c
+reports = [c.report('det_%s.json' % r) for r in ('1', '2', '4', '4b')]
+assert [r['parameters']['threads'] for r in reports] == [1, 2, 4, 4], [r['parameters']['threads'] for r in reports]
+for i, r in enumerate(reports):
+    assert r['output']['path'] == 'det_%s.ply' % ('1', '2', '4', '4b')[i]
+    del r['timing']; del r['parameters']['threads']; del r['output']['path']
+assert reports[0]['output']['vertices'] >= 1000 and reports[0]['quality']['G_avg'] > 0.5, reports[0]
+for r in reports[1:]:
+    for k in set(r) | set(reports[0]):
+        assert r.get(k) == reports[0].get(k), k
+EOF
+  fi
+else
+  skip "determinism on elephant.off (CGAL's data set $data_tarball is missing: scripts/setup.sh installs libcgal-demo)"
+fi
 for k in 0 3 40; do
   remesh cylinder.off -n 200 --iterations $k -o it$k.off --report it$k.json --quiet || bad "--iterations $k failed"
 done
