@@ -22,6 +22,7 @@ include(CGAL_TBB_support)
 option(APR_USE_TBB "Use TBB for parallel loops when it is found" ON)
 option(APR_BUILD_EXAMPLES "Build the examples and the anisotropic_remesh program" ON)
 option(APR_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(APR_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 
 # ---- the header-only library -------------------------------------------------
 add_library(Anisotropic_particle_remeshing INTERFACE)
@@ -66,6 +67,9 @@ if(BUILD_TESTING)
 endif()
 if(APR_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Anisotropic_particle_remeshing)
+endif()
+if(APR_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 find_package(Doxygen QUIET)

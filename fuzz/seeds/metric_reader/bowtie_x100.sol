@@ -1,0 +1,11 @@
+MeshVersionFormatted 2
+Dimension 2
+SolAtVertices
+5
+1 3
+100 0 1
+100 0 1
+100 0 1
+100 0 1
+100 0 1
+End

@@ -1,0 +1,14 @@
+MeshVersionFormatted 2
+Dimension 2
+SolAtVertices
+9
+1 2
+1 0
+1 0
+1 0
+1 0
+1 0
+1 0
+1 0
+1 0
+1 0

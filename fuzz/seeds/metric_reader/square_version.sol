@@ -1,0 +1,1 @@
+MeshVersionFormatted 9

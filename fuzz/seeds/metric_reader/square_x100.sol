@@ -1,0 +1,15 @@
+MeshVersionFormatted 2
+Dimension 2
+SolAtVertices
+9
+1 3
+100 0 1
+100 0 1
+100 0 1
+100 0 1
+100 0 1
+100 0 1
+100 0 1
+100 0 1
+100 0 1
+End
