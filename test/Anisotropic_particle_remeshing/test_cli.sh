@@ -243,6 +243,20 @@ fails 2 "--kernel-width-factor must be a positive number"       square.off --ker
 fails 2 "--kernel-width-factor must be a positive number"       square.off --kernel-width-factor nan "${O[@]}"
 fails 2 "--smoothing .* got '-1'"                               square.off --smoothing -1 "${O[@]}"
 check "a command-line error points to --help" grep -q "(see anisotropic_remesh --help)" stderr.txt
+# Boost.Program_options' messages looped for ever on an argument that holds the
+# placeholder it is put in (found by fuzz/fuzz_command_line): the message comes, with
+# the argument as given, and a '%' in a file name works
+LIMIT_SAVED=("${LIMIT[@]}")
+command -v timeout > /dev/null 2>&1 && LIMIT=(timeout 20)
+fails 2 "unrecognised option '--%canonical_option%'"            --%canonical_option% "${O[@]}"
+fails 2 "the argument \('%value%'\) for option '--kernel-width-factor' is invalid" \
+        square.off --kernel-width-factor %value% "${O[@]}"
+fails 2 "--vertices must be an integer of at least 3, got '%value%%'" square.off -n %value%% "${O[@]}"
+cp square.off "sq%option%.off"
+succeeds "sq%option%.off" --metric isotropic -n 20 --iterations 5 -o "out%value%.off" --report "r%prefix%.json" --quiet && \
+  check "a '%' in the file names: the outputs have the names given" eval '[ -s "out%value%.off" ] && [ -s "r%prefix%.json" ]'
+rm -f "sq%option%.off" "out%value%.off" "r%prefix%.json"
+LIMIT=("${LIMIT_SAVED[@]}")
 
 # ------------------------------------------------------------------------------------
 # bad input: exit 3, one line naming the file (and the line)

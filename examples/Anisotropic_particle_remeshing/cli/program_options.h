@@ -256,16 +256,54 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
   all.add(desc).add(hidden);
   po::positional_options_description pos;
   pos.add("input", 1);
+  // Boost.Program_options (1.74) writes its error messages by replacing placeholders such
+  // as %canonical_option% or %value% in a template by the option's name and value, in a
+  // loop that never ends when the replacement contains the placeholder itself: the
+  // program hung on `--%canonical_option%` or `--kernel-width-factor %value%` (found by
+  // fuzz/fuzz_command_line).  So the parser sees each '%' as a byte that no argument
+  // contains, which is turned back into '%' in the values and in the messages.
+  std::vector<std::string> args(argv, argv + argc);
+  char percent = 0;    // what '%' is while Boost parses; 0: no argument has a '%'
+  for(const std::string& a : args)
+    if(a.find('%') != std::string::npos)
+      percent = 1;
+  if(percent != 0)
+  {
+    for(percent = 1; percent < 32; ++percent)
+    {
+      bool used = false;
+      for(const std::string& a : args)
+        used = used || a.find(percent) != std::string::npos;
+      if(!used) break;
+    }
+    if(percent == 32)
+      return usage_error("the arguments hold '%' and every control character");
+    for(std::string& a : args)
+      for(char& c : a)
+        if(c == '%') c = percent;
+  }
+  auto restore = [percent](std::string s) {
+    if(percent != 0)
+      for(char& c : s)
+        if(c == percent) c = '%';
+    return s;
+  };
+  std::vector<const char*> parsed_argv;
+  for(const std::string& a : args)
+    parsed_argv.push_back(a.c_str());
   try
   {
     po::variables_map vm;
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+    po::store(po::command_line_parser(argc, parsed_argv.data()).options(all).positional(pos).run(), vm);
     if(vm.count("help"))
     {
       std::cout << desc << "\n" << usage_examples();
       return 0;
     }
     po::notify(vm);
+    for(std::string* s : {&opt.input, &opt.output, &opt.report, &opt.svg, &opt.histogram, &opt.output_metric,
+                          &opt.force, &metric, &vertices, &iterations, &seed, &threads, &smoothing})
+      *s = restore(*s);
     const unsigned long long uint_max = std::numeric_limits<unsigned int>::max();
     opt.vertices = std::size_t(parse_integer(vertices, "--vertices", 3, std::numeric_limits<std::size_t>::max(),
                                              "an integer of at least 3"));
@@ -299,7 +337,7 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
   }
   catch(const po::error& e)
   {
-    return usage_error(e.what());
+    return usage_error(restore(e.what()));
   }
   catch(const Usage_error& e)
   {
