@@ -23,6 +23,27 @@ option(APR_USE_TBB "Use TBB for parallel loops when it is found" ON)
 option(APR_BUILD_EXAMPLES "Build the examples and the anisotropic_remesh program" ON)
 option(APR_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(APR_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh)" OFF)
+set(APR_SANITIZE "" CACHE STRING
+    "Sanitizers for every program of the build, for example 'address;undefined' or 'thread' (empty: none)")
+
+# ---- sanitized builds (APR_SANITIZE) --------------------------------------------
+# -fsanitize=... on every target (an undefined behaviour aborts), at -O1 without debug
+# information: the program's one translation unit is the cost of such a build.
+if(APR_SANITIZE)
+  foreach(apr_excluded address leak)
+    if("thread" IN_LIST APR_SANITIZE AND apr_excluded IN_LIST APR_SANITIZE)
+      message(FATAL_ERROR "APR_SANITIZE: 'thread' cannot be combined with '${apr_excluded}'")
+    endif()
+  endforeach()
+  string(REPLACE ";" "," apr_sanitizers "${APR_SANITIZE}")
+  set(apr_sanitize_flags -fsanitize=${apr_sanitizers} -fno-omit-frame-pointer)
+  if("undefined" IN_LIST APR_SANITIZE)
+    list(APPEND apr_sanitize_flags -fno-sanitize-recover=undefined)
+  endif()
+  add_compile_options(${apr_sanitize_flags} -O1 -g0) # after the build type's -O3 or -g
+  add_link_options(${apr_sanitize_flags})
+  message(STATUS "Anisotropic_particle_remeshing: sanitizers ${apr_sanitizers}, -O1, no debug information")
+endif()
 
 # ---- the header-only library -------------------------------------------------
 add_library(Anisotropic_particle_remeshing INTERFACE)

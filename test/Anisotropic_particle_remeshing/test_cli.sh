@@ -368,12 +368,17 @@ fails 3 "nan\.txt:3" square.off --metric file:nan.txt -o out.off --quiet
 check "a failing run leaves an existing output file as it was" [ "$(cat out.off)" = "old content" ]
 rm -f out.off
 
-# a run that fails: exit 4 (here: out of memory, under a 300 MB address-space limit)
+# a run that fails: exit 4 (here: out of memory, under a 300 MB address-space limit;
+# not under AddressSanitizer (APR_SANITIZE), which reserves terabytes of address space)
 before="$(listing)"
-( ulimit -v 300000 2> /dev/null || exit 99; exec "$prog" square.off -n 19000000 --threads 1 --metric isotropic "${O[@]}" ) \
-  > stdout.txt 2> stderr.txt
-rc=$?
+if grep -q -a __asan_init "$prog" 2> /dev/null; then rc=98
+else
+  ( ulimit -v 300000 2> /dev/null || exit 99; exec "$prog" square.off -n 19000000 --threads 1 --metric isotropic "${O[@]}" ) \
+    > stdout.txt 2> stderr.txt
+  rc=$?
+fi
 if [ "$rc" -eq 99 ]; then skip "exit 4 (ulimit -v is not available)"
+elif [ "$rc" -eq 98 ]; then skip "exit 4 out of memory (the program is built with AddressSanitizer)"
 else
   check "out of memory: exit 4 (got $rc)" [ "$rc" -eq 4 ]
   check "out of memory: one line on stderr" eval '[ "$(wc -l < stderr.txt)" -eq 1 ] && grep -q "error: out of memory (for 19000000 vertices; ask for fewer with -n)" stderr.txt'
