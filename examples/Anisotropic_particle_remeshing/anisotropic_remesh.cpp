@@ -8,9 +8,11 @@
 // exact curvature metric (Eq. 30), and writes the report next to the output mesh
 // unless --report is given.
 //
-// Exit codes: 0 success, 2 bad command line, 3 bad input (also: an output that cannot
-// be written), 4 no valid mesh produced.  Every error is one line on stderr, and no
-// output file appears (they are written under temporary names, renamed at the end).
+// Exit codes: 0 success, 2 bad command line (also when only the input shows it, as
+// `--metric uniform:` with the 3 values of a planar domain on a surface), 3 bad input
+// (also: an output that cannot be written), 4 no valid mesh produced.  Every error is
+// one line on stderr, and no output file appears (they are written under temporary
+// names, renamed at the end).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -33,7 +35,12 @@
 #include <type_traits>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
 
 namespace APR = CGAL::Anisotropic_particle_remeshing;
 namespace CLI = APR::cli;
@@ -145,6 +152,15 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
 int run(const CLI::Options& opt)
 {
   const Clock::time_point t_start = Clock::now();
+#ifdef CGAL_LINKED_WITH_TBB
+  // --threads T: at most T threads in every parallel loop of the run (reading, metric,
+  // remeshing, measures), and T even above the number of cores, where TBB's default
+  // limit would cut the remesher's arena down with a warning on stderr (under --quiet too)
+  std::unique_ptr<tbb::global_control> parallelism;
+  if(opt.threads > 0)
+    parallelism = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                        static_cast<std::size_t>(opt.threads));
+#endif
   CLI::Report report(opt);
   CLI::Progress_visitor progress(opt.show_progress, opt.iterations, t_start);
 
@@ -193,6 +209,8 @@ int run(const CLI::Options& opt)
     timed(APR::Uniform_metric_field());
     break;
   case CLI::Metric_spec::UNIFORM:
+    CLI::check_uniform_metric_count(spec, planar, opt.input.empty() ? std::string("(the built-in ellipsoid)")
+                                                                    : "'" + opt.input + "'");
     timed(APR::Uniform_metric_field(APR::parse_uniform_metric_spec(spec.text, planar)));
     break;
   case CLI::Metric_spec::FILE:
@@ -253,6 +271,7 @@ int main(int argc, char** argv)
   {
     return run(opt);
   }
+  catch(const CLI::Usage_error& e) { return CLI::usage_error(e.what()); } // found after loading: 2
   catch(const APR::Bad_input_error& e) { return error(e, 3); }
   catch(const CLI::Output_error& e) { return error(e, 3); }
   catch(const APR::Meshing_failure& e) { return error(e, 4); }

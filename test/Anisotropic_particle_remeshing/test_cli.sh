@@ -243,6 +243,20 @@ fails 2 "--kernel-width-factor must be a positive number"       square.off --ker
 fails 2 "--kernel-width-factor must be a positive number"       square.off --kernel-width-factor nan "${O[@]}"
 fails 2 "--smoothing .* got '-1'"                               square.off --smoothing -1 "${O[@]}"
 check "a command-line error points to --help" grep -q "(see anisotropic_remesh --help)" stderr.txt
+# Boost.Program_options' messages looped for ever on an argument that holds the
+# placeholder it is put in (found by fuzz/fuzz_command_line): the message comes, with
+# the argument as given, and a '%' in a file name works
+LIMIT_SAVED=("${LIMIT[@]}")
+command -v timeout > /dev/null 2>&1 && LIMIT=(timeout 20)
+fails 2 "unrecognised option '--%canonical_option%'"            --%canonical_option% "${O[@]}"
+fails 2 "the argument \('%value%'\) for option '--kernel-width-factor' is invalid" \
+        square.off --kernel-width-factor %value% "${O[@]}"
+fails 2 "--vertices must be an integer of at least 3, got '%value%%'" square.off -n %value%% "${O[@]}"
+cp square.off "sq%option%.off"
+succeeds "sq%option%.off" --metric isotropic -n 20 --iterations 5 -o "out%value%.off" --report "r%prefix%.json" --quiet && \
+  check "a '%' in the file names: the outputs have the names given" eval '[ -s "out%value%.off" ] && [ -s "r%prefix%.json" ]'
+rm -f "sq%option%.off" "out%value%.off" "r%prefix%.json"
+LIMIT=("${LIMIT_SAVED[@]}")
 
 # ------------------------------------------------------------------------------------
 # bad input: exit 3, one line naming the file (and the line)
@@ -297,8 +311,12 @@ fails 3 "metric specification 'uniform:1,0,-1': tensor is not positive definite 
         square.off --metric uniform:1,0,-1 "${O[@]}"
 fails 3 "metric specification 'uniform:1,0,0,0,0,0': the tensor must be positive semi-definite of rank at least 2" \
         cylinder.off --metric uniform:1,0,0,0,0,0 "${O[@]}"
-fails 3 "metric specification 'uniform:1,0,1': expected 6 comma-separated values" \
-        cylinder.off --metric uniform:1,0,1 "${O[@]}"
+# the 3 values of a planar domain on a surface: too few, a bad command line (exit 2)
+# even though only the input shows it
+fails 2 "--metric 'uniform:1,0,0': too few values, expected 6 comma-separated values .*for the surface 'cylinder\.off' .*\(see anisotropic_remesh --help\)$" \
+        cylinder.off --metric uniform:1,0,0 "${O[@]}"
+fails 2 "--metric 'uniform:1,0,1': too few values, expected 6 .*the built-in ellipsoid" \
+        --metric uniform:1,0,1 "${O[@]}"
 fails 2 "--metric 6d:S must be a positive number, got '0'"      cylinder.off --metric 6d:0 "${O[@]}"
 fails 2 "--metric 6d:S must be a positive number, got '-1'"     cylinder.off --metric 6d:-1 "${O[@]}"
 
@@ -350,12 +368,17 @@ fails 3 "nan\.txt:3" square.off --metric file:nan.txt -o out.off --quiet
 check "a failing run leaves an existing output file as it was" [ "$(cat out.off)" = "old content" ]
 rm -f out.off
 
-# a run that fails: exit 4 (here: out of memory, under a 300 MB address-space limit)
+# a run that fails: exit 4 (here: out of memory, under a 300 MB address-space limit;
+# not under AddressSanitizer (APR_SANITIZE), which reserves terabytes of address space)
 before="$(listing)"
-( ulimit -v 300000 2> /dev/null || exit 99; exec "$prog" square.off -n 19000000 --threads 1 --metric isotropic "${O[@]}" ) \
-  > stdout.txt 2> stderr.txt
-rc=$?
+if grep -q -a __asan_init "$prog" 2> /dev/null; then rc=98
+else
+  ( ulimit -v 300000 2> /dev/null || exit 99; exec "$prog" square.off -n 19000000 --threads 1 --metric isotropic "${O[@]}" ) \
+    > stdout.txt 2> stderr.txt
+  rc=$?
+fi
 if [ "$rc" -eq 99 ]; then skip "exit 4 (ulimit -v is not available)"
+elif [ "$rc" -eq 98 ]; then skip "exit 4 out of memory (the program is built with AddressSanitizer)"
 else
   check "out of memory: exit 4 (got $rc)" [ "$rc" -eq 4 ]
   check "out of memory: one line on stderr" eval '[ "$(wc -l < stderr.txt)" -eq 1 ] && grep -q "error: out of memory (for 19000000 vertices; ask for fewer with -n)" stderr.txt'
@@ -734,6 +757,54 @@ succeeds square.off --metric isotropic -n 30 --iterations 5 --threads 0 -o out.o
 import check as c
 assert c.report('report.json')['parameters']['threads'] >= 1
 EOF
+
+# Determinism: bitwise-identical outputs (the mesh with its per-face quality, the metric
+# at the output vertices, the report but for its timings, thread count and output name)
+# for 1, 2 and 4 threads and for a repeated run, on a real mesh with a designed metric:
+# elephant.off of CGAL's data set (2,775 vertices; Debian's libcgal-demo, installed by
+# scripts/setup.sh; APR_CGAL_DATA names another copy of data.tar.gz), stretch 4 along a
+# direction that turns by 180 degrees in the xy plane over the mesh's x extent.
+data_tarball="${APR_CGAL_DATA:-/usr/share/doc/libcgal-dev/data.tar.gz}"
+if [ -r "$data_tarball" ] && tar xzf "$data_tarball" --strip-components=2 data/meshes/elephant.off 2> /dev/null; then
+  awk 'BEGIN { pi = atan2(0, -1) }
+       /^[ \t]*(#|$)/ { next }
+       state == 0 { state = 1; if(NF > 1) { nv = $2; state = 2 } next }   # "OFF" (with the counts or not)
+       state == 1 { nv = $1; state = 2; next }
+       state == 2 && n < nv { x[n++] = $1; if(n == 1 || $1 < lo) lo = $1; if(n == 1 || $1 > hi) hi = $1 }
+       END { for(i = 0; i < n; ++i) { a = pi * (x[i] - lo) / (hi - lo); c = cos(a); s = sin(a);
+               printf "%.17g %.17g 0 %.17g 0 1\n", 1 + 15 * c * c, 15 * c * s, 1 + 15 * s * s } }' \
+      elephant.off > elephant_metric.txt
+  det_ok=1
+  for run in 1 2 4 4b; do
+    remesh elephant.off --metric file:elephant_metric.txt -n 1000 --iterations 30 --seed 3 --threads "${run%b}" \
+           -o "det_$run.ply" --output-metric "det_$run.txt" --report "det_$run.json" --quiet 2> "det_$run.err" \
+      || { det_ok=0; bad "determinism: elephant.off with --threads ${run%b}: exit $?"; }
+  done
+  if [ "$det_ok" -eq 1 ]; then
+    check "elephant: the designed metric file has one tensor per vertex" [ "$(wc -l < elephant_metric.txt)" -eq 2775 ]
+    # more threads than cores (this machine has 2): no warning from TBB under --quiet
+    check "--threads 4 --quiet: nothing on stderr" [ ! -s det_4.err ]
+    for run in 2 4 4b; do
+      check "determinism: --threads ${run%b} gives the mesh of --threads 1, bit for bit ($run)" cmp -s det_1.ply "det_$run.ply"
+      check "determinism: --threads ${run%b} gives the output metric of --threads 1, bit for bit ($run)" \
+            cmp -s det_1.txt "det_$run.txt"
+    done
+    pycheck "determinism: the reports of 1, 2, 4 and 4 threads agree but for their timings and thread counts" <<'EOF'
+import check as c
+reports = [c.report('det_%s.json' % r) for r in ('1', '2', '4', '4b')]
+assert [r['parameters']['threads'] for r in reports] == [1, 2, 4, 4], [r['parameters']['threads'] for r in reports]
+for i, r in enumerate(reports):
+    assert r['output']['path'] == 'det_%s.ply' % ('1', '2', '4', '4b')[i]
+    del r['timing']; del r['parameters']['threads']; del r['output']['path']
+assert reports[0]['output']['vertices'] >= 1000 and reports[0]['quality']['G_avg'] > 0.5, reports[0]
+for r in reports[1:]:
+    for k in set(r) | set(reports[0]):
+        assert r.get(k) == reports[0].get(k), k
+EOF
+  fi
+else
+  skip "determinism on elephant.off (CGAL's data set $data_tarball is missing: scripts/setup.sh installs libcgal-demo)"
+fi
 for k in 0 3 40; do
   remesh cylinder.off -n 200 --iterations $k -o it$k.off --report it$k.json --quiet || bad "--iterations $k failed"
 done

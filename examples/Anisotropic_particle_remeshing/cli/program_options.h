@@ -30,6 +30,7 @@ struct Metric_spec
   Kind kind = CURVATURE;
   std::string text = "curvature";  // as given
   std::string argument;            // the part after "uniform:", "file:"
+  std::size_t uniform_values = 0;  // uniform: how many values were given (3 or 6)
   double max_stretch = 10.0;       // curvature[:max_stretch=R]
   double six_d_scale = 0.0;        // 6d:S
 };
@@ -83,10 +84,11 @@ inline unsigned long long parse_integer(const std::string& s, const std::string&
   return v;
 }
 
-// The syntax of `uniform:...`: 3 or 6 comma-separated finite numbers.  Whether the
-// tensor suits the input (planar or not, positive definite) is checked once the input
-// is read, by parse_uniform_metric_spec().
-inline void check_uniform_metric_syntax(const std::string& s, const std::string& values)
+// The syntax of `uniform:...`: 3 or 6 comma-separated finite numbers; returns how many.
+// Whether that count suits the input (3 only for a planar domain) is checked once the
+// input is read, by check_uniform_metric_count(), and whether the tensor is positive
+// definite on it by parse_uniform_metric_spec().
+inline std::size_t check_uniform_metric_syntax(const std::string& s, const std::string& values)
 {
   std::vector<std::string> fields(1);
   for(char c : values)
@@ -102,6 +104,18 @@ inline void check_uniform_metric_syntax(const std::string& s, const std::string&
     if(!internal::parse_finite_number(fields[i], v))
       throw Usage_error("--metric '" + s + "': value " + std::to_string(i + 1) + " is not a finite number: '"
                         + fields[i] + "'");
+  return fields.size();
+}
+
+// `uniform:` with 3 values (m00,m01,m11) is for a planar domain only: on a surface it
+// is a bad command line (too few values), found once the input is read.  `input_name`
+// names the input in the message.
+inline void check_uniform_metric_count(const Metric_spec& m, bool planar, const std::string& input_name)
+{
+  if(m.kind == Metric_spec::UNIFORM && m.uniform_values == 3 && !planar)
+    throw Usage_error("--metric '" + m.text + "': too few values, expected 6 comma-separated values "
+                      "m00,m01,m02,m11,m12,m22 for the surface " + input_name
+                      + " (3 values, m00,m01,m11, are for a planar domain, all z = 0)");
 }
 
 inline Metric_spec parse_metric_spec(const std::string& s)
@@ -125,7 +139,7 @@ inline Metric_spec parse_metric_spec(const std::string& s)
   else if(starts("uniform:"))
   {
     m.kind = Metric_spec::UNIFORM; m.argument = s.substr(8);
-    check_uniform_metric_syntax(s, m.argument);
+    m.uniform_values = check_uniform_metric_syntax(s, m.argument);
   }
   else if(starts("file:"))
   {
@@ -242,16 +256,54 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
   all.add(desc).add(hidden);
   po::positional_options_description pos;
   pos.add("input", 1);
+  // Boost.Program_options (1.74) writes its error messages by replacing placeholders such
+  // as %canonical_option% or %value% in a template by the option's name and value, in a
+  // loop that never ends when the replacement contains the placeholder itself: the
+  // program hung on `--%canonical_option%` or `--kernel-width-factor %value%` (found by
+  // fuzz/fuzz_command_line).  So the parser sees each '%' as a byte that no argument
+  // contains, which is turned back into '%' in the values and in the messages.
+  std::vector<std::string> args(argv, argv + argc);
+  char percent = 0;    // what '%' is while Boost parses; 0: no argument has a '%'
+  for(const std::string& a : args)
+    if(a.find('%') != std::string::npos)
+      percent = 1;
+  if(percent != 0)
+  {
+    for(percent = 1; percent < 32; ++percent)
+    {
+      bool used = false;
+      for(const std::string& a : args)
+        used = used || a.find(percent) != std::string::npos;
+      if(!used) break;
+    }
+    if(percent == 32)
+      return usage_error("the arguments hold '%' and every control character");
+    for(std::string& a : args)
+      for(char& c : a)
+        if(c == '%') c = percent;
+  }
+  auto restore = [percent](std::string s) {
+    if(percent != 0)
+      for(char& c : s)
+        if(c == percent) c = '%';
+    return s;
+  };
+  std::vector<const char*> parsed_argv;
+  for(const std::string& a : args)
+    parsed_argv.push_back(a.c_str());
   try
   {
     po::variables_map vm;
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+    po::store(po::command_line_parser(argc, parsed_argv.data()).options(all).positional(pos).run(), vm);
     if(vm.count("help"))
     {
       std::cout << desc << "\n" << usage_examples();
       return 0;
     }
     po::notify(vm);
+    for(std::string* s : {&opt.input, &opt.output, &opt.report, &opt.svg, &opt.histogram, &opt.output_metric,
+                          &opt.force, &metric, &vertices, &iterations, &seed, &threads, &smoothing})
+      *s = restore(*s);
     const unsigned long long uint_max = std::numeric_limits<unsigned int>::max();
     opt.vertices = std::size_t(parse_integer(vertices, "--vertices", 3, std::numeric_limits<std::size_t>::max(),
                                              "an integer of at least 3"));
@@ -285,7 +337,7 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
   }
   catch(const po::error& e)
   {
-    return usage_error(e.what());
+    return usage_error(restore(e.what()));
   }
   catch(const Usage_error& e)
   {
