@@ -110,36 +110,58 @@ TEST(Features, CubeEdgesAndCornersAreKept)
   EXPECT_GT(q.theta_min_deg, 25.0);
 }
 
+// the unit square (an nx x ny grid) under the uniform tensor diag(m00, m11), remeshed to
+// n vertices with its border as features
+struct Planar_square_run
+{
+  Mesh square, out;
+  std::size_t curves = 0, corners = 0, feature_particles = 0;
+  APR::Feature_conformity conformity;
+  double G_avg = 0.0, theta_min = 0.0;
+};
+
+Planar_square_run remesh_planar_square(std::size_t nx, std::size_t ny, double m00, double m11, std::size_t n,
+                                       unsigned int seed, unsigned int iterations)
+{
+  Planar_square_run run;
+  APR::make_planar_rectangle(run.square, 1.0, 1.0, nx, ny);
+  typedef APR::Planar_domain_traits<Mesh> Domain;
+  const Domain domain(run.square);
+  const APR::Uniform_metric_field field(Domain::tensor(m00, 0.0, m11));
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
+  r.initialize_particles(n, APR::parameters::features(true, CGAL::parameters::random_seed(seed)));
+  run.curves = r.number_of_feature_curves();
+  run.corners = r.number_of_corners();
+  run.feature_particles = r.number_of_feature_particles();
+  r.optimize(CGAL::parameters::number_of_iterations(iterations));
+  const auto st = r.extract_mesh(run.out);
+  EXPECT_TRUE(st.valid) << st.failure;
+  if(!st.valid) return run;
+  run.conformity = APR::compute_feature_conformity(run.square, run.out, 60.0);
+  const auto q = APR::compute_output_quality(run.out, r);
+  run.G_avg = q.G_avg;
+  run.theta_min = q.theta_min_deg;
+  return run;
+}
+
 TEST(Features, PlanarSquareBorderAndCornersAreKept)
 {
-  Mesh square;
-  APR::make_planar_rectangle(square, 1.0, 1.0, 40, 40);
-  typedef APR::Planar_domain_traits<Mesh> Domain;
-  const Domain domain(square);
   // stretch 5 across x: short edges along x
-  const APR::Uniform_metric_field field(Domain::tensor(25.0, 0.0, 1.0));
-  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
-  r.initialize_particles(800, APR::parameters::features(true, CGAL::parameters::random_seed(2)));
-  EXPECT_EQ(r.number_of_feature_curves(), 4u);   // the border, split at its four corners
-  EXPECT_EQ(r.number_of_corners(), 4u);
-  r.optimize(CGAL::parameters::number_of_iterations(80));
-  Mesh out;
-  const auto st = r.extract_mesh(out);
-  ASSERT_TRUE(st.valid) << st.failure;
-  const APR::Feature_conformity c = APR::compute_feature_conformity(square, out, 60.0);
-  EXPECT_NEAR(c.area_ratio, 1.0, 1e-9);
-  EXPECT_LT(c.max_corner_distance, 1e-12);
-  EXPECT_LT(c.max_feature_distance, 1e-9);
+  const Planar_square_run run = remesh_planar_square(40, 40, 25.0, 1.0, 800, 2, 80);
+  EXPECT_EQ(run.curves, 4u);   // the border, split at its four corners
+  EXPECT_EQ(run.corners, 4u);
+  EXPECT_NEAR(run.conformity.area_ratio, 1.0, 1e-9);
+  EXPECT_LT(run.conformity.max_corner_distance, 1e-12);
+  EXPECT_LT(run.conformity.max_feature_distance, 1e-9);
   // every output border vertex is on the border of the square
-  for(auto h : halfedges(out))
-    if(is_border(h, out))
+  for(auto h : halfedges(run.out))
+    if(is_border(h, run.out))
     {
-      const Point& p = out.point(target(h, out));
+      const Point& p = run.out.point(target(h, run.out));
       EXPECT_LT(std::min({p.x(), 1.0 - p.x(), p.y(), 1.0 - p.y()}), 1e-9);
     }
-  const auto q = APR::compute_output_quality(out, r);
-  EXPECT_GT(q.G_avg, 0.9);
-  EXPECT_GT(q.theta_min_deg, 30.0);
+  EXPECT_GT(run.G_avg, 0.9);
+  EXPECT_GT(run.theta_min, 30.0);
 }
 
 TEST(Features, ThinStripIsTiledByTwoStaggeredRows)
@@ -147,29 +169,17 @@ TEST(Features, ThinStripIsTiledByTwoStaggeredRows)
   // Fig. 5 in small: the unit square under diag(60^2, 1) is, in the metric, a strip 60
   // long and 1 wide; 120 vertices give a spacing about the width, so no row of surface
   // particles fits between the two rows of the border (Thin_patches.h)
-  Mesh square;
-  APR::make_planar_rectangle(square, 1.0, 1.0, 60, 4);
-  typedef APR::Planar_domain_traits<Mesh> Domain;
-  const Domain domain(square);
-  const APR::Uniform_metric_field field(Domain::tensor(3600.0, 0.0, 1.0));
-  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
   const std::size_t n = 120;
-  r.initialize_particles(n, APR::parameters::features(true, CGAL::parameters::random_seed(1)));
+  const Planar_square_run run = remesh_planar_square(60, 4, 3600.0, 1.0, n, 1, 40);
   // all but the one surface particle the remesher keeps are on the border
-  EXPECT_GE(r.number_of_feature_particles(), n - 1);
-  r.optimize(CGAL::parameters::number_of_iterations(40));
-  Mesh out;
-  const auto st = r.extract_mesh(out);
-  ASSERT_TRUE(st.valid) << st.failure;
-  const APR::Feature_conformity c = APR::compute_feature_conformity(square, out, 60.0);
-  EXPECT_NEAR(c.area_ratio, 1.0, 1e-9);
-  EXPECT_LT(c.max_corner_distance, 1e-12);
+  EXPECT_GE(run.feature_particles, n - 1);
+  EXPECT_NEAR(run.conformity.area_ratio, 1.0, 1e-9);
+  EXPECT_LT(run.conformity.max_corner_distance, 1e-12);
   // staggered rows 1 apart with spacing s ~ 1: near equilateral triangles (G = 0.957 for
   // s = 1, 1 for s = 2 / sqrt 3); rows in line would make right isosceles ones (G = 0.717,
   // 45 degrees)
-  const auto q = APR::compute_output_quality(out, r);
-  EXPECT_GT(q.G_avg, 0.9);
-  EXPECT_GT(q.theta_min_deg, 30.0);
+  EXPECT_GT(run.G_avg, 0.9);
+  EXPECT_GT(run.theta_min, 30.0);
 }
 
 TEST(Features, ConstrainedEdgesAreFollowed)
