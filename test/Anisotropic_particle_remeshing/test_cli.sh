@@ -275,6 +275,64 @@ fails 3 "badindex\.obj:4: face vertex '4' does not refer to one of the 3 vertice
 fails 3 "malformed\.ply: cannot read the file as PLY"         malformed.ply "${O[@]}"
 fails 3 "degenerate\.off: every face is degenerate"           degenerate.off "${O[@]}"
 fails 3 "moebius\.off: the surface is not orientable"         moebius.off "${O[@]}"
+# what CGAL's readers got wrong (found by fuzz/fuzz_mesh_reader): a negative face size
+# or index in a text OFF file (a static_cast of -1.0 to std::size_t: undefined), a face
+# size far above its indices (CGAL makes room for them first), COFF vertex and face
+# colors of 2 numbers or missing after a colored one (read past the end of an array),
+# a negative color map index (read before the map), STOFF texture coordinates without
+# colors (read at an index CGAL never set), a COFF file that ends among its vertices
+# (colors read from an empty line), a number of edges whose double overflows an int
+# (text or binary header), a file too short for its counts (CGAL makes room first), a
+# PLY property
+# before any element (a
+# segmentation fault), and a PLY element count no file of that size holds
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n' > negsize.off
+printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 -1 2 # comment\n' > negindex.off
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1e18 0 1 2\n' > hugesize.off    # 8 EB asked for
+printf 'OFF\0324 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 -1 2\n' > header.off   # "OFF", then a control byte
+printf 'COFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2 255 0\n3 1 3 2 0 0 255\n' > twocolor.off
+printf 'COFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2 255 0 0\n3 1 3 2\n' > uncolored.off
+printf 'COFF\n3 1 0\n0 0 0 255 0\n1 0 0 0 0 0\n0 1 0 0 0 0\n3 0 1 2\n' > vertexcolor.off
+printf 'COFF\n3 1 0\n0 0 0 -5\n1 0 0 1\n0 1 0 1\n3 0 1 2\n' > colorindex.off
+printf 'STOFF\n3 1 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n' > textures.off
+printf 'COFF\n3 1 0\n0 0 0 1 0 0\n1 0 0 0 1 0\n' > coffeof.off
+printf 'COFF\n3 1 -1 0 0 0\n1 0 0 0 1 0\n0 1 0\n3 0 1 2\n' > edges.off  # vertex 0 after the edges
+printf 'OFF\n4 1 2000000000\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n' > manyedges.off
+printf 'OFF BINARY\n\0\0\0\3\0\0\0\1\160\0\0\0' > binaryedges.off
+printf 'OFF BINARY\n\0\0\0\3\0\0\0\1\0\0\0\0' > binaryshort.off
+printf 'OFF\370252222222 0 0\n0 0 0\n' > manyvertices.off   # "OFF", a byte, then the counts
+printf 'ply\nformat ascii 1.0\nproperty float x\nend_header\n' > noelement.ply
+printf 'ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\nend_header\n0\n' > hugeelement.ply
+fails 3 "negsize\.off:6: face 0: expected the number of its vertices followed by their indices, got '-1'" \
+        negsize.off "${O[@]}"
+fails 3 "negindex\.off:8: face 1: vertex index '-1' is not between 0 and 3" negindex.off "${O[@]}"
+fails 3 "header\.off:7: face 1: vertex index '-1' is not between 0 and 3" header.off "${O[@]}"
+fails 3 "hugesize\.off:6: face 0: expected the number of its vertices followed by their indices, got 1e\+18 and 3 indices" \
+        hugesize.off "${O[@]}"
+fails 3 "twocolor\.off:7: face 0: 2 color values after its indices" twocolor.off "${O[@]}"
+fails 3 "uncolored\.off:8: face 1: 0 color values after its indices .*after the first colored one" \
+        uncolored.off "${O[@]}"
+fails 3 "vertexcolor\.off:3: vertex 0: 5 numbers, too few for the coordinates and color of a COFF file" \
+        vertexcolor.off "${O[@]}"
+fails 3 "colorindex\.off:3: vertex 0: the color map index '-5' is not between 0 and 2\^31" colorindex.off "${O[@]}"
+fails 3 "textures\.off: texture coordinates without colors \(an STOFF header\)" textures.off "${O[@]}"
+fails 3 "coffeof\.off:4: the file ends after 2 of the 3 vertices of its header" coffeof.off "${O[@]}"
+fails 3 "edges\.off:4: vertex 2: 3 numbers, too few for the coordinates and color" edges.off "${O[@]}"
+fails 3 "manyedges\.off: the OFF header announces 4 vertices, 1 faces and 2000000000 edges, out of range" \
+        manyedges.off "${O[@]}"
+fails 3 "binaryedges\.off: the OFF header announces 3 vertices, 1 faces and 1879048192 edges, out of range" \
+        binaryedges.off "${O[@]}"
+fails 3 "binaryshort\.off: the OFF header announces 3 vertices, 1 faces and 0 edges, more than a binary file of 23 bytes" \
+        binaryshort.off "${O[@]}"
+fails 3 "manyvertices\.off: the OFF header announces 252222222 vertices, 0 faces and 0 edges, more than a file of 24 bytes" \
+        manyvertices.off "${O[@]}"
+fails 3 "noelement\.ply:3: a property before any element" noelement.ply "${O[@]}"
+fails 3 "hugeelement\.ply:3: the element 'vertex' announces 99999999999 items, more than a file of 78 bytes" \
+        hugeelement.ply "${O[@]}"
+# colors outside [0, 256) in a COFF file (CGAL converts them with a static_cast, undefined
+# there: fuzz/ubsan_ignorelist.txt): read, the colors dropped
+printf 'COFF\n4 2 0\n0 0 0 1785 0 0\n1 0 0 0 -3 0\n0 1 0 0.5 0.5 0.5\n1 1 0 7.5 0 0\n3 0 1 2 1785 7.5 0\n3 1 3 2 -1000 0 0\n' > colors.off
+succeeds colors.off --metric isotropic -n 20 --iterations 5 -o out.off --quiet
 if [ "$(id -u)" -ne 0 ]; then
   cp square.off locked.off && chmod 000 locked.off
   fails 3 "locked\.off: cannot open the mesh file"            locked.off "${O[@]}"

@@ -41,6 +41,7 @@
 #include <iterator>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -271,6 +272,333 @@ inline void check_off_header_against_file_size(const std::string& path)
                           + " bytes can hold (truncated or corrupt file)");
 }
 
+// CGAL's OFF header reader (operator>>(std::istream&, File_header_OFF&), CGAL 5.5.1)
+// doubles the number of edges of the header in an int, a signed overflow (undefined)
+// beyond 2^30 (found by fuzz/fuzz_mesh_reader on a binary header), and makes room for
+// the vertices and faces of the header before reading them (6 GB for a 60-byte file).
+// This reads the header as that reader does, text or binary, and refuses counts out of
+// range and a file too short for its counts.
+inline void check_off_counts(const std::string& path)
+{
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  const std::streamsize all = std::numeric_limits<std::streamsize>::max();
+  char ch = 0;
+  while((in >> ch) && ch == '#')
+    in.ignore(all, '\n');
+  if(!in)
+    return;
+  std::string keyword(1, ch);
+  while(keyword.size() < 41 && in.get(ch) && std::isalnum(static_cast<unsigned char>(ch)))
+    keyword += ch;
+  if(keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0
+     || keyword.find('n') != std::string::npos)
+    return; // nOFF or not OFF: CGAL's reader decides
+  while((in >> ch) && ch == '#')
+    in.ignore(all, '\n');
+  if(!in)
+    return;
+  long long counts[3] = {0, 0, 0};
+  const bool binary = !std::isdigit(static_cast<unsigned char>(ch));
+  if(!binary)
+  {
+    in.putback(ch);
+    for(long long& count : counts)
+      if(!(in >> count))
+        return;
+  }
+  else
+  {
+    std::string second(1, ch);
+    while(second.size() < 41 && in.get(ch) && std::isalnum(static_cast<unsigned char>(ch)))
+      second += ch;
+    if(second != "BINARY")
+      return;
+    if(ch != '\n')
+      in.ignore(all, '\n');
+    for(long long& count : counts)
+    {
+      unsigned char b[4];
+      if(!in.read(reinterpret_cast<char*>(b), 4))
+        return;
+      count = static_cast<std::int32_t>((std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16)
+                                        | (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]));
+    }
+  }
+  const long long limit = 1LL << 30;
+  std::error_code ec;
+  const double size = static_cast<double>(std::filesystem::file_size(path, ec));
+  const std::string announced = ": the OFF header announces " + std::to_string(counts[0]) + " vertices, "
+                                + std::to_string(counts[1]) + " faces and " + std::to_string(counts[2]) + " edges";
+  if(counts[0] < 0 || counts[1] < 0 || counts[0] >= limit || counts[1] >= limit
+     || counts[2] <= -limit || counts[2] >= limit)
+    throw Bad_input_error(path + announced + ", out of range (corrupt file)");
+  // 5 bytes at least a text vertex ("0 0 0"), 2 a face (check_off_header_against_file_size(),
+  // which reads the header a simpler way: "OFF\xf8" then the counts escaped it)
+  if(!ec && (binary ? 12.0 : 5.0) * double(counts[0]) + (binary ? 4.0 : 2.0) * double(counts[1]) > size)
+    throw Bad_input_error(path + announced + ", more than a" + (binary ? " binary" : "") + " file of "
+                          + std::to_string(static_cast<unsigned long long>(size)) + " bytes can hold");
+}
+
+// CGAL's text OFF scanner (File_scanner_OFF::scan_facet() and scan_facet_vertex_index(),
+// CGAL 5.5.1) reads each face line as doubles and converts the vertex count and the
+// indices to std::size_t with a static_cast, which is undefined behaviour for a number
+// of -1 or less, or of 2^64 or more (found by fuzz/fuzz_mesh_reader under UBSan: a face
+// line "-1 1 1"), and reads face colors past the end of its array (see below).  This
+// reads the face lines as that scanner does (after the header, one element per line,
+// blank lines and '#' lines skipped, comments cut) and refuses such lines with their
+// number.  Layouts it does not follow are left to CGAL's reader.  Not needed (and not
+// run) for a file read_plain_off_triangles() has read: its numbers are small integers.
+inline void check_off_face_numbers(const std::string& path)
+{
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  // the header as CGAL's operator>>(std::istream&, File_header_OFF&) reads it: '#' lines
+  // skipped, the keyword is the letters and digits from the first other character on
+  // (the character after them is consumed), then the counts as numbers
+  char ch = 0;
+  while((in >> ch) && ch == '#')
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  if(!in)
+    return;
+  std::string header(1, ch);
+  while(header.size() < 41 && in.get(ch) && std::isalnum(static_cast<unsigned char>(ch)))
+    header += ch;
+  // the keyword is [ST][C][N][4]OFF.  With C, CGAL reads a color after the coordinates
+  // (and normals) of a vertex line and after the indices of a face line, and then one
+  // for every vertex (face) after the first colored one (File_scanner_OFF::
+  // has_vcolors(), has_fcolors()), from the numbers of the line without bounds checks;
+  // with ST, texture coordinates after the color.  Its members first_color_index and
+  // color_entries are followed here as it computes them.
+  std::size_t k = 0;
+  const bool textures = header.compare(0, 2, "ST") == 0;
+  k += textures ? 2 : 0;
+  const bool colors = header.size() > k && header[k] == 'C';
+  k += colors ? 1 : 0;
+  const bool normals = header.size() > k && header[k] == 'N';
+  k += normals ? 1 : 0;
+  const std::size_t H = header.size() > k && header[k] == '4' ? 1 : 0;
+  k += H;
+  if(header.compare(k, std::string::npos, "OFF") != 0)
+    return; // nOFF, SKEL, or not an OFF header: CGAL's reader decides
+  while((in >> ch) && ch == '#') // skip_comment_OFF
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  if(!in || !std::isdigit(static_cast<unsigned char>(ch)))
+    return; // "BINARY", or no counts
+  in.putback(ch);
+  long long counts[3] = {0, 0, 0}; // vertices, faces, edges (CGAL ignores a negative one)
+  for(int i = 0; i < 3; ++i)
+    if(!(in >> counts[i]) || (i < 2 && counts[i] < 0))
+      return; // CGAL's reader refuses it
+  std::size_t first_color_index = 0, color_entries = 0; // as CGAL's scanner has them
+  bool vertex_colored = false, colored = false;
+  // whether CGAL's scan_color() stays within the numbers of the line (and within its
+  // color map, which a negative index reads before)
+  auto color_is_readable = [&](const std::vector<double>& numbers) {
+    const std::size_t n = numbers.size();
+    if(color_entries == 1)
+      return first_color_index < n;
+    return first_color_index + 2 < n && first_color_index + 2 > first_color_index;
+  };
+  auto negative_color_index = [&](const std::vector<double>& numbers) {
+    return color_entries == 1 && first_color_index < numbers.size()
+           && !(numbers[first_color_index] > -1.0 && numbers[first_color_index] < 2147483648.0);
+  };
+  // the line number where the stream stands, for the messages
+  std::size_t number = 1;
+  {
+    const std::streamoff at = in.tellg();
+    std::ifstream again(path, std::ios::in | std::ios::binary);
+    for(std::streamoff i = 0; i < at && again.get(ch); ++i)
+      number += ch == '\n' ? 1 : 0;
+  }
+  // the next element as CGAL's scanner reads it: skip_comment_OFF (blanks, and '#' to
+  // the end of the line), then the rest of the line; `element` is the line it starts on
+  std::string line;
+  std::size_t element = 0;
+  auto next_element = [&]() {
+    while(in.get(ch))
+    {
+      if(ch == '\n')
+        ++number;
+      else if(ch == '#')
+      {
+        in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+        ++number;
+      }
+      else if(!std::isspace(static_cast<unsigned char>(ch)))
+      {
+        in.putback(ch);
+        element = number;
+        std::getline(in, line);
+        ++number;
+        return true;
+      }
+    }
+    return false;
+  };
+  if(textures && !colors && counts[0] > 0)
+    throw Bad_input_error(path + ": texture coordinates without colors (an " + header + " header): CGAL's "
+                          "reader would take them at a position it never set (convert the file to OFF)");
+  std::vector<double> values;
+  auto read_numbers = [&]() {
+    values.clear();
+    std::istringstream numbers(line.substr(0, line.find('#')));
+    double x = 0.0;
+    while(numbers >> x)
+      values.push_back(x);
+  };
+  for(long long v = 0; v < counts[0]; ++v)
+  {
+    if(!next_element())
+    { // CGAL's scanner then reads the color and texture of an empty line before it fails
+      if(colors || textures)
+        throw Bad_input_error(path, number - 1, "the file ends after " + std::to_string(v) + " of the "
+                              + std::to_string(counts[0]) + " vertices of its header");
+      return;
+    }
+    if(!colors && !textures)
+      continue;
+    read_numbers();
+    if(colors)
+    {
+      first_color_index = 3 + H;
+      color_entries = values.size() - (3 + H);   // std::size_t, as CGAL computes it
+      if(normals)
+      {
+        first_color_index += 3 + H;
+        color_entries -= 3 + H;
+      }
+      if(textures)
+        color_entries -= 2 + H;
+      if(color_entries != 0)
+        vertex_colored = true;
+    }
+    if(vertex_colored && negative_color_index(values))
+      throw Bad_input_error(path, element, "vertex " + std::to_string(v) + ": the color map index '"
+                            + format_number(values[first_color_index]) + "' is not between 0 and 2^31");
+    const std::size_t first_texture = first_color_index + color_entries;
+    if((vertex_colored && !color_is_readable(values))
+       || (textures && !(first_texture + 1 < values.size() && first_texture + 1 > first_texture)))
+    {
+      std::vector<std::string> parts(1, "coordinates");
+      if(normals) parts.push_back("normal");
+      if(vertex_colored) parts.push_back("color");
+      if(textures) parts.push_back("texture coordinates");
+      std::string what = parts[0];
+      for(std::size_t i = 1; i < parts.size(); ++i)
+        what += (i + 1 == parts.size() ? " and " : ", ") + parts[i];
+      throw Bad_input_error(path, element, "vertex " + std::to_string(v) + ": " + count_of(values.size(), "number")
+                            + ", too few for the " + what + " of a " + header + " file (a color is 1 number,"
+                            " a color map index from 0, or 3 or 4, on every vertex after the first colored one)");
+    }
+  }
+  for(long long f = 0; f < counts[1]; ++f)
+  {
+    if(!next_element())
+      return;
+    std::istringstream numbers(line.substr(0, line.find('#')));
+    double x = 0.0, size = 0.0;
+    bool first = true;
+    std::size_t indices = 0;
+    while(numbers >> x)
+    {
+      if(!(x > -1.0 && x < 18446744073709551616.0)) // 2^64
+        throw Bad_input_error(path, element, "face " + std::to_string(f) + (first
+                              ? ": expected the number of its vertices followed by their indices, got '"
+                                + format_number(x) + "'"
+                              : ": vertex index '" + format_number(x) + (counts[0] == 0
+                                ? std::string("' refers to a vertex, but the header gives none")
+                                : "' is not between 0 and " + std::to_string(counts[0] - 1))));
+      if(first)
+      {
+        first = false;
+        size = std::trunc(x);
+        if(size <= 0.0)
+          break; // the rest is a color
+      }
+      else if(static_cast<double>(++indices) >= size)
+        break; // the rest is a color
+    }
+    // fewer indices than vertices: CGAL's reader would first make room for them all
+    // (8 bytes each: "1e18 0 1 2" asks for 8 EB), then fail
+    if(!first && static_cast<double>(indices) < size)
+      throw Bad_input_error(path, element, "face " + std::to_string(f) + ": expected the number of its "
+                            "vertices followed by their indices, got " + format_number(size) + " and "
+                            + std::to_string(indices) + (indices == 1 ? " index" : " indices"));
+    // a COFF face color is 1 number (a color map index) or 3 (4 with alpha): CGAL reads
+    // 3 numbers after the indices of a face with 2, past the end of its array (a
+    // heap-buffer-overflow found by fuzz/fuzz_mesh_reader under AddressSanitizer), and
+    // it reads a color for every face after the first colored one, from 0 numbers too
+    std::size_t color_values = 0;
+    values.assign(indices + 1, 0.0);
+    while(numbers >> x)
+    {
+      ++color_values;
+      values.push_back(x);
+    }
+    if(colors)
+    {
+      first_color_index = indices + 1;
+      color_entries = color_values;
+      if(color_values > 0)
+        colored = true;
+    }
+    if(colored && negative_color_index(values))
+      throw Bad_input_error(path, element, "face " + std::to_string(f) + ": the color map index '"
+                            + format_number(values[first_color_index]) + "' is not between 0 and 2^31");
+    if(colored && !color_is_readable(values))
+      throw Bad_input_error(path, element, "face " + std::to_string(f) + ": " + std::to_string(color_values)
+                            + " color values after its indices (a face color of a " + header + " file is 1 "
+                            "number, a color map index from 0, or 3 or 4, given for every face after the "
+                            "first colored one)");
+  }
+}
+
+// CGAL's PLY reader (PLY_reader::init(), CGAL 5.5.1) adds each "property" line to the
+// last "element" line read: before any element, that is past the end of an empty vector,
+// and the program crashed (a segmentation fault; found by fuzz/fuzz_mesh_reader on the
+// header "ply", "format ascii 1.0", "property float x", "end_header").  An element
+// announcing more items than the file has bytes would make it allocate or loop for
+// nothing.  This reads the header as that reader does and refuses both, with the line.
+inline void check_ply_header(const std::string& path)
+{
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  std::string line, keyword;
+  bool element = false;
+  for(std::size_t number = 1; std::getline(in, line); ++number)
+  {
+    std::istringstream words(line);
+    if(!(words >> keyword))
+      return; // CGAL's reader refuses the file
+    if(number == 1)
+    {
+      if(keyword != "ply")
+        return;
+      continue;
+    }
+    if(number == 2)
+      continue; // the format: checked by CGAL's reader
+    if(keyword == "property" && !element)
+      throw Bad_input_error(path, number, "a property before any element (the header must declare "
+                                          "an element, as 'element vertex 8', before its properties)");
+    if(keyword == "element")
+    {
+      std::string name;
+      std::size_t count = 0;
+      if(!(words >> name >> count))
+        return;
+      if(!ec && count > size)
+        throw Bad_input_error(path, number, "the element '" + name + "' announces " + std::to_string(count)
+                              + " items, more than a file of " + std::to_string(size)
+                              + " bytes can hold (truncated or corrupt file)");
+      element = true;
+    }
+    if(keyword == "end_header")
+      return;
+  }
+}
+
 // CGAL's binary STL reader merges points through a lexicographic map, where a NaN
 // coordinate silently compares equal to other points: check binary STL files first.
 // A text file never looks like a NaN or infinite float (that needs a byte >= 0x80 next
@@ -428,12 +756,21 @@ inline void diagnose_text_file(const std::string& path, const std::string& ext)
 }
 
 // Reads the soup; throws with the best message available when the reader fails.
+// `plain_off`: the file was read as a plain text OFF file of triangles already (its face
+// numbers are small integers: check_off_face_numbers() can be skipped).
 template <typename Point>
 void read_soup(const std::string& path, const std::string& ext, std::vector<Point>& points,
-               std::vector<std::vector<std::size_t> >& polygons)
+               std::vector<std::vector<std::size_t> >& polygons, bool plain_off = false)
 {
   if(ext == "off")
+  {
     check_off_header_against_file_size(path);
+    check_off_counts(path);
+    if(!plain_off)
+      check_off_face_numbers(path);
+  }
+  if(ext == "ply")
+    check_ply_header(path);
   if(ext == "stl")
     check_binary_stl_coordinates(path);
   bool ok = false;
@@ -1187,14 +1524,15 @@ void read_input_mesh(const std::string& path,
 
   std::vector<Point> points;
   std::vector<std::vector<std::size_t> > polygons;
+  bool plain_off = false;
   if constexpr(internal::Has_double_coordinates<Point>::value)
   {
     if(ext == "off")
     { // a plain text OFF file of a clean mesh: read, checked and built in linear time
       internal::check_off_header_against_file_size(path);
       std::vector<std::array<std::uint32_t, 3> > triangles;
-      if(internal::read_plain_off_triangles(path, points, triangles)
-         && internal::is_clean_triangle_soup(points, triangles))
+      plain_off = internal::read_plain_off_triangles(path, points, triangles);
+      if(plain_off && internal::is_clean_triangle_soup(points, triangles))
       {
         internal::build_clean_mesh(points, triangles, tm, origin);
         return;
@@ -1205,7 +1543,7 @@ void read_input_mesh(const std::string& path,
   if(ext == "mesh") // checked with the lines of its problems
     read_medit_mesh(path, points, polygons, warnings);
   else
-    internal::read_soup(path, ext, points, polygons);
+    internal::read_soup(path, ext, points, polygons, plain_off);
   internal::check_soup(path, ext, points, polygons);
   if constexpr(internal::Has_double_coordinates<Point>::value)
   {
