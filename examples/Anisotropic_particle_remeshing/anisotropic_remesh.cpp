@@ -187,11 +187,6 @@ int run(const CLI::Options& opt)
   report.input_faces = num_faces(input);
   report.timing["load"] = seconds_since(t);
   const bool planar = is_planar(input);
-  if(!opt.svg.empty() && !planar)
-    throw APR::Bad_input_error("--svg draws planar domains only (all z = 0), and the input "
-                               + (opt.input.empty() ? std::string("(the built-in ellipsoid)")
-                                                    : "'" + opt.input + "'")
-                               + " is a surface; use --histogram for its quality");
 
   // metric
   progress.stage("metric");

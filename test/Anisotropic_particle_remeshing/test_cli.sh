@@ -111,6 +111,21 @@ gen_cylinder() {
       a = j * nu + i; b = j * nu + (i + 1) % nu;
       printf "3 %d %d %d\n3 %d %d %d\n", a, b, b + nu, a, b + nu, a + nu } }'
 }
+# closed ellipsoid of semi-axes (2, 1, 1), latitude-longitude: NU vertices around, NV bands
+# (2 + NU (NV - 1) vertices), triangles oriented outwards
+gen_ellipsoid() {
+  awk -v nu="$1" -v nv="$2" 'BEGIN { pi = atan2(0, -1); n = 2 + nu * (nv - 1);
+    printf "OFF\n%d %d 0\n0 0 1\n", n, 2 * nu * (nv - 1);
+    for(j = 1; j < nv; ++j) for(i = 0; i < nu; ++i) {
+      t = pi * j / nv; p = 2 * pi * i / nu;
+      printf "%.17g %.17g %.17g\n", 2 * sin(t) * cos(p), sin(t) * sin(p), cos(t) }
+    printf "0 0 -1\n";
+    for(i = 0; i < nu; ++i) printf "3 0 %d %d\n", 1 + i, 1 + (i + 1) % nu;
+    for(j = 1; j + 1 < nv; ++j) for(i = 0; i < nu; ++i) {
+      a = 1 + (j - 1) * nu + i; b = 1 + (j - 1) * nu + (i + 1) % nu;
+      printf "3 %d %d %d\n3 %d %d %d\n", a, a + nu, b + nu, a, b + nu, b }
+    for(i = 0; i < nu; ++i) printf "3 %d %d %d\n", n - 1, 1 + (nv - 2) * nu + (i + 1) % nu, 1 + (nv - 2) * nu + i }'
+}
 # planar grid of N x N quads on [0,1]^2 (a polygon mesh)
 gen_quads() {
   awk -v n="$1" 'BEGIN { printf "OFF\n%d %d 0\n", (n + 1) * (n + 1), n * n;
@@ -133,6 +148,7 @@ gen_moebius() {
 repeat() { awk -v n="$1" -v l="$2" 'BEGIN { for(i = 0; i < n; ++i) print l }'; }
 
 gen_cylinder 24 13 > cylinder.off          # 312 vertices
+gen_ellipsoid 24 12 > ellipsoid.off        # 266 vertices, 528 triangles
 gen_quads 4 > quads.off                    # 25 vertices, 16 quads
 gen_moebius 24 > moebius.off
 cp square.off SQUARE.OFF
@@ -381,8 +397,18 @@ fails 2 "--metric 6d:S must be a positive number, got '-1'"     cylinder.off --m
 # impossible requests
 fails 3 "the number of vertices must be between 3 and 20000000, got 30000000" square.off -n 30000000 "${O[@]}"
 fails 3 "the number of vertices must be between 3 and 20000000" -n 20000001 "${O[@]}"
-fails 3 "--svg draws planar domains only .*'cylinder\.off' is a surface" cylinder.off --svg mesh.svg "${O[@]}"
-fails 3 "--svg draws planar domains only .*built-in ellipsoid" --svg mesh.svg "${O[@]}"
+
+# --view (of the --svg picture): three finite numbers, not all zero; refused before any
+# work, with no picture written
+fails 2 "--view '0,0,0': the direction must not be the zero vector \(see anisotropic_remesh --help\)$" \
+        cylinder.off --svg mesh.svg --view 0,0,0 "${O[@]}"
+fails 2 "--view must be three comma-separated numbers x,y,z, got 'a,b' \(see anisotropic_remesh --help\)$" \
+        cylinder.off --svg mesh.svg --view a,b "${O[@]}"
+fails 2 "--view must be three comma-separated numbers x,y,z, got '1,2,3,4'" cylinder.off --svg mesh.svg --view 1,2,3,4 "${O[@]}"
+fails 2 "--view '1,x,2': value 2 is not a finite number: 'x'" cylinder.off --svg mesh.svg --view 1,x,2 "${O[@]}"
+fails 2 "--view '1,2,nan': value 3 is not a finite number: 'nan'" cylinder.off --svg mesh.svg --view 1,2,nan "${O[@]}"
+fails 2 "--view sets the direction of the --svg picture: give --svg FILE too" cylinder.off --view 1,0,0 "${O[@]}"
+check "a refused --view writes no picture" [ ! -e mesh.svg ]
 
 # outputs that cannot be written, or would overwrite an input: refused before the run
 echo "not a folder" > plain.txt
@@ -612,6 +638,74 @@ def svg(path):
     assert size(root.get('width')) > 0 and size(root.get('height')) > 0
     return root, ' '.join(t.text or '' for t in root.iter(SVG + 'text'))
 
+def surface_svg(svg_path, off_path, report_path, view=None):
+    """Checks the --svg picture of a surface against its OFF output, recomputed here: the
+    view (given, or the one of the 26 axis and diagonal directions with the most
+    front-facing area), one <polygon> per front-facing triangle (n . d > 0, outward n),
+    at the triangle's orthographic projection, painted back to front, and the legend.
+    Returns (number of polygons, number of faces)."""
+    r = report(report_path); q = r['quality']
+    root, text = svg(svg_path)
+    V, F = read_off(off_path)
+    sub = lambda a, b: (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+    dot = lambda a, b: a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    cross = lambda a, b: (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    unit = lambda a: tuple(x / math.sqrt(dot(a, a)) for x in a)
+    N = [cross(sub(V[f[1]], V[f[0]]), sub(V[f[2]], V[f[0]])) for f in F]
+    closed = len(edges(F)) * 2 == 3 * len(F) and all(n == 2 for n in edge_uses(F).values())
+    if closed and sum(dot(V[f[0]], cross(V[f[1]], V[f[2]])) for f in F) < 0:
+        N = [(-n[0], -n[1], -n[2]) for n in N]
+    m = re.search(r'orthographic view from \(([^)]*)\): (\d+) front-facing triangles of (\d+)', text)
+    assert m, 'no view line in: ' + text
+    d = tuple(float(x) for x in m.group(1).split(','))
+    area = lambda d: sum(max(0.0, dot(n, unit(d))) for n in N)
+    if view is None:
+        cands = [(i, j, k) for i in (-1, 0, 1) for j in (-1, 0, 1) for k in (-1, 0, 1) if (i, j, k) != (0, 0, 0)]
+        assert d in cands, d
+        assert area(d) >= max(area(c) for c in cands) * (1 - 1e-6), (d, area(d), max(area(c) for c in cands))
+    else:
+        assert d == view, (d, view)
+    polygons = list(root.iter(SVG + 'polygon'))
+    assert int(m.group(2)) == len(polygons) and int(m.group(3)) == len(F), (m.groups(), len(polygons), len(F))
+    eps = 1e-9 * max(math.sqrt(dot(n, n)) for n in N) * math.sqrt(dot(d, d))
+    sure = [i for i in range(len(F)) if dot(N[i], d) > eps]
+    maybe = [i for i in range(len(F)) if dot(N[i], d) > -eps]
+    assert len(sure) <= len(polygons) <= len(maybe), (len(sure), len(polygons), len(maybe))
+    # the projection: screen x along right = up_world x d, y along up = d x right
+    du = unit(d)
+    wu = (0, 1, 0) if abs(du[2]) > 0.99 else (0, 0, 1)
+    right = unit(cross(wu, du)); up = cross(du, right)
+    xs = [dot(p, right) for p in V]; ys = [dot(p, up) for p in V]
+    scale = 800.0 / max(max(xs) - min(xs), max(ys) - min(ys))
+    proj = {i: [(20 + (xs[v] - min(xs)) * scale, 20 + (max(ys) - ys[v]) * scale) for v in F[i]] for i in maybe}
+    depth, matched = [], []
+    for p in polygons:
+        pts = [tuple(map(float, xy.split(','))) for xy in p.get('points').split()]
+        assert len(pts) == 3, pts
+        found = [i for i, e in proj.items()
+                 if all(min(abs(x - a) + abs(y - b) for a, b in e) < 0.11 for x, y in pts)]
+        assert found, 'a polygon that is no front-facing triangle: %s' % (pts,)
+        depth.append(dot(tuple(sum(V[v][k] for v in F[found[0]]) for k in range(3)), du))
+        matched.append(found[0])
+    assert len(set(matched)) == len(matched), 'a triangle drawn twice'
+    assert all(a <= b + 1e-9 for a, b in zip(depth, depth[1:])), 'triangles not painted back to front'
+    assert len({p.get('fill') for p in polygons}) > 1, 'all triangles have one color'
+    W = float(root.get('width')); H = float(root.get('height'))
+    legend = [b for b in root.iter(SVG + 'rect') if b.get('fill') != 'white']
+    assert len(legend) == 100 and all(float(b.get('y')) > 20 + (max(ys) - min(ys)) * scale for b in legend), legend
+    assert 'legend' in text and 'quality G' in text, text
+    assert 'G_min %.3f' % q['G_min'] in text and 'G_avg %.3f' % q['G_avg'] in text, text
+    assert '%d triangles' % r['output']['faces'] in text, text
+    return len(polygons), len(F)
+
+def edge_uses(F):
+    uses = {}
+    for f in F:
+        for k in range(len(f)):
+            e = tuple(sorted((f[k], f[(k + 1) % len(f)])))
+            uses[e] = uses.get(e, 0) + 1
+    return uses
+
 def color_scale(t):
     """blue (0) -> cyan -> green -> yellow -> red (1), as in the program"""
     t = min(1.0, max(0.0, t))
@@ -725,6 +819,49 @@ for w in ('G_min %.4f' % q['G_min'], 'G_avg %.4f' % q['G_avg'], 'theta_min %.2f'
     assert w in text, w + ' not in: ' + text
 EOF
 fi
+
+# ------------------------------------------------------------------------------------
+# --svg of a surface: an orthographic view (the default direction, or --view), back
+# faces culled, painted back to front, with the legend; recomputed from the OFF output
+
+if succeeds ellipsoid.off --metric isotropic -n 200 --iterations 20 -o ell.off --report ell.json \
+     --svg ell.svg --quiet; then
+  pycheck "--svg of a closed convex surface: the default view, one polygon per front-facing triangle, about half" <<'EOF2'
+import check as c
+n, f = c.surface_svg('ell.svg', 'ell.off', 'ell.json')
+assert 0 < n < f and abs(n - f / 2) <= 0.1 * f / 2, (n, f)
+EOF2
+  cp ell.svg ell_first.svg
+  succeeds ellipsoid.off --metric isotropic -n 200 --iterations 20 -o ell.off --report ell.json --svg ell.svg --quiet
+  check "--svg of a surface: the same picture on a second run" cmp -s ell.svg ell_first.svg
+  rm -f ell_first.svg
+fi
+if succeeds cylinder.off --metric isotropic -n 150 --iterations 20 -o cyl.off --report cyl.json \
+     --svg cyl.svg --view 1,2,3 --quiet; then
+  pycheck "--svg --view 1,2,3 of an open surface: that view, one polygon per front-facing triangle" <<'EOF2'
+import check as c
+n, f = c.surface_svg('cyl.svg', 'cyl.off', 'cyl.json', view=(1.0, 2.0, 3.0))
+assert 0 < n < f, (n, f)
+EOF2
+fi
+if succeeds cylinder.off --metric isotropic -n 150 --iterations 20 -o cyl.off --report cyl.json \
+     --svg cyl.svg --view=-0.5,0,1e-3 --quiet; then
+  pycheck "--svg --view=-0.5,0,1e-3: a negative number, an exponent" <<'EOF2'
+import check as c
+n, f = c.surface_svg('cyl.svg', 'cyl.off', 'cyl.json', view=(-0.5, 0.0, 0.001))
+assert 0 < n < f, (n, f)
+EOF2
+fi
+# a planar domain with --view: drawn in 3D too (seen from above: every triangle faces the viewer)
+if succeeds square.off --metric uniform:25,0,1 -n 40 --iterations 10 -o sq.off --report sq.json \
+     --svg sq.svg --view 0,0,1 --quiet; then
+  pycheck "--svg --view 0,0,1 of a planar domain: all triangles seen" <<'EOF2'
+import check as c
+n, f = c.surface_svg('sq.svg', 'sq.off', 'sq.json', view=(0.0, 0.0, 1.0))
+assert n == f or n == 0, (n, f)
+EOF2
+fi
+rm -f ell.off ell.json ell.svg cyl.off cyl.json cyl.svg sq.off sq.json sq.svg
 
 # ------------------------------------------------------------------------------------
 # -n gives that number of vertices; output format follows the extension (any case)

@@ -284,6 +284,17 @@ bool write_mesh_file(const std::string& path, const std::string& ext, const Mesh
   return !os.fail();
 }
 
+// Writes the --svg picture: a planar domain from above, unless --view is given, a
+// surface in an orthographic view (--view, or the default direction).
+template <typename Mesh>
+bool write_picture(const std::string& path, const Mesh& output, const Mesh_quality& q, const Options& opt,
+                   bool planar)
+{
+  if(planar && !opt.view_given)
+    return svg::write_planar_mesh(path, output, q);
+  return svg::write_surface_mesh(path, output, q, opt.view_given ? &opt.view : nullptr);
+}
+
 // Stages the mesh (with per-face G and G_area for PLY), the pictures and the metric.
 template <typename Mesh>
 void write_outputs(Mesh& output, Report& report, const Options& opt,
@@ -310,7 +321,7 @@ void write_outputs(Mesh& output, Report& report, const Options& opt,
   if(!opt.histogram.empty() && !svg::write_histogram(report.staged.stage(opt.histogram), report.quality))
     throw write_failure("the histogram", opt.histogram);
   errno = 0;
-  if(!opt.svg.empty() && !svg::write_planar_mesh(report.staged.stage(opt.svg), output, report.quality))
+  if(!opt.svg.empty() && !write_picture(report.staged.stage(opt.svg), output, report.quality, opt, planar))
     throw write_failure("the SVG picture", opt.svg);
   if(!opt.output_metric.empty())
     write_output_metric(output, output_tensors, planar, report, opt);

@@ -8,6 +8,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -54,6 +55,8 @@ struct Options
   unsigned int smoothing = 1;
   double sharp_angle = 180.0;      // dihedral angle of a sharp edge (180: none)
   bool features = false;           // borders and sharp edges as feature curves
+  bool view_given = false;         // --view: the direction of the --svg picture
+  std::array<double, 3> view{{0.0, 0.0, 0.0}};
 };
 
 struct Usage_error : std::runtime_error
@@ -116,6 +119,27 @@ inline void check_uniform_metric_count(const Metric_spec& m, bool planar, const 
     throw Usage_error("--metric '" + m.text + "': too few values, expected 6 comma-separated values "
                       "m00,m01,m02,m11,m12,m22 for the surface " + input_name
                       + " (3 values, m00,m01,m11, are for a planar domain, all z = 0)");
+}
+
+// `--view x,y,z`: three comma-separated finite numbers, not all zero.
+inline std::array<double, 3> parse_view_direction(const std::string& s)
+{
+  std::vector<std::string> fields(1);
+  for(char c : s)
+  {
+    if(c == ',') fields.emplace_back();
+    else if(c != ' ' && c != '\t') fields.back() += c;
+  }
+  std::array<double, 3> d{{0.0, 0.0, 0.0}};
+  if(fields.size() != 3)
+    throw Usage_error("--view must be three comma-separated numbers x,y,z, got '" + s + "'");
+  for(std::size_t i = 0; i < 3; ++i)
+    if(!internal::parse_finite_number(fields[i], d[i]))
+      throw Usage_error("--view '" + s + "': value " + std::to_string(i + 1) + " is not a finite number: '"
+                        + fields[i] + "'");
+  if(d[0] == 0.0 && d[1] == 0.0 && d[2] == 0.0)
+    throw Usage_error("--view '" + s + "': the direction must not be the zero vector");
+  return d;
 }
 
 inline Metric_spec parse_metric_spec(const std::string& s)
@@ -189,6 +213,7 @@ inline const char* usage_examples()
          "                                          into ellipsoid_remeshed.off and ellipsoid_remeshed.json\n"
          "  anisotropic_remesh bunny.off -n 5000 --metric curvature:max_stretch=6 -o out.ply --report r.json\n"
          "  anisotropic_remesh square.off --metric uniform:100,0,1 --svg square.svg\n"
+         "  anisotropic_remesh fandisk.off --sharp-angle 60 -n 3000 --svg fandisk.svg --view=-1,1,1\n"
          "  anisotropic_remesh head.obj --metric density -n 10000 --histogram angles.svg\n"
          "  anisotropic_remesh part.off --metric file:part_metric.txt --threads 1 --seed 3\n"
          "  anisotropic_remesh fandisk.off --metric 6d:0.03 -n 4000\n"
@@ -217,7 +242,7 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     "Without INPUT: the built-in ellipsoid (10,1,1) with its exact curvature metric, and the\n"
     "report is written next to the output mesh unless --report is given.\n\nOptions");
   std::string metric = "curvature", vertices = "8000", iterations = "100", seed = "0", threads = "0",
-              smoothing = "1";
+              smoothing = "1", view;
   desc.add_options()
     ("help,h", "print this help and exit")
     ("output,o", po::value<std::string>(&opt.output), "output mesh, format by extension (.off .obj .ply .stl .ts .mesh; "
@@ -229,7 +254,11 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     ("seed", po::value<std::string>(&seed)->default_value(seed), "random seed of the initialization")
     ("threads", po::value<std::string>(&threads)->default_value(threads), "worker threads (0: all cores)")
     ("report", po::value<std::string>(&opt.report), "write the JSON report to this file")
-    ("svg", po::value<std::string>(&opt.svg), "planar domains: SVG picture of the mesh colored by quality")
+    ("svg", po::value<std::string>(&opt.svg), "SVG picture of the mesh colored by quality, with a legend: a planar "
+     "domain seen from above, a surface in an orthographic view (back faces culled, flat shaded)")
+    ("view", po::value<std::string>(&view), "with --svg: the direction X,Y,Z the mesh is seen from (also "
+     "for a planar domain), as --view=-1,1,1; default: of the 26 directions of the axes and diagonals, the one "
+     "that shows the most front-facing area")
     ("histogram", po::value<std::string>(&opt.histogram), "SVG plot of the angle histogram")
     ("output-metric", po::value<std::string>(&opt.output_metric),
      "the metric at the output vertices, in the output's vertex order: a tensor file (as file:PATH "
@@ -302,7 +331,7 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     }
     po::notify(vm);
     for(std::string* s : {&opt.input, &opt.output, &opt.report, &opt.svg, &opt.histogram, &opt.output_metric,
-                          &opt.force, &metric, &vertices, &iterations, &seed, &threads, &smoothing})
+                          &opt.force, &metric, &vertices, &iterations, &seed, &threads, &smoothing, &view})
       *s = restore(*s);
     const unsigned long long uint_max = std::numeric_limits<unsigned int>::max();
     opt.vertices = std::size_t(parse_integer(vertices, "--vertices", 3, std::numeric_limits<std::size_t>::max(),
@@ -316,6 +345,13 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     opt.smoothing = static_cast<unsigned int>(parse_integer(smoothing, "--smoothing", 0, 1000,
                                                             "an integer between 0 and 1000"));
     opt.metric = parse_metric_spec(metric);
+    if(vm.count("view"))
+    {
+      opt.view = parse_view_direction(view);
+      opt.view_given = true;
+      if(!vm.count("svg"))
+        throw Usage_error("--view sets the direction of the --svg picture: give --svg FILE too");
+    }
     opt.post_pass = vm.count("no-post-pass") == 0;
     opt.features = vm.count("features") > 0 || opt.sharp_angle < 180.0;
     if(vm.count("no-features"))
