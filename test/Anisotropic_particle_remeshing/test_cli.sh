@@ -483,6 +483,21 @@ else
   check "failing write: no partial or temporary file left" [ "$before" = "$(listing)" ]
 fi
 
+# the same for the picture of a surface (its mesh, about 8 KB, is written first; the
+# picture, about 16 KB, fails at 12 KB): neither is left
+before="$(listing)"
+( trap '' XFSZ; ulimit -f 12 2> /dev/null || exit 99
+  exec "$prog" ellipsoid.off -n 100 --iterations 5 --metric isotropic -o small.off --svg big.svg --quiet ) \
+  > stdout.txt 2> stderr.txt
+rc=$?
+if [ "$rc" -eq 99 ]; then skip "failing write of a surface picture (ulimit -f is not available)"
+else
+  check "failing write of a surface picture: exit 3 (got $rc)" [ "$rc" -eq 3 ]
+  check "failing write of a surface picture: one line naming it and the reason" \
+        eval '[ "$(wc -l < stderr.txt)" -eq 1 ] && grep -q "cannot write the SVG picture .big\.svg.: File too large" stderr.txt'
+  check "failing write of a surface picture: neither the mesh nor a partial picture left" [ "$before" = "$(listing)" ]
+fi
+
 # ------------------------------------------------------------------------------------
 # helpers of the python checks: meshes, report schema (FORMATS.md section 3), SVG
 
