@@ -206,7 +206,7 @@ mkdir pristine && cp square.off cylinder.off quads.off x100.txt cyl_rank2.txt pr
 run --help
 check "--help exits with 0 and prints nothing on stderr" eval '[ "$rc" -eq 0 ] && [ ! -s stderr.txt ]'
 for w in "Usage: anisotropic_remesh \[INPUT\] \[options\]" "-o \[ --output \]" "-n \[ --vertices \]" "--metric" \
-         "--iterations" "--seed" "--threads" "--report" "--svg" "--histogram" "--quiet" "isotropic" \
+         "--iterations" "--seed" "--threads" "--report" "--svg" "--view" "--histogram" "--quiet" "isotropic" \
          "Metrics \(--metric\):" "^  isotropic +the Euclidean metric" "^  uniform:m00,m01,m02,m11,m12,m22" \
          "planar: uniform:m00,m01,m11" "^  file:PATH +one tensor per input vertex" \
          "^  curvature\[:max_stretch=R\] +Eq. 30" "^  density +isotropic" "^  6d:S +" "Examples:" \
@@ -860,8 +860,8 @@ assert 0 < n < f, (n, f)
 EOF2
 fi
 if succeeds cylinder.off --metric isotropic -n 150 --iterations 20 -o cyl.off --report cyl.json \
-     --svg cyl.svg --view=-0.5,0,1e-3 --quiet; then
-  pycheck "--svg --view=-0.5,0,1e-3: a negative number, an exponent" <<'EOF2'
+     --svg cyl.svg --view -0.5,0,1e-3 --quiet; then
+  pycheck "--svg --view -0.5,0,1e-3: a negative number first, an exponent" <<'EOF2'
 import check as c
 n, f = c.surface_svg('cyl.svg', 'cyl.off', 'cyl.json', view=(-0.5, 0.0, 0.001))
 assert 0 < n < f, (n, f)

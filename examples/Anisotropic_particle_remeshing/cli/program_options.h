@@ -87,11 +87,8 @@ inline unsigned long long parse_integer(const std::string& s, const std::string&
   return v;
 }
 
-// The syntax of `uniform:...`: 3 or 6 comma-separated finite numbers; returns how many.
-// Whether that count suits the input (3 only for a planar domain) is checked once the
-// input is read, by check_uniform_metric_count(), and whether the tensor is positive
-// definite on it by parse_uniform_metric_spec().
-inline std::size_t check_uniform_metric_syntax(const std::string& s, const std::string& values)
+// The comma-separated fields of `values`, blanks removed ("" gives one empty field).
+inline std::vector<std::string> comma_separated_fields(const std::string& values)
 {
   std::vector<std::string> fields(1);
   for(char c : values)
@@ -99,6 +96,16 @@ inline std::size_t check_uniform_metric_syntax(const std::string& s, const std::
     if(c == ',') fields.emplace_back();
     else if(c != ' ' && c != '\t') fields.back() += c;
   }
+  return fields;
+}
+
+// The syntax of `uniform:...`: 3 or 6 comma-separated finite numbers; returns how many.
+// Whether that count suits the input (3 only for a planar domain) is checked once the
+// input is read, by check_uniform_metric_count(), and whether the tensor is positive
+// definite on it by parse_uniform_metric_spec().
+inline std::size_t check_uniform_metric_syntax(const std::string& s, const std::string& values)
+{
+  const std::vector<std::string> fields = comma_separated_fields(values);
   if(fields.size() != 3 && fields.size() != 6)
     throw Usage_error("--metric '" + s + "': expected 6 comma-separated values m00,m01,m02,m11,m12,m22 "
                       "(or 3, m00,m01,m11, for a planar domain), got " + std::to_string(fields.size()));
@@ -124,12 +131,7 @@ inline void check_uniform_metric_count(const Metric_spec& m, bool planar, const 
 // `--view x,y,z`: three comma-separated finite numbers, not all zero.
 inline std::array<double, 3> parse_view_direction(const std::string& s)
 {
-  std::vector<std::string> fields(1);
-  for(char c : s)
-  {
-    if(c == ',') fields.emplace_back();
-    else if(c != ' ' && c != '\t') fields.back() += c;
-  }
+  const std::vector<std::string> fields = comma_separated_fields(s);
   std::array<double, 3> d{{0.0, 0.0, 0.0}};
   if(fields.size() != 3)
     throw Usage_error("--view must be three comma-separated numbers x,y,z, got '" + s + "'");
@@ -213,7 +215,7 @@ inline const char* usage_examples()
          "                                          into ellipsoid_remeshed.off and ellipsoid_remeshed.json\n"
          "  anisotropic_remesh bunny.off -n 5000 --metric curvature:max_stretch=6 -o out.ply --report r.json\n"
          "  anisotropic_remesh square.off --metric uniform:100,0,1 --svg square.svg\n"
-         "  anisotropic_remesh fandisk.off --sharp-angle 60 -n 3000 --svg fandisk.svg --view=-1,1,1\n"
+         "  anisotropic_remesh fandisk.off --sharp-angle 60 -n 3000 --svg fandisk.svg --view -1,1,1\n"
          "  anisotropic_remesh head.obj --metric density -n 10000 --histogram angles.svg\n"
          "  anisotropic_remesh part.off --metric file:part_metric.txt --threads 1 --seed 3\n"
          "  anisotropic_remesh fandisk.off --metric 6d:0.03 -n 4000\n"
@@ -257,7 +259,7 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     ("svg", po::value<std::string>(&opt.svg), "SVG picture of the mesh colored by quality, with a legend: a planar "
      "domain seen from above, a surface in an orthographic view (back faces culled, flat shaded)")
     ("view", po::value<std::string>(&view), "with --svg: the direction X,Y,Z the mesh is seen from (also "
-     "for a planar domain), as --view=-1,1,1; default: of the 26 directions of the axes and diagonals, the one "
+     "for a planar domain), as --view -1,1,1; default: of the 26 directions of the axes and diagonals, the one "
      "that shows the most front-facing area")
     ("histogram", po::value<std::string>(&opt.histogram), "SVG plot of the angle histogram")
     ("output-metric", po::value<std::string>(&opt.output_metric),

@@ -334,9 +334,45 @@ inline std::vector<std::size_t> front_to_paint(const Triangles_3& t, const View_
   return seen;
 }
 
+// The mapping of a view to the picture: the screen box of all the triangles (so that
+// any view shows the whole mesh) scaled to 800 units at most, with a margin of 20.
+struct Screen
+{
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300, scale = 1.0;
+  Screen(const Triangles_3& t, const View_frame& v) : m_view(v)
+  {
+    for(const auto& tri : t.points)
+      for(const Vec3& p : tri)
+      {
+        xmin = std::min(xmin, dot(p, v.right)); xmax = std::max(xmax, dot(p, v.right));
+        ymin = std::min(ymin, dot(p, v.up));    ymax = std::max(ymax, dot(p, v.up));
+      }
+    scale = 800.0 / std::max(std::max(xmax - xmin, ymax - ymin), 1e-300);
+  }
+  double width() const { return std::max(xmax - xmin, 0.0) * scale; }
+  double height() const { return std::max(ymax - ymin, 0.0) * scale; }
+  double x(const Vec3& p) const { return 20 + (dot(p, m_view.right) - xmin) * scale; }
+  double y(const Vec3& p) const { return 20 + (ymax - dot(p, m_view.up)) * scale; }
+
+private:
+  View_frame m_view;
+};
+
+// Edges a tenth of a typical seen triangle's size wide, between 0.02 and 0.3 units (0.04 %
+// of the picture's 800 units): thin lines that never hide small triangles.
+inline double edge_width(const Triangles_3& t, const std::vector<std::size_t>& seen, const View_frame& v,
+                         double scale)
+{
+  double area = 0.0;  // twice the projected area of the seen triangles
+  for(std::size_t i : seen) area += dot(t.normals[i], v.d);
+  const double typical_edge = seen.empty() ? 1.0 : std::sqrt(area / double(seen.size())) * scale;
+  return std::max(0.02, std::min(0.3, 0.1 * typical_edge));
+}
+
 // A surface in an orthographic view from `direction` (nullptr: default_view_direction()),
 // its seen triangles colored by G and shaded, with thin edges and the legend of the
-// planar pictures.  Returns false if the file could not be written.
+// planar pictures; coordinates rounded to 0.1 unit.  Returns false if the file could not
+// be written.
 template <typename Mesh>
 bool write_surface_mesh(const std::string& path, const Mesh& m, const Mesh_quality& q, const Vec3* direction)
 {
@@ -344,33 +380,17 @@ bool write_surface_mesh(const std::string& path, const Mesh& m, const Mesh_quali
   const Vec3 d = direction != nullptr ? *direction : default_view_direction(t);
   const View_frame view(d);
   const std::vector<std::size_t> seen = front_to_paint(t, view);
-  // the screen box of the whole mesh (x right, y up), so that a view shows it all
-  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300, area = 0.0;
-  for(const auto& tri : t.points)
-    for(const Vec3& p : tri)
-    {
-      xmin = std::min(xmin, dot(p, view.right)); xmax = std::max(xmax, dot(p, view.right));
-      ymin = std::min(ymin, dot(p, view.up));    ymax = std::max(ymax, dot(p, view.up));
-    }
-  for(std::size_t i : seen) area += 0.5 * dot(t.normals[i], view.d);
-  const double dx = std::max(xmax - xmin, 1e-300), dy = std::max(ymax - ymin, 1e-300);
-  const double scale = 800.0 / std::max(dx, dy);
-  const double W = std::max(dx * scale + 40, 620.0), H = dy * scale + 128;
-  // edges: a tenth of a typical seen edge, at most 0.3 units (0.04 % of the picture's size)
-  const double typical_edge = seen.empty() ? 1.0 : std::sqrt(2.0 * area / double(seen.size())) * scale;
-  const double stroke = std::max(0.02, std::min(0.3, 0.1 * typical_edge));
+  const Screen screen(t, view);
+  const double W = std::max(screen.width() + 40, 620.0), H = screen.height() + 128;
   Document s(path, W, H);
-  s.out() << "<g stroke=\"rgb(26,26,26)\" stroke-width=\"" << format("%.2f", stroke)
+  s.out() << "<g stroke=\"rgb(26,26,26)\" stroke-width=\"" << format("%.2f", edge_width(t, seen, view, screen.scale))
           << "\" stroke-linejoin=\"round\">\n";
   for(std::size_t i : seen)
   {
     s.out() << "<polygon points=\"";
-    for(int k = 0; k < 3; ++k)
-    {
-      const Vec3& p = t.points[i][std::size_t(k)];
-      s.out() << (k ? " " : "") << format("%.1f", 20 + (dot(p, view.right) - xmin) * scale) << ","
-              << format("%.1f", 20 + (ymax - dot(p, view.up)) * scale);
-    }
+    for(std::size_t k = 0; k < 3; ++k)
+      s.out() << (k ? " " : "") << format("%.1f", screen.x(t.points[i][k])) << ","
+              << format("%.1f", screen.y(t.points[i][k]));
     s.out() << "\" fill=\"" << css(shaded(color_scale(q.G[t.faces[i]]), shade(view, t.normals[i]))) << "\"/>\n";
   }
   s.out() << "</g>\n";
