@@ -867,13 +867,14 @@ n, f = c.surface_svg('cyl.svg', 'cyl.off', 'cyl.json', view=(-0.5, 0.0, 0.001))
 assert 0 < n < f, (n, f)
 EOF2
 fi
-# a planar domain with --view: drawn in 3D too (seen from above: every triangle faces the viewer)
+# a planar domain with --view: drawn in 3D too (the square's triangles are counterclockwise
+# seen from +z, and the output keeps the input's orientation: from above, all are seen)
 if succeeds square.off --metric uniform:25,0,1 -n 40 --iterations 10 -o sq.off --report sq.json \
      --svg sq.svg --view 0,0,1 --quiet; then
   pycheck "--svg --view 0,0,1 of a planar domain: all triangles seen" <<'EOF2'
 import check as c
 n, f = c.surface_svg('sq.svg', 'sq.off', 'sq.json', view=(0.0, 0.0, 1.0))
-assert n == f or n == 0, (n, f)
+assert n == f, (n, f)
 EOF2
 fi
 rm -f ell.off ell.json ell.svg cyl.off cyl.json cyl.svg sq.off sq.json sq.svg
