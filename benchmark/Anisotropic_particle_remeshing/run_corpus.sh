@@ -212,17 +212,17 @@ double-torus-example 4000 6d:0.39 0.88 27.2
 # as noise (knot2: 40 of 648 chains kept); borders as features on open meshes (blade's
 # root and tip, the holes of mech-holes-shark and blobby_3cc, horizons' two sheets) and a
 # planar square (plane: 4 corners)
-fandisk 1000 isotropic 0.775 15.7 sharp:60
-fandisk 4000 isotropic 0.881 15.6 sharp:60
-fandisk 4000 curvature 0.780 13.3 sharp:60
-fandisk 1000 6d:0.044 0.795 17.3 sharp:60
-fandisk 4000 6d:0.044 0.888 19.3 sharp:60
-knot2 4000 isotropic 0.863 21.4 sharp:60
-elephant 4000 isotropic 0.865 18.2 sharp:60
-blade 4000 isotropic 0.839 16.5 features
-mech-holes-shark 4000 curvature 0.872 10.2 features
-blobby_3cc 4000 curvature 0.875 18.3 features
-horizons 4000 curvature 0.830 10.4 features
+fandisk 1000 isotropic 0.808 12.9 sharp:60
+fandisk 4000 isotropic 0.885 15.5 sharp:60
+fandisk 4000 curvature 0.801 13.2 sharp:60
+fandisk 1000 6d:0.044 0.790 14.8 sharp:60
+fandisk 4000 6d:0.044 0.892 19.3 sharp:60
+knot2 4000 isotropic 0.867 26.2 sharp:60
+elephant 4000 isotropic 0.872 23.3 sharp:60
+blade 4000 isotropic 0.832 14.4 features
+mech-holes-shark 4000 curvature 0.865 10.2 features
+blobby_3cc 4000 curvature 0.886 12.5 features
+horizons 4000 curvature 0.832 11.1 features
 plane 2000 isotropic 0.924 24.2 features
 CASES
 echo "$pass passed, $fail failed"

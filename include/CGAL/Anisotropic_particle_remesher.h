@@ -10,6 +10,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/feature_conformity.h>
 #include <CGAL/Anisotropic_particle_remeshing/force_policies.h>
 #include <CGAL/Anisotropic_particle_remeshing/parameters.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/Feature_grading.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Initialization.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Lbfgs_optimizer.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Particle_system.h>
@@ -127,6 +128,9 @@ public:
 
 private:
   typedef Anisotropic_particle_remeshing::internal::Particle_state<Surface_traits> State;
+  // the metric of the optimization and of the dual: the user's, made denser next to bent
+  // curves (Feature_grading.h)
+  typedef Anisotropic_particle_remeshing::internal::Graded_metric_field<MetricField, Surface_traits> Working_metric;
 
 public:
   /// \name Creation
@@ -137,7 +141,8 @@ public:
   /// \param tm the input surface; it must outlive the remesher
   /// \param metric the metric field; it must outlive the remesher
   Anisotropic_particle_remesher(const TriangleMesh& tm, const MetricField& metric)
-    : m_own_surface(std::make_shared<Surface_traits>(tm)), m_surface(m_own_surface.get()), m_metric(&metric)
+    : m_own_surface(std::make_shared<Surface_traits>(tm)), m_surface(m_own_surface.get()), m_metric(&metric),
+      m_working(metric, *m_surface)
   {}
 
   /// the same on a surface traits object built by the caller (for example a
@@ -146,7 +151,7 @@ public:
   /// \param surface the surface; it must outlive the remesher
   /// \param metric the metric field; it must outlive the remesher
   Anisotropic_particle_remesher(const Surface_traits& surface, const MetricField& metric)
-    : m_surface(&surface), m_metric(&metric)
+    : m_surface(&surface), m_metric(&metric), m_working(metric, surface)
   {}
 
   /// \cond SKIP_IN_MANUAL
@@ -261,6 +266,7 @@ public:
 
     run_in_arena(np, [&]
     {
+      m_working.set_scale(nullptr);
       m_face_weights = APR::internal::embedded_face_areas<ConcurrencyTag>(*m_surface, *m_metric);
       m_embedded_area = 0.0;
       for(double w : m_face_weights) m_embedded_area += w;
@@ -272,6 +278,8 @@ public:
       detect_features(np, number_of_vertices);
       State st;
       const std::size_t nf = place_feature_particles(st, number_of_vertices);
+      if(m_working.graded())   // the kernel width of the denser metric (Feature_grading.h)
+        m_kernel_width = m_kernel_width_factor * std::sqrt(m_graded_area / double(number_of_vertices));
       State free_st;
       place_particles(free_st, number_of_vertices - nf, seed, get_parameter_reference(np, APR::internal_np::initial_points));
       append_free(st, free_st);
@@ -529,8 +537,8 @@ public:
     fs.features = m_features.get();
     run_in_arena(np, [&]
     {
-      stats = APR::internal::restricted_voronoi_dual<Surface_traits, MetricField, OutputMesh, ConcurrencyTag>(
-                *m_surface, *m_metric, sites, locations, out, options, has_features() ? &fs : nullptr);
+      stats = APR::internal::restricted_voronoi_dual<Surface_traits, Working_metric, OutputMesh, ConcurrencyTag>(
+                *m_surface, m_working, sites, locations, out, options, has_features() ? &fs : nullptr);
       if(!stats.valid)
       {
         const std::string note = APR::internal::self_intersection_note<ConcurrencyTag>(*m_surface);
@@ -652,14 +660,14 @@ public:
 
 private:
   template <typename Force>
-  Anisotropic_particle_remeshing::internal::Particle_system<Surface_traits, MetricField, Force, ConcurrencyTag>
+  Anisotropic_particle_remeshing::internal::Particle_system<Surface_traits, Working_metric, Force, ConcurrencyTag>
   make_system(double skin = 0.5) const
   {
-    typedef Anisotropic_particle_remeshing::internal::Particle_system<Surface_traits, MetricField, Force, ConcurrencyTag> System;
+    typedef Anisotropic_particle_remeshing::internal::Particle_system<Surface_traits, Working_metric, Force, ConcurrencyTag> System;
     typename System::Settings settings;
     settings.sigma = m_kernel_width;
     settings.skin = skin;
-    System sys(*m_surface, *m_metric, settings);
+    System sys(*m_surface, m_working, settings);
     if(has_features()) sys.set_features(m_features.get());
     return sys;
   }
@@ -717,7 +725,9 @@ private:
     // chords within 0.015 % of the diagonal of the curves (issue target: 0.02 %)
     const double chord_tolerance = 1.5e-4 * m_surface->bbox_diagonal();
     APRi::adapt_curves(*m_surface, F, h, chord_tolerance);
-    const APRi::Patch_boundaries pb = APRi::measure_patches(F, m_face_weights, [&](int f, int ka, int kb) {
+    if constexpr(!with_embedding) h = grade_next_to_bent_curves(F, n, h, chord_tolerance);
+    const std::vector<double>& weights = m_working.graded() ? m_graded_weights : m_face_weights;
+    const APRi::Patch_boundaries pb = APRi::measure_patches(F, weights, [&](int f, int ka, int kb) {
       return APRi::segment_metric_length<Surface_traits, MetricField, with_embedding>(*m_surface, *m_metric, f, ka, kb);
     });
     const std::vector<char> thin = APRi::thin_patches(pb, h);
@@ -774,7 +784,7 @@ private:
       const Point_3 pt = m_surface->point(loc);
       Row_sample r;
       r.x = Surface_traits::to_eigen(pt);
-      r.M = APRi::Matrix3(m_metric->operator()(loc, pt));
+      r.M = m_working(loc, pt);
       if constexpr(with_embedding) r.phi = m_metric->embedding(loc, pt);
       return r; };
     auto distance = [&](const Row_sample& a, const Row_sample& b) {
@@ -801,7 +811,7 @@ private:
     {
       const APRi::Feature_curve& fc = F.curves[c];
       const std::size_t k = APRi::curve_particle_count(fc, h);
-      std::vector<double> s = APRi::curve_sample_arc_lengths(fc, k, false);
+      std::vector<double> s = APRi::curve_sample_arc_lengths(fc, k, false, h);
       if(on_thin[c] && k > 0)
       {
         std::vector<Row_sample> before, in_line, staggered;
@@ -820,16 +830,18 @@ private:
       for(double x : s)
       {
         // the rows of thin patches do not slide (Thin_patches.h), nor those placed by the
-        // chord-error bound
-        m_feature_bent.push_back(char(on_thin[c] || fc.bent[APRi::curve_point(fc, x).first]));
+        // chord-error bound or on a turn of the polyline
+        const bool on_turn = std::any_of(fc.turns.begin(), fc.turns.end(), [&](std::size_t v) { return fc.u[v] == x; });
+        m_feature_bent.push_back(char(on_thin[c] || on_turn || fc.bent[APRi::curve_point(fc, x).first]));
         locs.push_back(location_at(fc, x));
         fs.curve.push_back(int(c)); fs.anchor.push_back(-1); fs.s.push_back(x);
       }
     }
     // no surface particle in a thin patch, unless all patches are thin
+    if(m_working.graded()) m_sampling_weights = m_graded_weights;
     if(any_thin && rest_area > 0.0)
     {
-      m_sampling_weights = m_face_weights;
+      m_sampling_weights = weights;
       for(std::size_t f = 0; f < m_sampling_weights.size(); ++f)
         if(thin[std::size_t(F.patch_of_face(f))]) m_sampling_weights[f] = 0.0;
     }
@@ -868,6 +880,31 @@ private:
     }
     mark_feature_particles(st);
     return locs.size();
+  }
+
+  // the size gradation next to the curves that the chord-error bound makes denser than the
+  // surface (Feature_grading.h): sets the scale of m_working, m_graded_weights and
+  // m_graded_area, and returns the spacing h of the graded metric.  The scale depends on h
+  // and h on the graded area: three rounds.
+  double grade_next_to_bent_curves(Anisotropic_particle_remeshing::internal::Surface_features& F, std::size_t n,
+                                   double h, double chord_tolerance)
+  {
+    namespace APRi = Anisotropic_particle_remeshing::internal;
+    auto length = [&](int f, int ka, int kb) {
+      return APRi::segment_metric_length<Surface_traits, MetricField, false>(*m_surface, *m_metric, f, ka, kb); };
+    for(int round = 0; round < 4; ++round)
+    {
+      auto scale = std::make_shared<const APRi::Density_scale>(APRi::graded_density_scale(*m_surface, F, h, length));
+      if(scale->empty()) { m_working.set_scale(nullptr); return h; }
+      m_working.set_scale(scale);
+      m_graded_weights = APRi::embedded_face_areas<ConcurrencyTag>(*m_surface, m_working);
+      m_graded_area = 0.0;
+      for(double w : m_graded_weights) m_graded_area += w;
+      if(round == 3) break;
+      h = APRi::feature_spacing(F, m_graded_area, n);
+      APRi::adapt_curves(*m_surface, F, h, chord_tolerance);
+    }
+    return h;
   }
 
   // whether the curve particles slide along their curves in optimize() (else they stay).
@@ -1075,8 +1112,11 @@ private:
   std::shared_ptr<Surface_traits> m_own_surface;
   const Surface_traits* m_surface;
   const MetricField* m_metric;
+  Working_metric m_working;
   std::vector<double> m_face_weights;
   std::vector<double> m_sampling_weights;   // of the surface particles: without thin patches (empty: m_face_weights)
+  std::vector<double> m_graded_weights;     // m_face_weights in the graded metric (Feature_grading.h)
+  double m_graded_area = 0.0;
   // a point of a row of curve particles with its metric (Thin_patches.h)
   struct Row_sample
   {

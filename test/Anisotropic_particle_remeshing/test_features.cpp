@@ -23,6 +23,8 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/boost/graph/generators.h>
 
+#include <CGAL/Anisotropic_particle_remeshing/internal/Feature_grading.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -322,6 +324,115 @@ TEST(Features, OffUnlessAsked)
   r.initialize_particles(50, APR::parameters::features(true));
   EXPECT_EQ(r.number_of_corners(), 4u);
   EXPECT_GT(r.number_of_feature_particles(), 4u);
+}
+
+// a regular polygon of `corners` vertices (radius 1, z = 0), each side split into `split`
+// straight pieces, the inside meshed by CGAL's isotropic remeshing (the border kept)
+Mesh make_polygon_domain(int corners, int split, double edge_length)
+{
+  Mesh m;
+  const double pi = 3.14159265358979323846;
+  std::vector<Mesh::Vertex_index> ring;
+  for(int c = 0; c < corners; ++c)
+  {
+    const Point a(std::cos(2 * pi * c / corners), std::sin(2 * pi * c / corners), 0);
+    const Point b(std::cos(2 * pi * (c + 1) / corners), std::sin(2 * pi * (c + 1) / corners), 0);
+    for(int k = 0; k < split; ++k)
+    {
+      const double t = double(k) / split;
+      ring.push_back(m.add_vertex(Point(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()), 0)));
+    }
+  }
+  const auto center = m.add_vertex(Point(0, 0, 0));
+  for(std::size_t i = 0; i < ring.size(); ++i) m.add_face(center, ring[i], ring[(i + 1) % ring.size()]);
+  PMP::isotropic_remeshing(faces(m), edge_length, m, CGAL::parameters::number_of_iterations(5).protect_constraints(true));
+  m.collect_garbage();
+  return m;
+}
+
+TEST(Features, CoarsePolygonBorderIsFollowedThroughItsTurns)
+{
+  // a 24-gon: its border turns by 15 degrees at each vertex, less than the corner angle
+  // (60), so these vertices are not corners; a side is about 3.4 spacings of 600 particles.
+  // A particle goes through each turn (Feature_curve::turns), so the output's border is
+  // the polygon itself; its chords would otherwise cut 1.5 % of a spacing off each vertex
+  const Mesh poly = make_polygon_domain(24, 6, 0.04);
+  typedef APR::Planar_domain_traits<Mesh> Domain;
+  const Domain domain(poly);
+  const APR::Uniform_metric_field field(Domain::tensor(1.0, 0.0, 1.0));
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
+  r.initialize_particles(600, APR::parameters::features(true, CGAL::parameters::random_seed(1)));
+  EXPECT_EQ(r.number_of_corners(), 0u);   // one loop, its seam an anchor but no corner
+  r.optimize(CGAL::parameters::number_of_iterations(40));
+  Mesh out;
+  const auto st = r.extract_mesh(out);
+  ASSERT_TRUE(st.valid) << st.failure;
+  EXPECT_EQ(num_vertices(out), 600u);
+  const APR::Feature_conformity c = APR::compute_feature_conformity(poly, out, 60.0);
+  EXPECT_LT(c.max_feature_distance, 1e-9);
+  EXPECT_NEAR(c.area_ratio, 1.0, 1e-9);
+  // every vertex of the polygon is an output vertex
+  const double pi = 3.14159265358979323846;
+  for(int k = 0; k < 24; ++k)
+  {
+    const Point p(std::cos(2 * pi * k / 24), std::sin(2 * pi * k / 24), 0);
+    double best = 1e9;
+    for(auto v : vertices(out)) best = std::min(best, std::sqrt(CGAL::squared_distance(p, out.point(v))));
+    EXPECT_LT(best, 1e-9) << "polygon vertex " << k;
+  }
+  const auto q = APR::compute_output_quality(out, r);
+  EXPECT_GT(q.G_avg, 0.9);
+  EXPECT_GT(q.theta_min_deg, 25.0);
+}
+
+TEST(Features, SurfaceIsGradedNextToBentCurves)
+{
+  // the border of a 600-gon (a fine polyline of a circle: no kink at the scale of the
+  // particles) sampled by the chord-error bound more densely than the surface: the spacing
+  // h / sigma of the surface grows from the curve's at most by the gradation slope per unit
+  // of length along the input's edges, up to h (Feature_grading.h)
+  const Mesh poly = make_polygon_domain(600, 1, 0.05);
+  typedef APR::Planar_domain_traits<Mesh> Domain;
+  const Domain domain(poly);
+  namespace APRi = APR::internal;
+  APRi::Surface_features F;
+  APRi::Feature_settings settings;
+  auto no = CGAL::Static_boolean_property_map<Mesh::Edge_index, false>();
+  auto no_v = CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>();
+  APRi::detect_features(domain, settings, no, no_v, F);
+  const APR::Uniform_metric_field field(Domain::tensor(1.0, 0.0, 1.0));
+  APRi::measure_curves<false>(domain, field, F);
+  F.max_chord_density = 4.0;
+  const double h = 0.1, eps = 2e-4;
+  APRi::adapt_curves(domain, F, h, eps);
+  ASSERT_EQ(F.curves.size(), 1u);
+  EXPECT_TRUE(F.curves[0].turns.empty());   // it bends evenly: no kink
+  auto length = [&](int f, int ka, int kb) {
+    return APRi::segment_metric_length<Domain, APR::Uniform_metric_field, false>(domain, field, f, ka, kb); };
+  const APRi::Density_scale scale = APRi::graded_density_scale(domain, F, h, length);
+  ASSERT_FALSE(scale.empty());
+  // on the border: sigma is the chord density, sqrt(8 eps / kappa) apart for the
+  // curvature kappa = turn / side of the polygon, over h; 1 within half the radius
+  const double pi = 3.14159265358979323846, side = 2.0 * std::sin(pi / 600.0), kappa = (2.0 * pi / 600.0) / side;
+  const double expected = std::min(4.0, h / std::sqrt(8.0 * eps / kappa));
+  double border_max = 0.0, center = 0.0, slope_excess = 0.0;
+  for(std::size_t f = 0; f < domain.number_of_faces(); ++f)
+  {
+    const auto fp = domain.face_points(f);
+    for(int k = 0; k < 3; ++k)
+    {
+      const double r2 = CGAL::squared_distance(fp[k], Point(0, 0, 0));
+      if(r2 > 0.999) border_max = std::max(border_max, scale.corner[f][k]);
+      if(r2 < 0.25) center = std::max(center, scale.corner[f][k]);
+      const int l = (k + 1) % 3;
+      const double e = std::sqrt(CGAL::squared_distance(fp[k], fp[l]));
+      slope_excess = std::max(slope_excess, std::abs(h / scale.corner[f][k] - h / scale.corner[f][l]) - APRi::gradation_slope * e);
+    }
+  }
+  EXPECT_NEAR(border_max, expected, 1e-9 * expected);
+  EXPECT_GT(border_max, 1.5);
+  EXPECT_EQ(center, 1.0);
+  EXPECT_LT(slope_excess, 1e-12);
 }
 
 } // namespace

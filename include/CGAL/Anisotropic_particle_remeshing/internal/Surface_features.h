@@ -48,6 +48,7 @@ struct Feature_curve
   std::vector<double> u;            // metric arc length at each vertex, u[0] = 0
   std::vector<double> U;            // the same with the chord-error bound (adapt_curves())
   std::vector<char> bent;           // per segment: the chord-error bound decides its density
+  std::vector<std::size_t> turns;   // the vertices a particle goes through (adapt_curves())
   double density = 1.0;             // particles per metric length, over the surface's (thin patches, Thin_patches.h)
   int first_anchor = -1, last_anchor = -1;
   bool on_border = true;            // every segment is a border edge
@@ -95,6 +96,8 @@ public:
   std::vector<int> vertex_curve;                 // per input vertex inside a curve: its curve or -1
   std::vector<double> vertex_u;                  // and its arc length on it
   int number_patches = 1;
+  // the largest density of the chord-error bound over the surface's (adapt_curves())
+  double max_chord_density = 2.0;
   static constexpr std::uint32_t no_face = std::uint32_t(-1);
 };
 
@@ -445,21 +448,63 @@ void measure_curves(const SurfaceTraits& surface, const MetricField& metric, Sur
   }
 }
 
+/// The turns of the polyline `p` of curve `fc` (turning angles `turn`) that get a particle
+/// (Feature_curve::turns, curve_sample_arc_lengths()): the vertices that a chord between the
+/// particles on either side, a spacing delta apart (the surface's, h l / (density metric)
+/// on the segments next to it), would cut by more than 2 eps ((delta / 4) sin(turn)), and
+/// that are kinks at the scale of the particles: no other vertex turning by a quarter of
+/// their angle or more, and no end of the curve (an anchor), within 0.6 delta.  The output then follows a coarse input polyline
+/// exactly there (between its vertices it is straight), without the chord-error bound's
+/// denser sampling (a fine polyline of a smooth curve has no turn: the bound samples it).
+/// Not at every vertex turning by more than eps: the pieces between turns would be sampled
+/// less evenly.
+inline void find_turns(Feature_curve& fc, const std::vector<Vector3>& p, const std::vector<double>& turn, double h,
+                       double eps)
+{
+  const std::size_t m = p.size();
+  fc.turns.clear();
+  auto spacing = [&](std::size_t seg) {   // Euclidean length per particle on a segment
+    const double metric = fc.u[seg + 1] - fc.u[seg];
+    return metric > 0.0 ? (p[seg + 1] - p[seg]).norm() * h / (fc.density * metric) : 0.0; };
+  for(std::size_t i = 1; i + 1 < m; ++i)
+  {
+    const double delta = std::min(spacing(i - 1), spacing(i));
+    if(!(0.25 * delta * std::sin(std::min(turn[i], 0.5 * 3.14159265358979323846)) > 2.0 * eps)) continue;
+    bool kink = true;
+    double l = 0.0;
+    for(std::size_t j = i; kink && j > 0 && l < 0.6 * delta; --j)
+    {
+      l += (p[j] - p[j - 1]).norm();
+      kink = !(l < 0.6 * delta && (j - 1 == 0 || turn[j - 1] >= 0.25 * turn[i]));
+    }
+    l = 0.0;
+    for(std::size_t j = i; kink && j + 1 < m && l < 0.6 * delta; ++j)
+    {
+      l += (p[j + 1] - p[j]).norm();
+      kink = !(l < 0.6 * delta && (j + 2 == m || turn[j + 1] >= 0.25 * turn[i]));
+    }
+    if(kink) fc.turns.push_back(i);
+  }
+}
+
 /// Bounds the chord error of the curves: where a curve bends (curvature kappa, from the
 /// turning angles of the polyline at its vertices), consecutive particles are at most
 /// sqrt(8 eps / kappa) apart (Euclidean), so that the chord between them stays within eps
 /// of the curve.  The particles of a curve are spread evenly in U, the arc length in which
 /// a segment of Euclidean length l counts max(its metric length, h l / sqrt(8 eps / kappa)),
-/// which is the metric arc length u where the curve is straight enough, and at most twice
-/// that where it bends; a curve along a thin patch (Thin_patches.h) counts its metric
-/// length `density` times (a tight fillet gets half the spacing of the surface, not less: the
-/// surface particles next to it keep their spacing, and a curve much denser than them
-/// makes fans of thin triangles; the chord error there is then h^2 kappa / 32 in the
-/// metric's units).
+/// which is the metric arc length u where the curve is straight enough, and at most
+/// `features.max_chord_density` (2) times that where it bends; a curve along a thin patch
+/// (Thin_patches.h) counts its metric length `density` times.  The surface next to a bent
+/// curve is graded to its density (Feature_grading.h): a curve much denser than the surface
+/// particles next to it makes fans of thin triangles.  Denser curves (4) with a steeper
+/// scale made thin triangles of another kind (blade with its borders: theta_min 7.8, the
+/// neighbour queries of the particles assume a metric that varies slowly); the chord error
+/// of a tight fillet is then h^2 kappa / 32 in the metric's units.  A turn of the polyline
+/// (find_turns()) gets a particle and no bound.
 template <class SurfaceTraits>
 void adapt_curves(const SurfaceTraits& surface, Surface_features& features, double h, double eps)
 {
-  const double max_density = 2.0;
+  const double max_density = features.max_chord_density;
   for(Feature_curve& fc : features.curves)
   {
     const std::size_t m = fc.vertices.size();
@@ -470,26 +515,25 @@ void adapt_curves(const SurfaceTraits& surface, Surface_features& features, doub
       const auto q = surface.face_points(std::size_t(fc.segment_face[seg]))[fc.segment_corners[seg][i == m - 1 ? 1 : 0]];
       p[i] = Vector3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
     }
-    const bool loop = fc.vertices.front() == fc.vertices.back() && fc.first_anchor == fc.last_anchor;
-    std::vector<double> kappa(m, 0.0);
+    std::vector<double> kappa(m, 0.0), turn(m, 0.0);
     for(std::size_t i = 0; i < m; ++i)
     {
-      const bool end = i == 0 || i + 1 == m;
-      if(end && !loop) continue;
-      const Vector3 a = end ? p[m - 2] : p[i - 1], b = p[i], c = end ? p[1] : p[i + 1];
+      if(i == 0 || i + 1 == m) continue;   // an anchor: a particle, no chord cuts it
+      const Vector3 a = p[i - 1], b = p[i], c = p[i + 1];
       const double la = (b - a).norm(), lc = (c - b).norm();
       if(!(la > 0.0 && lc > 0.0)) continue;
-      const double turn = std::acos(std::clamp((b - a).dot(c - b) / (la * lc), -1.0, 1.0));
-      kappa[i] = turn / (0.5 * (la + lc));
+      turn[i] = std::acos(std::clamp((b - a).dot(c - b) / (la * lc), -1.0, 1.0));
+      kappa[i] = turn[i] / (0.5 * (la + lc));
     }
+    // a particle goes through each turn, so no chord cuts it there
+    find_turns(fc, p, turn, h, eps);
+    for(std::size_t v : fc.turns) kappa[v] = 0.0;
     fc.U.assign(m, 0.0);
     fc.bent.assign(m > 0 ? m - 1 : 0, 0);
     for(std::size_t i = 0; i + 1 < m; ++i)
     {
       const double l = (p[i + 1] - p[i]).norm(), k = std::max(kappa[i], kappa[i + 1]);
       const double metric = fc.u[i + 1] - fc.u[i];
-      // at most twice as dense as the surface next to it: denser, the chord bound would
-      // fan thin triangles out of the surface particle nearest to a tight arc (fillets)
       const double chord = k > 0.0 ? std::min(h * l / std::sqrt(8.0 * eps / k), max_density * metric) : 0.0;
       fc.bent[i] = char(chord > fc.density * metric);
       fc.U[i + 1] = fc.U[i] + std::max(fc.density * metric, chord);
@@ -512,11 +556,36 @@ inline double feature_spacing(const Surface_features& features, double A, std::s
   return (B + std::sqrt(B * B + 8.0 * A * N / std::sqrt(3.0))) / (2.0 * N);
 }
 
+/// The intervals of curve `c` between consecutive turns (Feature_curve::turns) for the
+/// spacing h: the U length of each piece over h, rounded, at least 1 (the turns are 0.6
+/// spacings apart at least, find_turns()); empty without turns.
+inline std::vector<std::size_t> turn_piece_intervals(const Feature_curve& c, double h)
+{
+  std::vector<std::size_t> r;
+  if(c.turns.empty() || c.U.empty()) return r;
+  double from = 0.0;
+  for(std::size_t i = 0; i <= c.turns.size(); ++i)
+  {
+    const double to = i < c.turns.size() ? c.U[c.turns[i]] : c.U.back();
+    r.push_back(std::size_t(std::max(1.0, std::floor((to - from) / h + 0.5))));
+    from = to;
+  }
+  return r;
+}
+
 /// The number of particles inside curve `c` (anchors excluded) for the spacing h: L / h
-/// intervals, rounded, at least 3 on a closed loop (a loop needs three vertices)
+/// intervals, rounded (per piece between turns, turn_piece_intervals()), at least 3 on a
+/// closed loop (a loop needs three vertices)
 inline std::size_t curve_particle_count(const Feature_curve& c, double h)
 {
   const bool loop = c.first_anchor == c.last_anchor;
+  const std::vector<std::size_t> pieces = turn_piece_intervals(c, h);
+  if(!pieces.empty())
+  {
+    std::size_t intervals = 0;
+    for(std::size_t k : pieces) intervals += k;
+    return std::max<std::size_t>(intervals, loop ? 3 : 1) - 1;
+  }
   double intervals = std::floor((c.U.empty() ? c.length() : c.U.back()) / h + 0.5);
   intervals = std::max(intervals, loop ? 3.0 : 1.0);
   return std::size_t(intervals) - 1;

@@ -155,18 +155,38 @@ double thin_patch_spacing(const SurfaceTraits& surface, Surface_features& featur
 
 /// The arc lengths of the particles inside curve `c` for `k` of them (curve_particle_count()):
 /// evenly in U (adapt_curves()), at j U / (k + 1), j = 1..k, or with `half` (a staggered
-/// row) at (j - 1/2) U / (k + 1), j = 1..k+1; each mapped back to the metric arc length s
-inline std::vector<double> curve_sample_arc_lengths(const Feature_curve& fc, std::size_t k, bool half)
+/// row) at (j - 1/2) U / (k + 1), j = 1..k+1; with turns (and k from the spacing h that
+/// curve_particle_count() was given, `h` here; not for a staggered row), evenly in each
+/// piece between turns and on each turn; each mapped back to the metric arc length s
+inline std::vector<double> curve_sample_arc_lengths(const Feature_curve& fc, std::size_t k, bool half, double h = 0.0)
 {
-  std::vector<double> r;
-  const std::size_t m = half ? k + 1 : k;
-  for(std::size_t j = 1; j <= m; ++j)
+  std::vector<double> Us;
+  const std::vector<std::size_t> pieces = half || !(h > 0.0) ? std::vector<std::size_t>() : turn_piece_intervals(fc, h);
+  std::size_t total = 0;
+  for(std::size_t q : pieces) total += q;
+  if(!pieces.empty() && total == k + 1)
   {
-    const double Us = fc.U.back() * (double(j) - (half ? 0.5 : 0.0)) / double(k + 1);
-    const auto it = std::upper_bound(fc.U.begin(), fc.U.end(), Us);
+    double from = 0.0;
+    for(std::size_t i = 0; i < pieces.size(); ++i)
+    {
+      const double to = i < fc.turns.size() ? fc.U[fc.turns[i]] : fc.U.back();
+      for(std::size_t j = 1; j < pieces[i]; ++j) Us.push_back(from + (to - from) * double(j) / double(pieces[i]));
+      if(i < fc.turns.size()) Us.push_back(to);
+      from = to;
+    }
+  }
+  else
+  {
+    const std::size_t m = half ? k + 1 : k;
+    for(std::size_t j = 1; j <= m; ++j) Us.push_back(fc.U.back() * (double(j) - (half ? 0.5 : 0.0)) / double(k + 1));
+  }
+  std::vector<double> r;
+  for(double x : Us)
+  {
+    const auto it = std::upper_bound(fc.U.begin(), fc.U.end(), x);
     const std::size_t seg = std::min(std::size_t(std::max<std::ptrdiff_t>(1, it - fc.U.begin())) - 1, fc.U.size() - 2);
     const double dU = fc.U[seg + 1] - fc.U[seg];
-    const double tt = dU > 0.0 ? std::clamp((Us - fc.U[seg]) / dU, 0.0, 1.0) : 0.5;
+    const double tt = dU > 0.0 ? std::clamp((x - fc.U[seg]) / dU, 0.0, 1.0) : 0.5;
     r.push_back(fc.u[seg] + tt * (fc.u[seg + 1] - fc.u[seg]));
   }
   return r;
