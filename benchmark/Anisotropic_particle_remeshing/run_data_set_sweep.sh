@@ -7,6 +7,8 @@
 #
 # Usage: run_data_set_sweep.sh PROGRAM [METRIC [VERTICES [MIN_FACES [DATA_TARBALL]]]]
 #   defaults: curvature, 4000, 300, /usr/share/doc/libcgal-dev/data.tar.gz
+# EXTRA_OPTIONS (environment): more options of every run, e.g.
+#   EXTRA_OPTIONS="--features --sharp-angle 60" run_data_set_sweep.sh PROGRAM
 set -u
 prog="$(readlink -f "$1")"
 metric="${2:-curvature}"
@@ -25,7 +27,7 @@ for f in data/meshes/*.off; do
   name=$(basename "$f" .off)
   rc=0
   timeout 600 "$prog" "$f" -n "$n" --metric "$metric" --iterations 60 -o out.off --report report.json \
-    --quiet 2> err.txt || rc=$?
+    --quiet ${EXTRA_OPTIONS:-} 2> err.txt || rc=$?
   count[$rc]=$(( ${count[$rc]:-0} + 1 ))
   if [ "$rc" -eq 0 ]; then
     echo "$name: rc 0 $(python3 -c "import json

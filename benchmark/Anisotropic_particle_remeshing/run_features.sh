@@ -56,6 +56,9 @@ EOF
 
 row square_circular_3000  "$OUT/square.off" 3000  "file:$OUT/square_circular.tensor"
 row square_circular_20000 "$OUT/square.off" 20000 "file:$OUT/square_circular.tensor"
+# the same until the optimizer converges (it stops at 100 iterations by default)
+row square_circ_3000_300it  "$OUT/square.off" 3000  "file:$OUT/square_circular.tensor" --iterations 300
+row square_circ_20000_300it "$OUT/square.off" 20000 "file:$OUT/square_circular.tensor" --iterations 300
 row square_fig5_2000      "$OUT/square.off" 2000  "file:$OUT/square_fig5.tensor"
 row square_fig6_3000      "$OUT/square.off" 3000  "file:$OUT/square_fig6.tensor"
 row lshape_circular_3000  "$OUT/lshape.off" 3000  "file:$OUT/lshape_circular.tensor"
