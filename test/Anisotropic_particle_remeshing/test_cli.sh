@@ -469,34 +469,28 @@ else
   check "out of memory: no file left" [ "$before" = "$(listing)" ]
 fi
 
-# a write that fails half-way (file size limit, SIGXFSZ ignored): exit 3, no partial file
-before="$(listing)"
-( trap '' XFSZ; ulimit -f 8 2> /dev/null || exit 99
-  exec "$prog" square.off -n 2000 --iterations 2 --metric isotropic -o big.off --report big.json --quiet ) \
-  > stdout.txt 2> stderr.txt
-rc=$?
-if [ "$rc" -eq 99 ]; then skip "failing write (ulimit -f is not available)"
-else
-  check "failing write: exit 3 (got $rc)" [ "$rc" -eq 3 ]
-  check "failing write: one line naming the file and the reason" \
-        eval '[ "$(wc -l < stderr.txt)" -eq 1 ] && grep -q "cannot write the output mesh .big\.off.: File too large" stderr.txt'
-  check "failing write: no partial or temporary file left" [ "$before" = "$(listing)" ]
-fi
-
+# a write that fails half-way (file size limit in KB, SIGXFSZ ignored): exit 3, one line
+# naming the file and the reason, no partial or temporary file left
+#   failing_write WHAT LIMIT_KB MESSAGE_PATTERN PROGRAM_ARGUMENTS...
+failing_write() {
+  local what="$1" limit="$2" pattern="$3" before rc
+  shift 3
+  before="$(listing)"
+  ( trap '' XFSZ; ulimit -f "$limit" 2> /dev/null || exit 99
+    exec "$prog" "$@" ) > stdout.txt 2> stderr.txt
+  rc=$?
+  if [ "$rc" -eq 99 ]; then skip "$what (ulimit -f is not available)"; return; fi
+  check "$what: exit 3 (got $rc)" [ "$rc" -eq 3 ]
+  check "$what: one line naming the file and the reason" \
+        eval '[ "$(wc -l < stderr.txt)" -eq 1 ] && grep -q "$pattern" stderr.txt'
+  check "$what: no partial or temporary file left" [ "$before" = "$(listing)" ]
+}
+failing_write "failing write" 8 "cannot write the output mesh .big\.off.: File too large" \
+  square.off -n 2000 --iterations 2 --metric isotropic -o big.off --report big.json --quiet
 # the same for the picture of a surface (its mesh, about 8 KB, is written first; the
 # picture, about 16 KB, fails at 12 KB): neither is left
-before="$(listing)"
-( trap '' XFSZ; ulimit -f 12 2> /dev/null || exit 99
-  exec "$prog" ellipsoid.off -n 100 --iterations 5 --metric isotropic -o small.off --svg big.svg --quiet ) \
-  > stdout.txt 2> stderr.txt
-rc=$?
-if [ "$rc" -eq 99 ]; then skip "failing write of a surface picture (ulimit -f is not available)"
-else
-  check "failing write of a surface picture: exit 3 (got $rc)" [ "$rc" -eq 3 ]
-  check "failing write of a surface picture: one line naming it and the reason" \
-        eval '[ "$(wc -l < stderr.txt)" -eq 1 ] && grep -q "cannot write the SVG picture .big\.svg.: File too large" stderr.txt'
-  check "failing write of a surface picture: neither the mesh nor a partial picture left" [ "$before" = "$(listing)" ]
-fi
+failing_write "failing write of a surface picture" 12 "cannot write the SVG picture .big\.svg.: File too large" \
+  ellipsoid.off -n 100 --iterations 5 --metric isotropic -o small.off --svg big.svg --quiet
 
 # ------------------------------------------------------------------------------------
 # helpers of the python checks: meshes, report schema (FORMATS.md section 3), SVG
