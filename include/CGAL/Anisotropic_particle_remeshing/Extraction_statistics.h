@@ -42,6 +42,9 @@ struct Extraction_statistics
   /// particles appended by the topology control (the output has that many more
   /// vertices than there were particles)
   std::size_t inserted_particles = 0;
+  /// feature particles that the topology control confined to their strips (their cells
+  /// no longer reach into the patches next to the features)
+  std::size_t confined_feature_particles = 0;
   /// rounds of particle insertion done
   std::size_t topology_repair_rounds = 0;
   /// dual polygons with 4 corners or more (points where four cells or more meet); a

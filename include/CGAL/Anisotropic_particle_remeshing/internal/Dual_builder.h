@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -86,7 +87,18 @@ void analyse_regions(const Refinement& lr, Region_complex& rc)
       {
         bool repeated = false;
         for(int c = 0; c < a; ++c) if(runs[c] == runs[a]) repeated = true;
-        if(repeated) { pinch = true; pinched[runs[a]] = 1; }
+        if(repeated)
+        {
+          pinch = true; pinched[runs[a]] = 1;
+#ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
+          const Vector3& pv = lr.vertex(r[i]);
+          std::fprintf(stderr, "pinch of %d (patch %d) at (%g, %g, %g), runs:", runs[a], lr.site_patch(runs[a]), pv.x(), pv.y(), pv.z());
+          for(int c = 0; c < k; ++c) std::fprintf(stderr, " %d(p%d)", runs[c], lr.site_patch(runs[c]));
+          std::fprintf(stderr, "%s; faces:", border ? " border" : "");
+          lr.visit_star(corner[r[i]], [&](int cc) { std::fprintf(stderr, " %d/f%d/p%d", lr.label(cc / 3), lr.fixed_label(cc / 3), lr.patch(cc / 3)); });
+          std::fprintf(stderr, "\n");
+#endif
+        }
         else ++V[runs[a]];
       }
       const int npairs = border ? k - 1 : (k >= 3 ? k : 0);

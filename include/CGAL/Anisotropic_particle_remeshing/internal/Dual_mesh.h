@@ -165,6 +165,9 @@ int input_agreement(const Dual_mesh& m, const SurfaceTraits& surface,
     std::fprintf(stderr, "flipped: centroid %g %g %g  cos %g  dist/l %g  l %g\n", g.x(), g.y(), g.z(),
                  n.normalized().dot(surface.normal(pl.second)),
                  std::sqrt((g - Vector3(pl.first.x(), pl.first.y(), pl.first.z())).squaredNorm() / l2), std::sqrt(l2));
+    for(int v : {ia, ib, ic})
+      std::fprintf(stderr, "  vertex %d (patch %d) at %g %g %g\n", v, m.patch.empty() ? 0 : m.patch[v],
+                   m.points[v].x(), m.points[v].y(), m.points[v].z());
 #endif
     return 2;
   }

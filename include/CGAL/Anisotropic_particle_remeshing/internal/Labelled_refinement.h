@@ -120,6 +120,32 @@ public:
     return added;
   }
 
+  /// confines the feature particles `sites` to their strips (`confine_to_strip()`) and
+  /// relabels the triangles they held outside them
+  void confine_to_strips(const std::vector<int>& sites)
+  {
+    for(int s : sites) this->confine_to_strip(s);
+    std::vector<int> dirty;
+    for(std::size_t t = 0; t < m_tv.size(); ++t)
+      if(m_label[t] >= 0 && this->confined(m_label[t]) && !is_fixed(int(t)) && m_face_site[t] < 0)
+        dirty.push_back(int(t));
+    relabel(dirty);
+  }
+
+  /// `make_strips_consistent()` once labelled: the triangles that change owner take its
+  /// label, and the regions that lose them are checked for pieces cut off their site
+  void make_labelled_strips_consistent()
+  {
+    std::vector<int> lost;
+    for(int t : this->make_strips_consistent())
+    {
+      if(m_label[t] >= 0 && m_label[t] != m_fixed[t]) lost.push_back(m_label[t]);
+      m_label[t] = m_fixed[t];
+      m_dist[t] = distance(t, m_fixed[t]);
+    }
+    if(!lost.empty()) drop_orphans_and_fill(lost);
+  }
+
   /// the first unlabelled triangle (in a component without site), or -1
   int first_unlabelled() const
   {

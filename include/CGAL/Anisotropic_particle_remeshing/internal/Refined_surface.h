@@ -212,6 +212,110 @@ public:
     return changed;
   }
 
+  /// confines feature particle `s` to the triangles it owns on the strips: its region no
+  /// longer reaches into the patches (a topology repair, see
+  /// `Restricted_voronoi_dual_builder::choose_repair()`)
+  void confine_to_strip(int s)
+  {
+    if(m_confined.size() < m_site.size()) m_confined.resize(m_site.size(), 0);
+    m_confined[s] = 1;
+  }
+  bool confined(int s) const { return std::size_t(s) < m_confined.size() && m_confined[s] != 0; }
+
+  /// makes every feature particle's strip one run of triangles around each vertex.
+  /// `feature_owner()` decides per triangle; where two pieces of feature come closer than
+  /// the triangles (curves meeting at a small angle, a triangle touching a curve at two
+  /// places) a particle can own two runs around a vertex: a pinched region, and since strip
+  /// triangles are fixed no insertion can repair it (22 of the data set's meshes failed so
+  /// with `--sharp-angle 60`).  A run that does not hold the particle's own triangle goes to
+  /// the owner of a run next to it (the shorter run first), until no vertex is pinched or
+  /// after a few passes; returns the triangles whose owner changed
+  std::vector<int> make_strips_consistent()
+  {
+    std::vector<int> changed;
+    if(m_fixed.empty()) return changed;
+    std::vector<int> corner(m_points.size(), -1), star;
+    std::vector<std::array<int, 3> > runs;   // [owner, first, length] along `star`
+    for(std::size_t t = 0; t < m_tv.size(); ++t)
+      if(m_fixed[t] >= 0)
+        for(int k = 0; k < 3; ++k)
+          if(corner[m_tv[t][k]] < 0) corner[m_tv[t][k]] = int(3 * t + k);
+    for(int pass = 0; pass < 8; ++pass)
+    {
+      bool any = false;
+      for(std::size_t v = 0; v < corner.size(); ++v)
+      {
+        if(corner[v] < 0) continue;
+        star.clear();
+        const bool border = visit_star(corner[v], [&](int c) { star.push_back(c / 3); });
+        strip_runs(star, border, runs);
+        if(give_away_a_run(star, runs, changed)) any = true;
+      }
+      if(join_strip_pieces(changed)) any = true;
+      if(!any) break;
+    }
+    return changed;
+  }
+
+  // the pieces of a strip cut off from its particle's triangle (the largest piece if none
+  // holds it) go to the owner they share the most edges with; false if none moved
+  bool join_strip_pieces(std::vector<int>& changed)
+  {
+    const int nt = int(m_tv.size());
+    std::vector<int> piece(nt, -1), members, stack;
+    std::vector<std::vector<int> > pieces_of(m_site.size());   // per owner: its pieces
+    std::vector<std::vector<int> > tris;                       // per piece: its triangles
+    for(int t0 = 0; t0 < nt; ++t0)
+    {
+      if(m_fixed[t0] < 0 || piece[t0] >= 0) continue;
+      const int o = m_fixed[t0], id = int(tris.size());
+      tris.emplace_back();
+      stack.assign(1, t0);
+      piece[t0] = id;
+      while(!stack.empty())
+      {
+        const int t = stack.back();
+        stack.pop_back();
+        tris[id].push_back(t);
+        for(int k = 0; k < 3; ++k)
+        {
+          const int nb = m_tn[t][k];
+          if(nb >= 0 && piece[nb / 3] < 0 && m_fixed[nb / 3] == o) { piece[nb / 3] = id; stack.push_back(nb / 3); }
+        }
+      }
+      pieces_of[o].push_back(id);
+    }
+    bool moved = false;
+    for(std::size_t o = 0; o < pieces_of.size(); ++o)
+    {
+      const std::vector<int>& ps = pieces_of[o];
+      if(ps.size() < 2) continue;
+      int keep = ps[0];
+      for(int id : ps) if(tris[id].size() > tris[keep].size()) keep = id;
+      const int own = m_site_face[o];
+      if(m_fixed[own] == int(o)) keep = piece[own];
+      for(int id : ps)
+      {
+        if(id == keep) continue;
+        std::vector<std::pair<int, int> > next;   // (owner, shared edges)
+        for(int t : tris[id])
+          for(int k = 0; k < 3; ++k)
+          {
+            const int nb = m_tn[t][k];
+            if(nb < 0 || m_fixed[nb / 3] < 0 || m_fixed[nb / 3] == int(o)) continue;
+            auto it = std::find_if(next.begin(), next.end(), [&](const std::pair<int, int>& x) { return x.first == m_fixed[nb / 3]; });
+            if(it == next.end()) next.emplace_back(m_fixed[nb / 3], 1); else ++it->second;
+          }
+        if(next.empty()) continue;
+        std::pair<int, int> to = next[0];
+        for(const auto& x : next) if(x.second > to.second || (x.second == to.second && x.first < to.first)) to = x;
+        for(int t : tris[id]) { m_fixed[t] = to.first; changed.push_back(t); }
+        moved = true;
+      }
+    }
+    return moved;
+  }
+
   /// the feature edges of the dual: consecutive feature particles of every curve, as keys
   /// (min, max), sorted
   std::vector<std::uint64_t> feature_edge_keys() const
@@ -379,6 +483,7 @@ public:
         for(int o = m_site_next[s]; o >= 0; o = m_site_next[o])
           if((m_site[o] - m_site[s]).squaredNorm() <= tol * tol || round > 200)
           {
+            if(round <= 200 && move_off_feature_particle(s, o)) break;
             failure = "particles " + std::to_string(std::min(s, o)) + " and " + std::to_string(std::max(s, o))
                       + " coincide (they cannot be separated by refinement)";
             return false;
@@ -402,7 +507,8 @@ public:
     {
       if(m_fixed[t] >= 0 && m_fixed[t] != s) return std::numeric_limits<double>::infinity();
       const int ps = m_site_patch[s];
-      if(ps < 0) return raw_distance(t, s);   // a feature particle is seen from both sides
+      if(ps < 0)   // a feature particle is seen from both sides, unless confined to its strip
+        return confined(s) && m_fixed[t] != s ? std::numeric_limits<double>::infinity() : raw_distance(t, s);
       if(patch(t) != ps) return std::numeric_limits<double>::infinity();
     }
     const Vector3& n = face_normal(t);
@@ -814,6 +920,72 @@ protected:
   }
 
   // ------------------------------------------------------- feature helpers
+  // the runs of equal owners (m_fixed, -1 for a free triangle) along `star`, the first
+  // and the last merged around an interior vertex
+  void strip_runs(const std::vector<int>& star, bool border, std::vector<std::array<int, 3> >& runs) const
+  {
+    runs.clear();
+    for(std::size_t i = 0; i < star.size(); ++i)
+    {
+      const int o = m_fixed[star[i]];
+      if(!runs.empty() && runs.back()[0] == o) ++runs.back()[2];
+      else runs.push_back({{o, int(i), 1}});
+    }
+    if(!border && runs.size() > 1 && runs.front()[0] == runs.back()[0])
+    {
+      runs.front()[1] = runs.back()[1];
+      runs.front()[2] += runs.back()[2];
+      runs.pop_back();
+    }
+  }
+
+  // for the first owner with two runs around a vertex: gives its shortest run that does
+  // not hold its site's triangle to the owner of a neighbouring run (a feature particle);
+  // false if there is none to give
+  bool give_away_a_run(const std::vector<int>& star, const std::vector<std::array<int, 3> >& runs,
+                       std::vector<int>& changed)
+  {
+    const int k = int(runs.size()), n = int(star.size());
+    int best = -1, to = -1;
+    for(int a = 0; a < k; ++a)
+    {
+      const int o = runs[a][0];
+      if(o < 0) continue;
+      bool twice = false, own = false;
+      for(int b = 0; b < k; ++b) if(b != a && runs[b][0] == o) twice = true;
+      for(int i = 0; i < runs[a][2]; ++i) if(star[(runs[a][1] + i) % n] == m_site_face[o]) own = true;
+      if(!twice || own) continue;
+      const int prev = runs[(a + k - 1) % k][0], next = runs[(a + 1) % k][0];
+      const int r = prev >= 0 && prev != o ? prev : (next >= 0 && next != o ? next : -1);
+      if(r < 0 || (best >= 0 && runs[a][2] >= runs[best][2])) continue;
+      best = a; to = r;
+    }
+    if(best < 0) return false;
+    for(int i = 0; i < runs[best][2]; ++i)
+    {
+      const int t = star[(runs[best][1] + i) % n];
+      m_fixed[t] = to;
+      changed.push_back(t);
+    }
+    return true;
+  }
+
+  // with features, a surface particle can stand exactly on another particle: its
+  // projection clamped to the border of its patch at a corner, where the Gaussian force of
+  // the corner particle vanishes (its gradient is zero at distance 0).  The surface
+  // particle of the pair (the later one if both are) moves to the closest free triangle of
+  // its patch; false if neither is a surface particle or there is no room
+  bool move_off_feature_particle(int a, int b)
+  {
+    if(m_fs == nullptr || m_fixed.empty()) return false;
+    const int mover = m_site_patch[b] >= 0 ? b : (m_site_patch[a] >= 0 ? a : -1);
+    if(mover < 0) return false;
+    const int u = closest_free_triangle(mover);
+    if(u < 0) return false;
+    move_site(mover, u);
+    return true;
+  }
+
   // breadth-first search from the triangle of site s over its patch for triangles off the
   // strips without site; the closest in the metric among those of the first ring found
   int closest_free_triangle(int s) const
@@ -986,6 +1158,7 @@ protected:
   std::vector<double> m_curve_gap, m_anchor_gap;
   std::vector<int> m_fixed;                // per triangle: the feature particle it belongs to, or -1
   std::vector<int> m_site_patch;           // per site: its patch, -1 for a feature particle
+  std::vector<char> m_confined;            // per site: a feature particle confined to its strip
   // refined mesh
   std::vector<Vector3> m_points;
   std::vector<Matrix3> m_vmetric;          // metric at the vertices (edge lengths)

@@ -101,7 +101,7 @@ public:
     for(;;)
     {
       std::vector<Dual_issue> issues;
-      std::vector<int> insert_at, split;
+      std::vector<int> insert_at, split, confine;
       const int u = m_lr.first_unlabelled();
       const auto t0 = std::chrono::steady_clock::now();
       if(u >= 0)
@@ -138,7 +138,7 @@ public:
 #ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
         std::fprintf(stderr, "dual round %d: %zu issues, first: %s\n", repairs, issues.size(), issues.front().reason.c_str());
 #endif
-        for(const Dual_issue& issue : issues) choose_repair(issue, insert_at, split);
+        for(const Dual_issue& issue : issues) choose_repair(issue, insert_at, split, confine);
       }
       if(repairs >= m_options.max_topology_repairs)
       {
@@ -147,6 +147,13 @@ public:
         return false;
       }
       ++repairs;
+      if(!confine.empty())
+      {
+        std::sort(confine.begin(), confine.end());
+        confine.erase(std::unique(confine.begin(), confine.end()), confine.end());
+        m_st.confined_feature_particles += confine.size();
+        m_lr.confine_to_strips(confine);
+      }
       if(!repair(insert_at, split)) return false;
     }
   }
@@ -255,13 +262,17 @@ private:
     m_st.time_refinement += seconds_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
     m_lr.relabel(dirty);
+    m_lr.make_labelled_strips_consistent();   // the splits gave new triangles their owners
     m_st.time_labelling += seconds_since(t1);
     return true;
   }
 
-  // one particle in the blamed region farthest from its site, at its farthest face
-  void choose_repair(const Dual_issue& issue, std::vector<int>& insert_at, std::vector<int>& split) const
+  // one particle in the blamed region farthest from its site, at its farthest face; a
+  // feature particle blamed a second time is confined to its strip instead
+  void choose_repair(const Dual_issue& issue, std::vector<int>& insert_at, std::vector<int>& split,
+                     std::vector<int>& confine)
   {
+    if(m_lr.with_features() && confine_feature_particles(issue, confine)) return;
     if(issue.at_face >= 0 && !m_lr.holds_a_site(issue.at_face)) { insert_at.push_back(issue.at_face); return; }
     int r = -1;
     for(int s : issue.blame)
@@ -271,6 +282,26 @@ private:
         if(r < 0 || m_rc.farthest_distance[s] > m_rc.farthest_distance[r]) r = s;
     if(m_rc.farthest_face[r] >= 0) insert_at.push_back(m_rc.farthest_face[r]);
     else split.push_back(m_lr.site_face(r));
+  }
+
+  // Near the features, insertions often cannot repair a region: a feature particle's region
+  // reaches into the patches on both sides, so two of them, or one and a surface particle,
+  // can meet on both sides of a curve or around its strip, and no particle can be inserted
+  // on the strip itself (its triangles are fixed).  The feature particles that an issue
+  // blames for the second time are confined to their strips: the surface particles then
+  // take the patches up to the strips.  True if one was
+  bool confine_feature_particles(const Dual_issue& issue, std::vector<int>& confine)
+  {
+    bool any = false;
+    if(m_blamed.size() < m_lr.number_of_sites()) m_blamed.resize(m_lr.number_of_sites(), 0);
+    for(int s : issue.blame)
+    {
+      if(m_lr.site_patch(s) >= 0 || m_lr.confined(s)) continue;
+      if(++m_blamed[std::size_t(s)] < 2) continue;
+      confine.push_back(s);
+      any = true;
+    }
+    return any;
   }
 
   void make_dual(Dual_mesh& dm)
@@ -312,6 +343,7 @@ private:
   const Dual_options& m_options;
   Dual_statistics& m_st;
   Region_complex m_rc;
+  std::vector<int> m_blamed;   // per site: how many issues blamed it (feature particles)
 };
 
 /// the post-pass of RVD_DUAL_NOTES.md, section 4, on a valid dual `dm`; `dm` stays valid.
@@ -430,6 +462,7 @@ Dual_statistics restricted_voronoi_dual(const SurfaceTraits& surface, const Metr
   }
   if(!lr.separate_sites(options.max_refined_faces, st.failure)) return st;
   lr.claim_site_faces();
+  lr.make_strips_consistent();
   lr.take_touched();
   lr.compute_classification_data();
   st.time_refinement = Builder::seconds_since(t0);
