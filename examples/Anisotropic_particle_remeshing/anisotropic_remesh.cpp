@@ -80,10 +80,10 @@ APR::Metric_tensor_vector output_metric(const Remesher& remesher)
   return tensors;
 }
 
-// Runs the remesher with a concrete metric type and fills the report.
+// Runs the remesher once with a concrete metric type and fills the report.
 template <typename Metric>
-int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI::Report& report,
-           CLI::Progress_visitor& progress)
+int remesh_once(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI::Report& report,
+                CLI::Progress_visitor& progress)
 {
   typedef CGAL::Anisotropic_particle_remesher<Mesh, Metric> Remesher;
   progress.stage("initialize");
@@ -147,6 +147,35 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
   report.output_vertices = num_vertices(output);
   report.output_faces = num_faces(output);
   return 0;
+}
+
+// Runs the remesher; with features, when the dual cannot keep them (topology repair near
+// features does not succeed on every mesh yet: 21 of the 79 meshes of CGAL's data set with
+// --sharp-angle 60), remeshes without them, the paper's method, with a warning and the
+// reason in the report (features.dropped), unless --strict-features
+template <typename Metric>
+int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI::Report& report,
+           CLI::Progress_visitor& progress)
+{
+  if(!opt.features || opt.strict_features) return remesh_once(input, metric, opt, report, progress);
+  try
+  {
+    return remesh_once(input, metric, opt, report, progress);
+  }
+  catch(const APR::Meshing_failure& e)
+  {
+    report.features_dropped = e.what();
+    if(!opt.quiet) progress.finish();
+    CLI::warn(opt, std::string("the mesh could not keep the features, remeshing without them: ") + e.what());
+    CLI::Options plain = opt;
+    plain.features = false;
+    report.feature_curves = report.feature_corners = report.feature_particles = 0;
+    const std::map<std::string, double> first = report.timing;
+    const int code = remesh_once(input, metric, plain, report, progress);
+    for(const char* k : {"initialization", "optimization", "extraction"})   // both runs count
+      if(first.count(k)) report.timing[k] += first.at(k);
+    return code;
+  }
 }
 
 int run(const CLI::Options& opt)

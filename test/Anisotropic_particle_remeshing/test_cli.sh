@@ -1010,6 +1010,50 @@ EOF
 else
   skip "determinism on elephant.off (CGAL's data set $data_tarball is missing: scripts/setup.sh installs libcgal-demo)"
 fi
+
+# Features the mesh cannot keep: part.off of CGAL's data set at 500 vertices with sharp
+# edges above 60 degrees, where the topology repair near the features does not succeed
+# today.  --strict-features fails then (exit 4, nothing written), and without it the
+# program remeshes without the features: exit 0, one warning naming the failure, and the
+# report says why (features.dropped, features.enabled false).  If the run with features
+# succeeds (the repair improved), both runs must agree and nothing is dropped.
+if [ -r "$data_tarball" ] && tar xzf "$data_tarball" --strip-components=2 data/meshes/part.off 2> /dev/null; then
+  P=(part.off -n 500 --metric curvature --iterations 20 --sharp-angle 60)
+  before="$(listing)"
+  remesh "${P[@]}" --strict-features -o strict.off --report strict.json --quiet 2> strict.err
+  strict_rc=$?
+  if succeeds "${P[@]}" -o fallback.off --report fallback.json; then
+    if [ "$strict_rc" -eq 4 ]; then
+      check "--strict-features: one line on stderr when the features cannot be kept" [ "$(wc -l < strict.err)" -eq 1 ]
+      check "--strict-features: nothing written when the features cannot be kept" test ! -e strict.off -a ! -e strict.json
+      check "features dropped: one warning that names the failure of --strict-features" \
+            grep -qF "warning: the mesh could not keep the features, remeshing without them: $(sed 's/^anisotropic_remesh: error: //' strict.err)" stderr.txt
+      pycheck "features dropped: the report says why, and measures the sharp edges it did not keep" <<'EOF2'
+import check as c
+r = c.report('fallback.json')
+F = r['features']
+assert F['enabled'] is False and F['curves'] == 0 and F['curve_particles'] == 0, F
+assert F['dropped'].startswith("the restricted Voronoi dual is not a valid mesh"), F
+assert r['parameters']['features'] is True and r['extraction']['valid'] is True, r['parameters']
+assert F['conformity']['max_feature_distance_percent'] > 0.0, F   # measured against --sharp-angle
+assert r['output']['vertices'] >= 500 and r['quality']['theta_min_deg'] > 0.0, r['output']
+EOF2
+    else
+      check "--strict-features: exit 0 or 4, got $strict_rc" [ "$strict_rc" -eq 0 ]
+      pycheck "features kept: --strict-features and the default give the same mesh, nothing dropped" <<'EOF2'
+import check as c
+s, f = c.report('strict.json'), c.report('fallback.json')
+assert 'dropped' not in f['features'] and f['features']['enabled'] is True, f['features']
+assert s['quality'] == f['quality'] and s['features'] == f['features']
+EOF2
+    fi
+  fi
+  rm -f part.off strict.off strict.json strict.err fallback.off fallback.json
+  check "features dropped: no file left behind" [ "$(listing)" = "$before" ]
+  fails 2 "--strict-features needs features" square.off --strict-features "${O[@]}"
+else
+  skip "features dropped on part.off (CGAL's data set $data_tarball is missing)"
+fi
 for k in 0 3 40; do
   remesh cylinder.off -n 200 --iterations $k -o it$k.off --report it$k.json --quiet || bad "--iterations $k failed"
 done

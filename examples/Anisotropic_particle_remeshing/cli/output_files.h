@@ -167,6 +167,7 @@ struct Report
   }
   nlohmann::json optimization = nlohmann::json::object(), extraction = nlohmann::json::object();
   std::size_t feature_curves = 0, feature_corners = 0, feature_particles = 0;
+  std::string features_dropped;   // why the run with features failed (then remeshed without)
   Feature_conformity conformity;
   Mesh_quality quality;
   Topology_summary topology_input, topology_output;
@@ -186,6 +187,7 @@ struct Report
   void set_extraction(const Stats& s)
   {
     extraction = {{"valid", s.valid}, {"inserted_particles", s.inserted_particles},
+                  {"confined_feature_particles", s.confined_feature_particles},
                   {"junctions_of_degree_4_or_more", s.junctions_of_degree_4_or_more},
                   {"flips", s.flips}, {"smoothing_moves", s.smoothing_moves},
                   {"refined_faces", s.refined_faces}};
@@ -208,7 +210,7 @@ struct Report
     j["output"] = {{"path", opt.output}, {"vertices", output_vertices}, {"faces", output_faces}};
     j["optimization"] = optimization;
     j["extraction"] = extraction;
-    j["features"] = {{"enabled", opt.features}, {"sharp_angle_deg", opt.sharp_angle},
+    j["features"] = {{"enabled", opt.features && features_dropped.empty()}, {"sharp_angle_deg", opt.sharp_angle},
                      {"curves", feature_curves}, {"corners", feature_corners},
                      {"curve_particles", feature_particles},
                      {"conformity", {{"feature_edges", conformity.feature_edges}, {"corners", conformity.corners},
@@ -216,6 +218,7 @@ struct Report
                                      {"mean_feature_distance_percent", conformity.mean_feature_distance},
                                      {"max_corner_distance_percent", conformity.max_corner_distance},
                                      {"area_ratio", conformity.area_ratio}}}};
+    if(!features_dropped.empty()) j["features"]["dropped"] = features_dropped;
     j["timing"] = nlohmann::json::object();
     for(const char* k : {"load", "metric", "initialization", "optimization", "extraction", "measures", "total"})
       j["timing"][k] = timing.count(k) ? timing.at(k) : 0.0;

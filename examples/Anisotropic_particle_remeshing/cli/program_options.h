@@ -55,6 +55,7 @@ struct Options
   unsigned int smoothing = 1;
   double sharp_angle = 180.0;      // dihedral angle of a sharp edge (180: none)
   bool features = false;           // borders and sharp edges as feature curves
+  bool strict_features = false;    // fail rather than remesh without the features
   bool view_given = false;         // --view: the direction of the --svg picture
   std::array<double, 3> view{{0.0, 0.0, 0.0}};
 };
@@ -280,7 +281,9 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     ("features", "borders (and the edges of --sharp-angle) are feature curves: sampled by 1D particle "
      "systems, kept by the mesh (default: off, the paper's method, particles projected onto the surface)")
     ("no-features", "the paper's method even with --sharp-angle, whose edges then only measure the "
-     "report's conformity (to compare with a run with features)");
+     "report's conformity (to compare with a run with features)")
+    ("strict-features", "with features: fail (exit 4) when the mesh cannot keep them, instead of "
+     "remeshing without them (with a warning, and the reason in the report's features.dropped)");
   po::options_description hidden;
   hidden.add_options()("input", po::value<std::string>(&opt.input));
   po::options_description all;
@@ -361,6 +364,9 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
       if(vm.count("features")) throw Usage_error("--features and --no-features exclude each other");
       opt.features = false;
     }
+    opt.strict_features = vm.count("strict-features") > 0;
+    if(opt.strict_features && !opt.features)
+      throw Usage_error("--strict-features needs features (--features or --sharp-angle below 180)");
     if(!(opt.sharp_angle > 0.0 && opt.sharp_angle <= 180.0))
       throw Usage_error("--sharp-angle must be a number of degrees in (0, 180]");
     if(!(opt.kernel_width_factor > 0.0) || !std::isfinite(opt.kernel_width_factor))
