@@ -224,6 +224,10 @@ mech-holes-shark 4000 curvature 0.865 10.2 features
 blobby_3cc 4000 curvature 0.886 12.5 features
 horizons 4000 curvature 0.832 11.1 features
 plane 2000 isotropic 0.924 24.2 features
+# repaired next to the features since session 10 (exit 4 before: regions of feature
+# particles pinched or sharing two arcs); their smallest angles are at the features
+pinion 4000 curvature 0.787 2.2 sharp:60
+dino 4000 curvature 0.823 1.3 sharp:60
 CASES
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -120,16 +120,20 @@ public:
     return added;
   }
 
-  /// confines the feature particles `sites` to their strips (`confine_to_strip()`) and
-  /// relabels the triangles they held outside them
-  void confine_to_strips(const std::vector<int>& sites)
+  /// confines the curves of the feature particles `sites` to their strips
+  /// (`confine_curve_to_strip()`) and relabels the triangles they held outside them;
+  /// returns how many particles are confined in all
+  std::size_t confine_to_strips(const std::vector<int>& sites)
   {
-    for(int s : sites) this->confine_to_strip(s);
+    for(int s : sites) this->confine_curve_to_strip(s);
+    std::size_t confined = 0;
+    for(std::size_t s = 0; s < m_site.size(); ++s) if(this->confined(int(s))) ++confined;
     std::vector<int> dirty;
     for(std::size_t t = 0; t < m_tv.size(); ++t)
       if(m_label[t] >= 0 && this->confined(m_label[t]) && !is_fixed(int(t)) && m_face_site[t] < 0)
         dirty.push_back(int(t));
     relabel(dirty);
+    return confined;
   }
 
   /// `make_strips_consistent()` once labelled: the triangles that change owner take its

@@ -220,6 +220,17 @@ public:
     if(m_confined.size() < m_site.size()) m_confined.resize(m_site.size(), 0);
     m_confined[s] = 1;
   }
+
+  /// the same for every particle of the curve of feature particle `s` (not its corners),
+  /// or for `s` alone if it is a corner: a particle confined alone lets its neighbours on
+  /// the curve meet over its strip
+  void confine_curve_to_strip(int s)
+  {
+    const int c = m_fs->curve[std::size_t(s)];
+    if(c < 0) { confine_to_strip(s); return; }
+    for(const auto& p : m_curve_sites[std::size_t(c)])
+      if(m_fs->curve[std::size_t(p.second)] == c) confine_to_strip(p.second);
+  }
   bool confined(int s) const { return std::size_t(s) < m_confined.size() && m_confined[s] != 0; }
 
   /// makes every feature particle's strip one run of triangles around each vertex.

@@ -151,8 +151,7 @@ public:
       {
         std::sort(confine.begin(), confine.end());
         confine.erase(std::unique(confine.begin(), confine.end()), confine.end());
-        m_st.confined_feature_particles += confine.size();
-        m_lr.confine_to_strips(confine);
+        m_st.confined_feature_particles = m_lr.confine_to_strips(confine);
       }
       if(!repair(insert_at, split)) return false;
     }
@@ -287,9 +286,9 @@ private:
   // Near the features, insertions often cannot repair a region: a feature particle's region
   // reaches into the patches on both sides, so two of them, or one and a surface particle,
   // can meet on both sides of a curve or around its strip, and no particle can be inserted
-  // on the strip itself (its triangles are fixed).  The feature particles that an issue
-  // blames for the second time are confined to their strips: the surface particles then
-  // take the patches up to the strips.  True if one was
+  // on the strip itself (its triangles are fixed).  The curves of the feature particles
+  // that an issue blames for the second time are confined to their strips: the surface
+  // particles then take the patches up to the strips.  True if one was
   bool confine_feature_particles(const Dual_issue& issue, std::vector<int>& confine)
   {
     bool any = false;
