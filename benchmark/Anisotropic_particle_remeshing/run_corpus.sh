@@ -34,7 +34,8 @@ if [ ! -r "$tarball" ]; then
   exit 1
 fi
 meshes="sphere bunny00 elephant fandisk knot2 camel dino man blade double-torus-example
-        horizons elephant-with-holes armadillo mech-holes-shark triceratops rotor_small blobby_3cc femur plane"
+        horizons elephant-with-holes armadillo mech-holes-shark triceratops rotor_small blobby_3cc femur plane
+        pinion"
 members=""
 for m in $meshes; do members="$members data/meshes/$m.off"; done
 tar xzf "$tarball" $members || exit 1

@@ -9,6 +9,8 @@
 #   defaults: curvature, 4000, 300, /usr/share/doc/libcgal-dev/data.tar.gz
 # EXTRA_OPTIONS (environment): more options of every run, e.g.
 #   EXTRA_OPTIONS="--features --sharp-angle 60" run_data_set_sweep.sh PROGRAM
+# (a run whose features the mesh could not keep, remeshed without them, says
+# "features dropped"; add --strict-features to count them as exit 4)
 set -u
 prog="$(readlink -f "$1")"
 metric="${2:-curvature}"
@@ -33,7 +35,8 @@ for f in data/meshes/*.off; do
     echo "$name: rc 0 $(python3 -c "import json
 r = json.load(open('report.json')); q = r['quality']
 print('inserted %d theta_min %.2f G_avg %.3f faces %d' % (r['extraction']['inserted_particles'],
-      q['theta_min_deg'], q['G_avg'], r['input']['faces']))")"
+      q['theta_min_deg'], q['G_avg'], r['input']['faces'])
+      + (' features dropped' if 'dropped' in r['features'] else ''))")"
   else
     echo "$name: rc $rc $(head -c 400 err.txt)"
   fi

@@ -1048,7 +1048,7 @@ assert s['quality'] == f['quality'] and s['features'] == f['features']
 EOF2
     fi
   fi
-  rm -f part.off strict.off strict.json strict.err fallback.off fallback.json
+  rm -f strict.off strict.json strict.err fallback.off fallback.json
   check "features dropped: no file left behind" [ "$(listing)" = "$before" ]
   fails 2 "--strict-features needs features" square.off --strict-features "${O[@]}"
 else
