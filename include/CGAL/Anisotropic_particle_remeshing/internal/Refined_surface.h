@@ -237,8 +237,8 @@ public:
   /// `feature_owner()` decides per triangle; where two pieces of feature come closer than
   /// the triangles (curves meeting at a small angle, a triangle touching a curve at two
   /// places) a particle can own two runs around a vertex: a pinched region, and since strip
-  /// triangles are fixed no insertion can repair it (22 of the data set's meshes failed so
-  /// with `--sharp-angle 60`).  A run that does not hold the particle's own triangle goes to
+  /// triangles are fixed no insertion can repair it (most of the 22 data-set meshes that
+  /// failed with `--sharp-angle 60` only, session 10, failed so).  A run that does not hold the particle's own triangle goes to
   /// the owner of a run next to it (the shorter run first), until no vertex is pinched or
   /// after a few passes; returns the triangles whose owner changed
   std::vector<int> make_strips_consistent()
@@ -273,7 +273,7 @@ public:
   bool join_strip_pieces(std::vector<int>& changed)
   {
     const int nt = int(m_tv.size());
-    std::vector<int> piece(nt, -1), members, stack;
+    std::vector<int> piece(nt, -1), stack;
     std::vector<std::vector<int> > pieces_of(m_site.size());   // per owner: its pieces
     std::vector<std::vector<int> > tris;                       // per piece: its triangles
     for(int t0 = 0; t0 < nt; ++t0)
@@ -950,8 +950,8 @@ protected:
     }
   }
 
-  // for the first owner with two runs around a vertex: gives its shortest run that does
-  // not hold its site's triangle to the owner of a neighbouring run (a feature particle);
+  // among the owners with two runs around a vertex: gives the shortest run that does not
+  // hold its owner's own triangle to the owner of a neighbouring run (a feature particle);
   // false if there is none to give
   bool give_away_a_run(const std::vector<int>& star, const std::vector<std::array<int, 3> >& runs,
                        std::vector<int>& changed)

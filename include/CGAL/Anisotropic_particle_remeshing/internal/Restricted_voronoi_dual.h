@@ -266,8 +266,8 @@ private:
     return true;
   }
 
-  // one particle in the blamed region farthest from its site, at its farthest face; a
-  // feature particle blamed a second time is confined to its strip instead
+  // one particle in the blamed region farthest from its site, at its farthest face; the
+  // curve of a feature particle blamed a second time is confined to its strips instead
   void choose_repair(const Dual_issue& issue, std::vector<int>& insert_at, std::vector<int>& split,
                      std::vector<int>& confine)
   {
