@@ -6,6 +6,7 @@
 #   bash scripts/setup.sh [--with-doc] test      ... then build and run the test suite
 #   bash scripts/setup.sh doc                    install doxygen too, configure ./build and
 #                                                build the documentation only (build/doc/html)
+#   bash scripts/setup.sh sanitize               the sanitizer stages only (see below)
 #
 # Missing packages are detected with dpkg-query.  As root they are installed with
 # apt-get (the only network use); otherwise the exact command is printed and the script
@@ -24,6 +25,22 @@
 # exists, APR_CGAL6=1 fails without it, APR_CGAL6=0 skips it.  Cost, measured: 13.9 CPU minutes to build the two test programs
 # (17.5 min wall with -j1 on the shared, loaded 2-core machine; about 8 min with -j2 on
 # an idle one), 21 s to run them.
+#
+# Sanitizers: in test mode, APR_SANITIZERS=auto (the default) runs two more stages in CI
+# (CI=true), APR_SANITIZERS=1 runs them anywhere, APR_SANITIZERS=0 skips them; the
+# `sanitize` mode runs them alone.  Each has its own build folder, -O1 without debug
+# information (APR_SANITIZE in CMakeLists.txt), and builds only the `sanitizer_tests`
+# target:
+#   <BUILD_DIR>-asan  -DAPR_SANITIZE="address;undefined": the two unit test programs and
+#                     anisotropic_remesh, one build for both; ctest runs the unit tests and
+#                     test_cli.sh (not the examples, the corpus or the install test).
+#   <BUILD_DIR>-tsan  -DAPR_SANITIZE=thread: test_apr_parallel (the optimizer's and the
+#                     dual's tests, whose loops run on TBB) against a oneTBB built with
+#                     ThreadSanitizer (Debian's libtbb is not instrumented, so ThreadSanitizer
+#                     would see none of its synchronization and report every parallel loop):
+#                     the source of Debian's onetbb package, by `apt-get source` with a
+#                     source list and lists folder of its own (the system's apt set-up is
+#                     left alone), built once into <BUILD_DIR>-tsan/tbb.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -132,6 +149,97 @@ test_cgal6() {
   echo "setup.sh: CGAL 6.1.1 stage: $((SECONDS - started)) s" >&2
 }
 
+# The sanitizer stages (see the header of this file).
+test_sanitizers() {
+  case "${APR_SANITIZERS:-auto}" in
+    0) return 0 ;;
+    auto) [ "${CI:-}" = true ] || { echo "setup.sh: not in CI: sanitizer stages skipped (APR_SANITIZERS=1 runs them)" >&2; return 0; } ;;
+    1) ;;
+    *) die "APR_SANITIZERS must be 0, 1 or auto, got '${APR_SANITIZERS}'" ;;
+  esac
+  local started=$SECONDS
+  sanitized_build "$BUILD_DIR-asan" "address;undefined"
+  # AddressSanitizer's leak checker is on (the default); an undefined behaviour aborts
+  # (-fno-sanitize-recover), with its stack
+  ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}" UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}" \
+    ctest --test-dir "$BUILD_DIR-asan" --output-on-failure --no-tests=error -j "$JOBS" \
+          --timeout "$CTEST_TIMEOUT" -LE '^(examples|corpus|install)$'
+  echo "setup.sh: AddressSanitizer + UndefinedBehaviorSanitizer stage: $((SECONDS - started)) s" >&2
+
+  started=$SECONDS
+  local dir="$BUILD_DIR-tsan"
+  tsan_tbb "$dir"
+  sanitized_build "$dir" thread -DAPR_BUILD_EXAMPLES=OFF -DTBB_DIR="$dir/tbb/lib/cmake/TBB"
+  TSAN_OPTIONS="${TSAN_OPTIONS:-second_deadlock_stack=1}" \
+    ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS" \
+          --timeout "$CTEST_TIMEOUT" -L '^thread$'
+  echo "setup.sh: ThreadSanitizer stage: $((SECONDS - started)) s" >&2
+}
+
+# sanitized_build DIR SANITIZERS [CMAKE_ARGS...]: configures DIR with APR_SANITIZE and
+# builds the sanitizer_tests target only.
+sanitized_build() {
+  local dir="$1" sanitize="$2"
+  shift 2
+  cmake -S "$ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DAPR_SANITIZE="$sanitize" \
+        -DAPR_BUILD_BENCHMARKS=OFF "$@"
+  cmake --build "$dir" -j "$JOBS" --target sanitizer_tests
+}
+
+# tsan_tbb DIR: oneTBB (the version of the installed libtbb-dev) built with
+# ThreadSanitizer into DIR/tbb, once.
+tsan_tbb() {
+  local dir="$1" src="$1/tbb-src"
+  [ -f "$dir/tbb/lib/cmake/TBB/TBBConfig.cmake" ] && return 0
+  local package version
+  package="$(dpkg-query -W -f='${source:Package}' libtbb-dev)"
+  version="$(dpkg-query -W -f='${source:Version}' libtbb-dev)"
+  local upstream="${version#*:}"
+  upstream="${upstream%-*}"
+  rm -rf "$src"
+  mkdir -p "$src"
+  local tarball="${APR_TBB_TARBALL:-$ROOT/../shared/third_party/${package}_${upstream}.orig.tar.xz}"
+  if [ -f "$tarball" ]; then
+    tar xf "$tarball" -C "$src"
+  else
+    fetch_source "$src" "$package" "$version" "$upstream"
+  fi
+  local tree
+  tree="$(find "$src" -mindepth 2 -maxdepth 2 -name CMakeLists.txt -printf '%h\n' | head -n 1)"
+  [ -n "$tree" ] || die "ThreadSanitizer stage: no CMakeLists.txt in the $package source"
+  cmake -S "$tree" -B "$src/build" -DCMAKE_BUILD_TYPE=Release -DTBB_SANITIZE=thread \
+        -DTBB_TEST=OFF -DTBB_EXAMPLES=OFF -DTBB_STRICT=OFF -DCMAKE_INSTALL_PREFIX="$dir/tbb" \
+        -DCMAKE_INSTALL_LIBDIR=lib > "$src/configure.log"
+  cmake --build "$src/build" -j "$JOBS" > "$src/build.log" || { tail -n 30 "$src/build.log" >&2; exit 1; }
+  cmake --install "$src/build" > /dev/null
+}
+
+# fetch_source DIR PACKAGE VERSION UPSTREAM: the upstream source of Debian's PACKAGE=VERSION
+# unpacked into DIR, by apt-get source with the system's sources as deb-src and a lists
+# folder of its own (the system's apt set-up is left alone).
+fetch_source() {
+  local src="$1" package="$2" version="$3" upstream="$4"
+  command -v apt-get > /dev/null 2>&1 || die "ThreadSanitizer stage: apt-get is needed to fetch the $package source"
+  mkdir -p "$src/apt/lists/partial" "$src/apt/sources.list.d"
+  : > "$src/apt/sources.list"
+  # the system's binary sources, as source sources
+  local f
+  for f in /etc/apt/sources.list.d/*.sources; do
+    [ -f "$f" ] && sed 's/^Types:.*/Types: deb-src/' "$f" > "$src/apt/sources.list.d/${f##*/}"
+  done
+  for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
+    [ -f "$f" ] && sed -n 's/^deb /deb-src /p' "$f" >> "$src/apt/sources.list"
+  done
+  local apt=(apt-get -q -o Dir::Etc::SourceList="$src/apt/sources.list"
+             -o Dir::Etc::SourceParts="$src/apt/sources.list.d" -o Dir::State::Lists="$src/apt/lists")
+  "${apt[@]}" update > "$src/apt/update.log" 2>&1 || cat "$src/apt/update.log" >&2
+  (cd "$src" && "${apt[@]}" source --download-only "$package=$version") > "$src/apt/source.log" 2>&1 \
+    || { cat "$src/apt/source.log" >&2; die "ThreadSanitizer stage: apt-get source $package=$version failed"; }
+  local orig=("$src/${package}_${upstream}".orig.tar.*)
+  [ -f "${orig[0]}" ] || die "ThreadSanitizer stage: no ${package}_${upstream}.orig.tar.* in $src"
+  tar xf "${orig[0]}" -C "$src"
+}
+
 WITH_DOC=0
 MODE=deps
 for arg in "$@"; do
@@ -139,6 +247,7 @@ for arg in "$@"; do
     --with-doc) WITH_DOC=1 ;;
     deps|build|test) MODE="$arg" ;;
     doc) MODE=doc; WITH_DOC=1 ;;
+    sanitize) MODE=sanitize ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument '$arg'" ;;
   esac
@@ -153,5 +262,6 @@ case "$MODE" in
   deps) ;;
   build) build ;;
   doc) build_doc ;;
-  test) build; run_tests; test_cgal6 ;;
+  test) build; run_tests; test_cgal6; test_sanitizers ;;
+  sanitize) APR_SANITIZERS=1 test_sanitizers ;;
 esac

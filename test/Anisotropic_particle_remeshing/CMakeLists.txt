@@ -30,6 +30,20 @@ target_precompile_headers(test_apr_core PRIVATE
   <CGAL/AABB_tree.h> <gtest/gtest.h>)
 target_precompile_headers(test_apr_mesh REUSE_FROM test_apr_core)
 
+# ThreadSanitizer (APR_SANITIZE=thread): the tests of the optimizer and of the dual, whose
+# loops run in parallel (TBB), in one program of their own; test names prefixed "tsan.",
+# label "thread".  Only this program is built there (the sanitizer stage of
+# scripts/setup.sh): the other test files would only add compile time.
+if("thread" IN_LIST APR_SANITIZE)
+  add_executable(test_apr_parallel test_optimizer.cpp test_dual.cpp)
+  target_link_libraries(test_apr_parallel PRIVATE CGAL::Anisotropic_particle_remeshing GTest::gtest_main)
+  target_compile_definitions(test_apr_parallel PRIVATE APR_TEST_DATA_DIR="${APR_TEST_DATA_DIR}")
+  # no precompiled header: REUSE_FROM test_apr_core would build all of test_apr_core, and
+  # an own one would only delay the two files (2 cores)
+  gtest_discover_tests(test_apr_parallel TEST_PREFIX tsan. DISCOVERY_TIMEOUT 300
+                       PROPERTIES LABELS thread)
+endif()
+
 # The installed package works with find_package() (cmake/install_test.cmake).
 add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND}
@@ -58,4 +72,20 @@ if(TARGET anisotropic_remesh)
            COMMAND bash ${PROJECT_SOURCE_DIR}/benchmark/Anisotropic_particle_remeshing/run_corpus.sh
                    $<TARGET_FILE:anisotropic_remesh>)
   set_tests_properties(corpus_regression PROPERTIES TIMEOUT 1800 LABELS corpus)
+endif()
+
+# What the sanitizer stage of scripts/setup.sh builds in a sanitized build (APR_SANITIZE),
+# as one target: make builds the targets named on one command line one after the other,
+# the dependencies of one target side by side (-j).  ThreadSanitizer: test_apr_parallel;
+# otherwise the two test programs and the command-line program (anisotropic_remesh_cli).
+if(APR_SANITIZE)
+  add_custom_target(sanitizer_tests)
+  if("thread" IN_LIST APR_SANITIZE)
+    add_dependencies(sanitizer_tests test_apr_parallel)
+  else()
+    add_dependencies(sanitizer_tests test_apr_core test_apr_mesh)
+    if(TARGET anisotropic_remesh)
+      add_dependencies(sanitizer_tests anisotropic_remesh)
+    endif()
+  endif()
 endif()
