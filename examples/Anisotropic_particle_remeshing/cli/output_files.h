@@ -188,6 +188,7 @@ struct Report
   {
     extraction = {{"valid", s.valid}, {"inserted_particles", s.inserted_particles},
                   {"confined_feature_particles", s.confined_feature_particles},
+                  {"relaxed_surface_particles", s.relaxed_surface_particles},
                   {"junctions_of_degree_4_or_more", s.junctions_of_degree_4_or_more},
                   {"flips", s.flips}, {"smoothing_moves", s.smoothing_moves},
                   {"refined_faces", s.refined_faces}};

@@ -45,6 +45,10 @@ struct Extraction_statistics
   /// feature particles that the topology control confined to their strips (their cells
   /// no longer reach into the patches next to the features)
   std::size_t confined_feature_particles = 0;
+  /// moves of surface particles to the centroid of their cell (one Lloyd step) by the
+  /// topology control, instead of an insertion: those of a folded dual triangle with a
+  /// feature particle, which stood too close to the curve
+  std::size_t relaxed_surface_particles = 0;
   /// rounds of particle insertion done
   std::size_t topology_repair_rounds = 0;
   /// dual polygons with 4 corners or more (points where four cells or more meet); a

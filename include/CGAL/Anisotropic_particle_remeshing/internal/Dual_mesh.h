@@ -180,6 +180,7 @@ struct Dual_issue
   std::string reason;
   std::vector<int> blame;
   int at_face = -1;   // a refined face where a particle is to be inserted, if known
+  bool geometric = false;   // a degenerate or flipped triangle (the topology is right)
 };
 
 /// counts the vertices, boundary loops and Euler characteristic of each connected
@@ -335,10 +336,13 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
       if(bad[i])
       {
         const auto& t = m.triangles[i];
+        const std::size_t before = issues.size();
         add(bad[i] == 1 ? "degenerate dual triangle" : "dual triangle flipped against the input normal",
             {t[0], t[1], t[2]});
+        if(issues.size() == before) break;   // max_issues
+        issues.back().geometric = true;
         // insert at the junction itself: it splits the triangle where the surface folds
-        if(i < m.junction_faces.size() && !issues.empty()) issues.back().at_face = m.junction_faces[i];
+        if(i < m.junction_faces.size()) issues.back().at_face = m.junction_faces[i];
       }
     if(!issues.empty()) return issues;
   }

@@ -120,6 +120,53 @@ public:
     return added;
   }
 
+  /// moves each site of `sites` to the free triangle of its region closest (in the site's
+  /// metric) to the region's centroid, weighted by metric area: one step of Lloyd's
+  /// relaxation on the refined faces (Du and Wang's centroidal cells), then gives it the
+  /// triangles closer to it than to their site and refills what it left; returns how many
+  /// moved (a site already at its centroid's triangle stays)
+  std::size_t move_sites_to_region_centroids(const std::vector<int>& sites)
+  {
+    std::vector<char> wanted(m_site.size(), 0);
+    for(int s : sites) wanted[std::size_t(s)] = 1;
+    std::vector<Vector3> sum(m_site.size(), Vector3::Zero());
+    std::vector<double> weight(m_site.size(), 0.0);
+    for(std::size_t t = 0; t < m_tv.size(); ++t)
+    {
+      const int l = m_label[t];
+      if(l < 0 || !wanted[std::size_t(l)]) continue;
+      const double a = this->metric_area(int(t));
+      sum[std::size_t(l)] += a * m_fdata[t].c;
+      weight[std::size_t(l)] += a;
+    }
+    std::vector<int> target(m_site.size(), -1);
+    std::vector<double> best(m_site.size(), std::numeric_limits<double>::infinity());
+    for(std::size_t t = 0; t < m_tv.size(); ++t)
+    {
+      const int l = m_label[t];
+      if(l < 0 || !wanted[std::size_t(l)] || !(weight[std::size_t(l)] > 0.0) || is_fixed(int(t))) continue;
+      if(m_face_site[t] >= 0 && m_face_site[t] != l) continue;
+      const Vector3 d = m_fdata[t].c - sum[std::size_t(l)] / weight[std::size_t(l)];
+      const double q = d.dot(this->site_metric(l) * d);
+      if(q < best[std::size_t(l)]) { best[std::size_t(l)] = q; target[std::size_t(l)] = int(t); }
+    }
+    std::vector<int> lost;
+    std::size_t moved = 0;
+    for(int s : sites)
+    {
+      const int u = target[std::size_t(s)];
+      if(u < 0 || u == m_site_face[s] || m_face_site[u] >= 0) continue;
+      for(std::size_t t = 0; t < m_tv.size(); ++t)   // the old region, refilled below
+        if(m_label[t] == s) { m_label[t] = -1; m_dist[t] = std::numeric_limits<double>::infinity(); }
+      this->move_site(s, u);
+      steal(s, lost);
+      lost.push_back(s);
+      ++moved;
+    }
+    if(moved > 0) drop_orphans_and_fill(lost);
+    return moved;
+  }
+
   /// confines the curves of the feature particles `sites` to their strips
   /// (`confine_curve_to_strip()`) and relabels the triangles they held outside them;
   /// returns how many particles are confined in all

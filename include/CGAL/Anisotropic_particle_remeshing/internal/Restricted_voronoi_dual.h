@@ -101,7 +101,7 @@ public:
     for(;;)
     {
       std::vector<Dual_issue> issues;
-      std::vector<int> insert_at, split, confine;
+      std::vector<int> insert_at, split, confine, relax;
       const int u = m_lr.first_unlabelled();
       const auto t0 = std::chrono::steady_clock::now();
       if(u >= 0)
@@ -138,7 +138,7 @@ public:
 #ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
         std::fprintf(stderr, "dual round %d: %zu issues, first: %s\n", repairs, issues.size(), issues.front().reason.c_str());
 #endif
-        for(const Dual_issue& issue : issues) choose_repair(issue, insert_at, split, confine);
+        for(const Dual_issue& issue : issues) choose_repair(issue, insert_at, split, confine, relax);
       }
       if(repairs >= m_options.max_topology_repairs)
       {
@@ -152,6 +152,12 @@ public:
         std::sort(confine.begin(), confine.end());
         confine.erase(std::unique(confine.begin(), confine.end()), confine.end());
         m_st.confined_feature_particles = m_lr.confine_to_strips(confine);
+      }
+      if(!relax.empty())
+      {
+        std::sort(relax.begin(), relax.end());
+        relax.erase(std::unique(relax.begin(), relax.end()), relax.end());
+        m_st.relaxed_surface_particles += m_lr.move_sites_to_region_centroids(relax);
       }
       if(!repair(insert_at, split)) return false;
     }
@@ -266,19 +272,29 @@ private:
     return true;
   }
 
-  // one particle in the blamed region farthest from its site, at its farthest face; the
-  // curve of a feature particle blamed a second time is confined to its strips instead
+  // one particle in the blamed region farthest from its site, at its farthest face (a
+  // region confined to its strips only if all are: insertions cannot reach its faces); the
+  // curve of a feature particle blamed a second time is confined to its strips instead,
+  // and the surface particles of a folded triangle at a feature move instead
   void choose_repair(const Dual_issue& issue, std::vector<int>& insert_at, std::vector<int>& split,
-                     std::vector<int>& confine)
+                     std::vector<int>& confine, std::vector<int>& relax)
   {
+    if(m_lr.with_features() && relax_folded_particles(issue, relax)) return;
     if(m_lr.with_features() && confine_feature_particles(issue, confine)) return;
     if(issue.at_face >= 0 && !m_lr.holds_a_site(issue.at_face)) { insert_at.push_back(issue.at_face); return; }
     int r = -1;
-    for(int s : issue.blame)
-      if(r < 0 || m_rc.farthest_distance[s] > m_rc.farthest_distance[r]) r = s;
+    for(int pass = 0; pass < 2 && r < 0; ++pass)
+      for(int s : issue.blame)
+        if((pass == 1 || !m_lr.confined(s)) && (r < 0 || m_rc.farthest_distance[s] > m_rc.farthest_distance[r])) r = s;
     if(r < 0)   // nobody to blame: the region farthest from its site overall
       for(int s = 0; s < int(m_lr.number_of_sites()); ++s)
         if(r < 0 || m_rc.farthest_distance[s] > m_rc.farthest_distance[r]) r = s;
+#ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
+    std::fprintf(stderr, "  repair: blamed %d (patch %d, confined %d), farthest face %d (fixed %d, holds site %d)\n", r,
+                 m_lr.site_patch(r), int(m_lr.confined(r)), m_rc.farthest_face[r],
+                 m_rc.farthest_face[r] >= 0 ? m_lr.fixed_label(m_rc.farthest_face[r]) : -9,
+                 m_rc.farthest_face[r] >= 0 ? int(m_lr.holds_a_site(m_rc.farthest_face[r])) : -9);
+#endif
     if(m_rc.farthest_face[r] >= 0) insert_at.push_back(m_rc.farthest_face[r]);
     else split.push_back(m_lr.site_face(r));
   }
@@ -300,6 +316,26 @@ private:
       confine.push_back(s);
       any = true;
     }
+    return any;
+  }
+
+  // A dual triangle with a feature particle folds when a surface particle lies too close to
+  // the curve, for example between the chord of two curve particles and the curve: nothing
+  // pushes a surface particle off a curve between two curve particles (their forces cancel
+  // along the curve), and a particle inserted there folds again.  The surface particles of
+  // the triangle move to the centroids of their cells (`move_sites_to_region_centroids()`),
+  // away from the curve, each at most twice; true if one does
+  bool relax_folded_particles(const Dual_issue& issue, std::vector<int>& relax)
+  {
+    if(!issue.geometric || issue.blame.size() != 3) return false;
+    std::vector<int> movers;
+    for(int s : issue.blame)
+      if(m_lr.site_patch(s) >= 0) movers.push_back(s);
+    if(movers.empty() || movers.size() == 3) return false;
+    if(m_relaxed.size() < m_lr.number_of_sites()) m_relaxed.resize(m_lr.number_of_sites(), 0);
+    bool any = false;
+    for(int s : movers)
+      if(m_relaxed[std::size_t(s)] < 2) { ++m_relaxed[std::size_t(s)]; relax.push_back(s); any = true; }
     return any;
   }
 
@@ -343,6 +379,7 @@ private:
   Dual_statistics& m_st;
   Region_complex m_rc;
   std::vector<int> m_blamed;   // per site: how many issues blamed it (feature particles)
+  std::vector<int> m_relaxed;  // per site: how many times it moved to its cell's centroid
 };
 
 /// the post-pass of RVD_DUAL_NOTES.md, section 4, on a valid dual `dm`; `dm` stays valid.
