@@ -150,9 +150,10 @@ int remesh_once(const Mesh& input, const Metric& metric, const CLI::Options& opt
 }
 
 // Runs the remesher; with features, when the dual cannot keep them (topology repair near
-// features does not succeed on every mesh yet: 21 of the 79 meshes of CGAL's data set with
-// --sharp-angle 60), remeshes without them, the paper's method, with a warning and the
-// reason in the report (features.dropped), unless --strict-features
+// features does not succeed on every mesh yet: 16 of the 79 meshes of CGAL's data set with
+// --sharp-angle 60, 11 of them valid without features), remeshes without them, the
+// paper's method, with a warning and the reason in the report (features.dropped), unless
+// --strict-features
 template <typename Metric>
 int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI::Report& report,
            CLI::Progress_visitor& progress)

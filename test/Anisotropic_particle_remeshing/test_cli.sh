@@ -1011,14 +1011,16 @@ else
   skip "determinism on elephant.off (CGAL's data set $data_tarball is missing: scripts/setup.sh installs libcgal-demo)"
 fi
 
-# Features the mesh cannot keep: part.off of CGAL's data set at 500 vertices with sharp
-# edges above 60 degrees, where the topology repair near the features does not succeed
-# today.  --strict-features fails then (exit 4, nothing written), and without it the
+# Features the mesh cannot keep: cylinder_locally_refined.off of CGAL's data set at 500
+# vertices with sharp edges above 60 degrees, where the topology repair near the features
+# does not succeed today (a region touches itself at the rim, where the surface comes back
+# 3e-21 away; part.off, the case before, is repaired since its folded triangles move their
+# surface particles).  --strict-features fails then (exit 4, nothing written), and without it the
 # program remeshes without the features: exit 0, one warning naming the failure, and the
 # report says why (features.dropped, features.enabled false).  If the run with features
 # succeeds (the repair improved), both runs must agree and nothing is dropped.
-if [ -r "$data_tarball" ] && tar xzf "$data_tarball" --strip-components=2 data/meshes/part.off 2> /dev/null; then
-  P=(part.off -n 500 --metric curvature --iterations 20 --sharp-angle 60)
+if [ -r "$data_tarball" ] && tar xzf "$data_tarball" --strip-components=2 data/meshes/cylinder_locally_refined.off 2> /dev/null; then
+  P=(cylinder_locally_refined.off -n 500 --metric curvature --iterations 20 --sharp-angle 60)
   before="$(listing)"
   remesh "${P[@]}" --strict-features -o strict.off --report strict.json --quiet 2> strict.err
   strict_rc=$?
@@ -1052,7 +1054,7 @@ EOF2
   check "features dropped: no file left behind" [ "$(listing)" = "$before" ]
   fails 2 "--strict-features needs features" square.off --strict-features "${O[@]}"
 else
-  skip "features dropped on part.off (CGAL's data set $data_tarball is missing)"
+  skip "features dropped on cylinder_locally_refined.off (CGAL's data set $data_tarball is missing)"
 fi
 for k in 0 3 40; do
   remesh cylinder.off -n 200 --iterations $k -o it$k.off --report it$k.json --quiet || bad "--iterations $k failed"
