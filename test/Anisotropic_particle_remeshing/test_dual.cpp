@@ -351,6 +351,80 @@ TEST(Dual, BruteForceReferenceEqualsFrontPropagation)
   EXPECT_EQ(std::count(fast_connected.begin(), fast_connected.end(), 1), nt);   // every fast region connected
 }
 
+TEST(Dual, SiteMovedToItsCellCentroidKeepsTheLabelsExact)
+{
+  // the topology control's answer to a dual triangle folded next to a feature: one step of
+  // Lloyd's relaxation of its surface particle (move_sites_to_region_centroids()).  Site 5
+  // is pushed most of the way to its nearest neighbour, so its cell is lopsided and its
+  // centroid far
+  const Mesh in = make_icosphere(3);
+  const Traits traits(in);
+  const APR::Uniform_metric_field metric(Matrix3(Eigen::Vector3d(4.0, 1.0, 0.25).asDiagonal()));
+  Sites s = farthest_point_sites(in, traits, metric, 60);
+  std::vector<Point> pts = s.points;
+  std::size_t nearest = 0;   // site 0 is not site 5
+  for(std::size_t i = 1; i < pts.size(); ++i)
+    if(i != 5 && CGAL::squared_distance(pts[i], pts[5]) < CGAL::squared_distance(pts[nearest], pts[5])) nearest = i;
+  pts[5] = CGAL::barycenter(pts[5], 0.3, pts[nearest], 0.7);
+  s = project_sites(traits, pts);
+  APR::internal::Labelled_refinement<Traits, APR::Uniform_metric_field, CGAL::Sequential_tag> lr(traits, metric);
+  std::string failure;
+  ASSERT_TRUE(lr.build(failure)) << failure;
+  lr.set_sites(s.points, s.locations);
+  const double cell = lr.metric_area() / 60;
+  ASSERT_TRUE(lr.refine_to(cell / 20, 0.6 * std::sqrt(cell), 1000000));
+  ASSERT_TRUE(lr.separate_sites(1000000, failure)) << failure;
+  lr.compute_classification_data();
+  lr.label_all();
+  const int nt = int(lr.number_of_triangles());
+  // the centroid of cell 5 (weighted by metric area) and its distance to the site
+  Vector3 c = Vector3::Zero();
+  double a = 0.0;
+  std::vector<char> in_cell(nt, 0);
+  for(int t = 0; t < nt; ++t)
+    if(lr.label(t) == 5) { in_cell[t] = 1; c += lr.metric_area(t) * lr.centroid(t); a += lr.metric_area(t); }
+  c /= a;
+  const Matrix3 M = lr.site_metric(5);
+  auto to_centroid = [&](const Vector3& p) { return std::sqrt((p - c).dot(M * (p - c))); };
+  const double before = to_centroid(lr.site(5));
+  EXPECT_EQ(lr.move_sites_to_region_centroids({5}), 1u);
+  // the site sits at the centroid of a triangle of its old cell, the closest to c
+  int at = -1;
+  for(int t = 0; t < nt; ++t) if((lr.centroid(t) - lr.site(5)).norm() < 1e-12) at = t;
+  ASSERT_GE(at, 0);
+  EXPECT_TRUE(in_cell[at]);
+  for(int t = 0; t < nt; ++t)
+    if(in_cell[t]) EXPECT_LE(to_centroid(lr.centroid(at)), to_centroid(lr.centroid(t)) + 1e-12);
+  EXPECT_LT(to_centroid(lr.site(5)), before);   // 0.056 against 0.098
+  // every triangle labelled, every region connected and holding its site, and the labels
+  // updated locally those of a labelling from scratch, up to the few triangles where the
+  // front propagation gives away pieces cut off from their site
+  const std::vector<int> updated = lr.labels();
+  EXPECT_EQ(std::count(updated.begin(), updated.end(), -1), 0);
+  std::vector<char> reached(nt, 0);
+  for(std::size_t site = 0; site < lr.number_of_sites(); ++site)
+  {
+    std::vector<int> stack(1, lr.site_face(int(site)));
+    ASSERT_EQ(updated[stack[0]], int(site));
+    reached[stack[0]] = 1;
+    while(!stack.empty())
+    {
+      const int t = stack.back(); stack.pop_back();
+      for(int k = 0; k < 3; ++k)
+      {
+        const int u = lr.neighbor(t, k) / 3;
+        if(lr.neighbor(t, k) >= 0 && !reached[u] && updated[u] == int(site)) { reached[u] = 1; stack.push_back(u); }
+      }
+    }
+  }
+  EXPECT_EQ(std::count(reached.begin(), reached.end(), 1), nt);
+  lr.label_all();
+  int differ = 0;
+  for(int t = 0; t < nt; ++t) differ += updated[t] != lr.label(t);
+  std::cout << "[dual] moved site: " << differ << " of " << nt << " labels differ from a labelling from scratch" << std::endl;
+  EXPECT_LE(differ, nt / 500);
+}
+
 TEST(Dual, Torus)
 {
   const Mesh in = make_torus(96, 32, 1.0, 0.35);
