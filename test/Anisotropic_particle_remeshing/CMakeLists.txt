@@ -61,7 +61,13 @@ set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300 LABELS inst
 if(TARGET anisotropic_remesh)
   add_test(NAME anisotropic_remesh_cli
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:anisotropic_remesh>)
-  set_tests_properties(anisotropic_remesh_cli PROPERTIES TIMEOUT 600)
+  # about 35 s in Release; 365 s with AddressSanitizer + UndefinedBehaviorSanitizer at -O1
+  # on the loaded 2-core machine: twice the time allowed in a sanitized build
+  if(APR_SANITIZE)
+    set_tests_properties(anisotropic_remesh_cli PROPERTIES TIMEOUT 1200)
+  else()
+    set_tests_properties(anisotropic_remesh_cli PROPERTIES TIMEOUT 600)
+  endif()
 endif()
 
 # The corpus of real meshes (CGAL's data set, Debian's libcgal-demo, installed by
