@@ -38,9 +38,11 @@
 #                     dual's tests, whose loops run on TBB) against a oneTBB built with
 #                     ThreadSanitizer (Debian's libtbb is not instrumented, so ThreadSanitizer
 #                     would see none of its synchronization and report every parallel loop):
-#                     the source of Debian's onetbb package, by `apt-get source` with a
-#                     source list and lists folder of its own (the system's apt set-up is
-#                     left alone), built once into <BUILD_DIR>-tsan/tbb.
+#                     the source of Debian's onetbb package (APR_TBB_TARBALL, default
+#                     <repo>/../shared/third_party/onetbb_<version>.orig.tar.xz, when it
+#                     exists; otherwise `apt-get source` with a source list and lists folder
+#                     of its own, the system's apt set-up left alone), built once into
+#                     <BUILD_DIR>-tsan/tbb.  ctest runs test_apr_parallel's tests (-L thread).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
