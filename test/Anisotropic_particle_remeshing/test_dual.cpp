@@ -296,21 +296,30 @@ TEST(Dual, SphereIsotropic)
   EXPECT_EQ(num_faces(out), 2 * num_vertices(out) - 4);
 }
 
+typedef APR::internal::Labelled_refinement<Traits, APR::Uniform_metric_field, CGAL::Sequential_tag> Uniform_refinement;
+
+// refines `lr` for the sites `s` as restricted_voronoi_dual() does (about 20 small faces
+// per cell, no features) and labels it
+void refine_and_label(Uniform_refinement& lr, const Sites& s)
+{
+  std::string failure;
+  ASSERT_TRUE(lr.build(failure)) << failure;
+  lr.set_sites(s.points, s.locations);
+  const double cell = lr.metric_area() / double(s.points.size());
+  ASSERT_TRUE(lr.refine_to(cell / 20, 0.6 * std::sqrt(cell), 1000000));
+  ASSERT_TRUE(lr.separate_sites(1000000, failure)) << failure;
+  lr.compute_classification_data();
+  lr.label_all();
+}
+
 TEST(Dual, BruteForceReferenceEqualsFrontPropagation)
 {
   const Mesh in = make_icosphere(3);            // 1280 faces
   const Traits traits(in);
   const APR::Uniform_metric_field metric(Matrix3(Eigen::Vector3d(4.0, 1.0, 0.25).asDiagonal()));
   Sites s = farthest_point_sites(in, traits, metric, 60);
-  APR::internal::Labelled_refinement<Traits, APR::Uniform_metric_field, CGAL::Sequential_tag> lr(traits, metric);
-  std::string failure;
-  ASSERT_TRUE(lr.build(failure)) << failure;
-  lr.set_sites(s.points, s.locations);
-  const double cell = lr.metric_area() / 60;
-  ASSERT_TRUE(lr.refine_to(cell / 20, 0.6 * std::sqrt(cell), 1000000));
-  ASSERT_TRUE(lr.separate_sites(1000000, failure)) << failure;
-  lr.compute_classification_data();
-  lr.label_all();
+  Uniform_refinement lr(traits, metric);
+  ASSERT_NO_FATAL_FAILURE(refine_and_label(lr, s));
   const int nt = int(lr.number_of_triangles());
   // the brute-force cells, and their part connected to their site (Yan et al. take that
   // component; the rest is a disconnected piece that the front propagation gives away)
@@ -367,15 +376,8 @@ TEST(Dual, SiteMovedToItsCellCentroidKeepsTheLabelsExact)
     if(i != 5 && CGAL::squared_distance(pts[i], pts[5]) < CGAL::squared_distance(pts[nearest], pts[5])) nearest = i;
   pts[5] = CGAL::barycenter(pts[5], 0.3, pts[nearest], 0.7);
   s = project_sites(traits, pts);
-  APR::internal::Labelled_refinement<Traits, APR::Uniform_metric_field, CGAL::Sequential_tag> lr(traits, metric);
-  std::string failure;
-  ASSERT_TRUE(lr.build(failure)) << failure;
-  lr.set_sites(s.points, s.locations);
-  const double cell = lr.metric_area() / 60;
-  ASSERT_TRUE(lr.refine_to(cell / 20, 0.6 * std::sqrt(cell), 1000000));
-  ASSERT_TRUE(lr.separate_sites(1000000, failure)) << failure;
-  lr.compute_classification_data();
-  lr.label_all();
+  Uniform_refinement lr(traits, metric);
+  ASSERT_NO_FATAL_FAILURE(refine_and_label(lr, s));
   const int nt = int(lr.number_of_triangles());
   // the centroid of cell 5 (weighted by metric area) and its distance to the site
   Vector3 c = Vector3::Zero();
