@@ -212,7 +212,9 @@ tsan_tbb() {
   cmake -S "$tree" -B "$src/build" -DCMAKE_BUILD_TYPE=Release -DTBB_SANITIZE=thread \
         -DTBB_TEST=OFF -DTBB_EXAMPLES=OFF -DTBB_STRICT=OFF -DCMAKE_INSTALL_PREFIX="$dir/tbb" \
         -DCMAKE_INSTALL_LIBDIR=lib > "$src/configure.log"
-  cmake --build "$src/build" -j "$JOBS" > "$src/build.log" || { tail -n 30 "$src/build.log" >&2; exit 1; }
+  # its warnings too (-Wtsan: ThreadSanitizer does not model the fences of its sleep and
+  # wake-up code) go to the log
+  cmake --build "$src/build" -j "$JOBS" > "$src/build.log" 2>&1 || { tail -n 30 "$src/build.log" >&2; exit 1; }
   cmake --install "$src/build" > /dev/null
 }
 
