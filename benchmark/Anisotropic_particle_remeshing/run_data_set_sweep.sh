@@ -36,6 +36,8 @@ for f in data/meshes/*.off; do
 r = json.load(open('report.json')); q = r['quality']
 print('inserted %d theta_min %.2f G_avg %.3f faces %d' % (r['extraction']['inserted_particles'],
       q['theta_min_deg'], q['G_avg'], r['input']['faces'])
+      + (' away_from_acute_corners %.2f' % q['theta_min_away_from_acute_corners_deg']
+         if 'theta_min_away_from_acute_corners_deg' in q else '')
       + (' features dropped' if 'dropped' in r['features'] else ''))")"
   else
     echo "$name: rc $rc $(head -c 400 err.txt)"

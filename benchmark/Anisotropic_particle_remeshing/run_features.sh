@@ -40,10 +40,12 @@ name, r, r0 = sys.argv[1:4]
 j = json.load(open(r))
 c = j["features"]["conformity"]; q = j["quality"]
 line = ("%-22s curves %3d corners %3d  feature max %.2e %% mean %.2e %%  corner max %.2e %%  area %.12f | "
-        "G_avg %.4f theta_min %5.2f <30 %.3f%% | Hausdorff %.4f %% | %5d vertices | remeshing %.2f s"
+        "G_avg %.4f theta_min %5.2f (%5.2f away from %d acute corner sectors) <30 %.3f%% | Hausdorff %.4f %% | "
+        "%5d vertices | remeshing %.2f s"
         % (name, j["features"]["curves"], c["corners"], c["max_feature_distance_percent"],
            c["mean_feature_distance_percent"], c["max_corner_distance_percent"], c["area_ratio"],
-           q["G_avg"], q["theta_min_deg"], q["percent_min_angle_below_30"],
+           q["G_avg"], q["theta_min_deg"], q.get("theta_min_away_from_acute_corners_deg", -1),
+           j["features"].get("acute_corners", {}).get("sectors_below_40_deg", -1), q["percent_min_angle_below_30"],
            j["hausdorff_percent_bbox_diagonal"], j["output"]["vertices"], j["timing"]["remeshing"]))
 if os.path.exists(r0):
     k = json.load(open(r0)); c0 = k["features"]["conformity"]

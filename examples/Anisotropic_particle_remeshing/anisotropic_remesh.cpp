@@ -80,6 +80,25 @@ APR::Metric_tensor_vector output_metric(const Remesher& remesher)
   return tensors;
 }
 
+// The corner sectors narrower than 40 degrees in the metric (6D: in R^3) and the smallest
+// angle of the triangles outside them: the figure the targets state, since an acute corner
+// of the input forces its small angle on the triangles in it.
+template <typename Remesher>
+void measure_acute_corners(const Mesh& input, const Mesh& output, const Remesher& remesher, const CLI::Options& opt,
+                           CLI::Report& report)
+{
+  typedef typename Remesher::Metric_field Metric_field;
+  APR::Metric_tensor_vector metrics;
+  if constexpr(!APR::internal::Has_embedding<Metric_field, typename Remesher::Location,
+                                             typename Remesher::Point_3>::value)
+    metrics = output_metric(remesher);
+  report.acute_corners = APR::compute_acute_corners(input, output, metrics, opt.sharp_angle);
+  double theta = 180.0;
+  for(std::size_t f = 0; f < report.quality.min_angle_deg.size(); ++f)
+    if(!report.acute_corners.forced_faces[f]) theta = std::min(theta, report.quality.min_angle_deg[f]);
+  report.theta_min_away_from_acute_corners = theta;
+}
+
 // Runs the remesher once with a concrete metric type and fills the report.
 template <typename Metric>
 int remesh_once(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI::Report& report,
@@ -135,6 +154,8 @@ int remesh_once(const Mesh& input, const Metric& metric, const CLI::Options& opt
     report.conformity = remesher.feature_conformity(output);
   else
     report.conformity = APR::compute_feature_conformity(input, output, opt.sharp_angle);
+  if(opt.features)
+    measure_acute_corners(input, output, remesher, opt, report);
   report.timing["measures"] = seconds_since(t);   // quality, topology, Hausdorff distance
   if(!APR::same_topology(report.topology_input, report.topology_output))
     throw APR::Meshing_failure("the output's topology differs from the input's");
@@ -171,6 +192,7 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
     CLI::Options plain = opt;
     plain.features = false;
     report.feature_curves = report.feature_corners = report.feature_particles = 0;
+    report.theta_min_away_from_acute_corners = -1.0;
     const std::map<std::string, double> first = report.timing;
     const int code = remesh_once(input, metric, plain, report, progress);
     for(const char* k : {"initialization", "optimization", "extraction"})   // both runs count

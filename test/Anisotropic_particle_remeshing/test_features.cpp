@@ -436,3 +436,62 @@ TEST(Features, SurfaceIsGradedNextToBentCurves)
 }
 
 } // namespace
+
+TEST(Features, AcuteCornerSectorsAreFound)
+{
+  // an isosceles triangle with a 20-degree apex at the origin, its other angles 80: the
+  // output's feature edges at a corner lie on the input's sides, so the sector there is
+  // the input's angle exactly, in any metric (measured in the metric at the corner)
+  const double pi = 3.14159265358979323846, half = 10.0 * pi / 180.0;
+  Mesh tri;
+  {
+    const Point p[3] = {Point(0, 0, 0), Point(std::cos(half), -std::sin(half), 0), Point(std::cos(half), std::sin(half), 0)};
+    std::vector<Mesh::Vertex_index> ring;
+    for(int c = 0; c < 3; ++c)
+      for(int k = 0; k < 8; ++k)
+      {
+        const double t = k / 8.0;
+        const Point& a = p[c];
+        const Point& b = p[(c + 1) % 3];
+        ring.push_back(tri.add_vertex(Point(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()), 0)));
+      }
+    const auto center = tri.add_vertex(Point(2.0 * std::cos(half) / 3.0, 0, 0));
+    for(std::size_t i = 0; i < ring.size(); ++i) tri.add_face(center, ring[i], ring[(i + 1) % ring.size()]);
+    PMP::isotropic_remeshing(faces(tri), 0.02, tri, CGAL::parameters::number_of_iterations(3).protect_constraints(true));
+    tri.collect_garbage();
+  }
+  typedef APR::Planar_domain_traits<Mesh> Domain;
+  const Domain domain(tri);
+  const APR::Uniform_metric_field field(Domain::tensor(1.0, 0.0, 1.0));
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
+  r.initialize_particles(300, APR::parameters::features(true, CGAL::parameters::random_seed(1)));
+  r.optimize(CGAL::parameters::number_of_iterations(40));
+  Mesh out;
+  const auto st = r.extract_mesh(out);
+  ASSERT_TRUE(st.valid) << st.failure;
+  ASSERT_EQ(r.number_of_corners(), 3u);
+
+  const std::vector<Eigen::Matrix3d> euclidean;
+  const APR::Acute_corners a = APR::compute_acute_corners(tri, out, euclidean, 60.0, 40.0);
+  EXPECT_EQ(a.corner_vertices, 3u);
+  EXPECT_EQ(a.acute_sectors, 1u);
+  EXPECT_NEAR(a.min_sector_angle_deg, 20.0, 1e-6);
+  ASSERT_EQ(a.forced_faces.size(), num_faces(out));
+  ASSERT_GE(a.number_of_forced_faces, 1u);
+  const auto fimap = CGAL::get_initialized_face_index_map(out);
+  for(auto f : faces(out))
+  {
+    if(!a.forced_faces[get(fimap, f)]) continue;
+    bool at_apex = false;   // a forced triangle has the apex as a vertex
+    for(auto v : vertices_around_face(halfedge(f, out), out))
+      at_apex = at_apex || CGAL::squared_distance(out.point(v), Point(0, 0, 0)) == 0.0;
+    EXPECT_TRUE(at_apex);
+  }
+  // the 80-degree corners are not acute below 40, they are below 90
+  EXPECT_EQ(APR::compute_acute_corners(tri, out, euclidean, 60.0, 90.0).acute_sectors, 3u);
+
+  // in the metric diag(4, 1) the apex's half angle is atan(tan(10) / 2)
+  std::vector<Eigen::Matrix3d> stretched(num_vertices(out), Eigen::Vector3d(4.0, 1.0, 0.0).asDiagonal().toDenseMatrix());
+  const APR::Acute_corners s = APR::compute_acute_corners(tri, out, stretched, 60.0, 40.0);
+  EXPECT_NEAR(s.min_sector_angle_deg, 2.0 * std::atan(std::tan(half) / 2.0) * 180.0 / pi, 1e-6);
+}

@@ -169,6 +169,8 @@ struct Report
   std::size_t feature_curves = 0, feature_corners = 0, feature_particles = 0;
   std::string features_dropped;   // why the run with features failed (then remeshed without)
   Feature_conformity conformity;
+  Acute_corners acute_corners;                      // with features: sectors of corners below 40 degrees
+  double theta_min_away_from_acute_corners = -1.0;  // theta_min outside them (-1: not measured)
   Mesh_quality quality;
   Topology_summary topology_input, topology_output;
   Staged_files staged;
@@ -220,6 +222,11 @@ struct Report
                                      {"max_corner_distance_percent", conformity.max_corner_distance},
                                      {"area_ratio", conformity.area_ratio}}}};
     if(!features_dropped.empty()) j["features"]["dropped"] = features_dropped;
+    if(theta_min_away_from_acute_corners >= 0.0)
+      j["features"]["acute_corners"] = {{"corner_vertices", acute_corners.corner_vertices},
+                                        {"sectors_below_40_deg", acute_corners.acute_sectors},
+                                        {"min_sector_angle_deg", acute_corners.min_sector_angle_deg},
+                                        {"triangles", acute_corners.number_of_forced_faces}};
     j["timing"] = nlohmann::json::object();
     for(const char* k : {"load", "metric", "initialization", "optimization", "extraction", "measures", "total"})
       j["timing"][k] = timing.count(k) ? timing.at(k) : 0.0;
@@ -232,6 +239,8 @@ struct Report
                     {"G_area_max", quality.G_area_max}, {"G_area_std", quality.G_area_std},
                     {"angle_histogram", {{"bin_width_deg", quality.histogram_bin_width_deg},
                                          {"counts", quality.angle_histogram}}}};
+    if(theta_min_away_from_acute_corners >= 0.0)
+      j["quality"]["theta_min_away_from_acute_corners_deg"] = theta_min_away_from_acute_corners;
     j["hausdorff_percent_bbox_diagonal"] = hausdorff;
     const Topology_summary& t = topology_output;
     j["topology"] = {{"manifold", t.manifold}, {"components", t.components},
