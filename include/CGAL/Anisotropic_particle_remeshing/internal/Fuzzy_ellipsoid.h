@@ -102,6 +102,16 @@ public:
     for(int i = 0; i < 3; ++i)   // a box not inside the bounding box is not inside
       if(b.min_coord(i) < m_c[i] - m_half[i] || b.max_coord(i) > m_c[i] + m_half[i])
         return false;
+    if(m_oriented)   // nor one not inside the oriented bounding box (a wrong "no" only costs time)
+    {
+      const Eigen::Vector3d bc(0.5 * (b.min_coord(0) + b.max_coord(0)), 0.5 * (b.min_coord(1) + b.max_coord(1)),
+                               0.5 * (b.min_coord(2) + b.max_coord(2)));
+      const Eigen::Vector3d bh(0.5 * (b.max_coord(0) - b.min_coord(0)), 0.5 * (b.max_coord(1) - b.min_coord(1)),
+                               0.5 * (b.max_coord(2) - b.min_coord(2)));
+      for(int k = 0; k < 3; ++k)
+        if(std::abs(m_axis[k].dot(bc) - m_axis_center[k]) + m_abs_axis[k].dot(bh) > m_axis_half[k])
+          return false;
+    }
     for(int k = 0; k < 8; ++k)
     {
       const Eigen::Vector3d q((k & 1) ? b.max_coord(0) : b.min_coord(0),

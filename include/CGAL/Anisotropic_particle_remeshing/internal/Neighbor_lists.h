@@ -80,8 +80,8 @@ public:
         if(j != i) f.push_back(static_cast<std::uint32_t>(j));
     }, 64);
 
-    symmetrize(found);
-    index_pairs();
+    symmetrize<ConcurrencyTag>(found);
+    index_pairs<ConcurrencyTag>();
     // the energy only walks the pairs: the CSR neighbour array and the tree points are
     // not needed any more
     std::vector<std::uint32_t>().swap(m_neighbors);
@@ -109,7 +109,9 @@ public:
   bool valid() const { return !m_reference.empty(); }
 
 private:
-  // union of "i found j" and "j found i", each list sorted (deterministic order)
+  // union of "i found j" and "j found i", each list sorted (deterministic order; the
+  // lists are sorted in parallel, each by one thread, and compacted in order)
+  template <typename ConcurrencyTag>
   void symmetrize(const std::vector<std::vector<std::uint32_t> >& found)
   {
     const std::size_t n = found.size();
@@ -127,37 +129,57 @@ private:
         m_neighbors[fill[j]++] = static_cast<std::uint32_t>(i);
       }
     // sort and remove duplicates in place, then compact
+    std::vector<std::size_t> unique_count(n, 0);
+    parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t i)
+    {
+      auto b = m_neighbors.begin() + m_offsets[i], e = m_neighbors.begin() + m_offsets[i + 1];
+      std::sort(b, e);
+      unique_count[i] = std::size_t(std::unique(b, e) - b);
+    }, 64);
     std::size_t w = 0;
     std::vector<std::size_t> new_offsets(n + 1, 0);
     for(std::size_t i = 0; i < n; ++i)
     {
-      auto b = m_neighbors.begin() + m_offsets[i], e = m_neighbors.begin() + m_offsets[i + 1];
-      std::sort(b, e);
-      e = std::unique(b, e);
+      const auto b = m_neighbors.begin() + m_offsets[i];
       new_offsets[i] = w;
-      for(auto it = b; it != e; ++it) m_neighbors[w++] = *it;
+      if(w != m_offsets[i]) std::copy(b, b + unique_count[i], m_neighbors.begin() + w);
+      w += unique_count[i];
     }
     new_offsets[n] = w;
     m_neighbors.resize(w);
     m_offsets.swap(new_offsets);
   }
 
-  // numbers the pairs i < j in list order and links every CSR entry to its pair
+  // numbers the pairs i < j in list order and links every CSR entry to its pair (the
+  // pairs of particle i are numbered from the count of those of the particles before it,
+  // so the numbering does not depend on the threads)
+  template <typename ConcurrencyTag>
   void index_pairs()
   {
     const std::size_t n = size();
-    m_pairs.clear();
     m_entry_pair.assign(m_neighbors.size(), 0);
     m_entry_first.assign(m_neighbors.size(), 0);
-    for(std::size_t i = 0; i < n; ++i)
-      for(std::size_t k = m_offsets[i]; k < m_offsets[i + 1]; ++k)
-        if(m_neighbors[k] > i)
-        {
-          m_entry_pair[k] = static_cast<std::uint32_t>(m_pairs.size());
-          m_entry_first[k] = 1;
-          m_pairs.emplace_back(static_cast<std::uint32_t>(i), m_neighbors[k]);
-        }
-    for(std::size_t i = 0; i < n; ++i)
+    // the entries j > i of a sorted list are its last ones
+    std::vector<std::size_t> first_upper(n), pair_offset(n + 1, 0);
+    parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t i)
+    {
+      const auto b = m_neighbors.begin() + m_offsets[i], e = m_neighbors.begin() + m_offsets[i + 1];
+      first_upper[i] = std::size_t(std::upper_bound(b, e, std::uint32_t(i)) - m_neighbors.begin());
+    }, 256);
+    for(std::size_t i = 0; i < n; ++i) pair_offset[i + 1] = pair_offset[i] + (m_offsets[i + 1] - first_upper[i]);
+    m_pairs.resize(pair_offset[n]);
+    parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t i)
+    {
+      std::size_t p = pair_offset[i];
+      for(std::size_t k = first_upper[i]; k < m_offsets[i + 1]; ++k, ++p)
+      {
+        m_entry_pair[k] = static_cast<std::uint32_t>(p);
+        m_entry_first[k] = 1;
+        m_pairs[p] = std::make_pair(static_cast<std::uint32_t>(i), m_neighbors[k]);
+      }
+    }, 256);
+    parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t i)
+    {
       for(std::size_t k = m_offsets[i]; k < m_offsets[i + 1]; ++k)
         if(m_neighbors[k] < i)
         {
@@ -166,6 +188,7 @@ private:
           const std::size_t kj = std::size_t(std::lower_bound(b, e, std::uint32_t(i)) - m_neighbors.begin());
           m_entry_pair[k] = m_entry_pair[kj];
         }
+    }, 256);
   }
 
   std::vector<std::pair<std::uint32_t, std::uint32_t> > m_pairs;
