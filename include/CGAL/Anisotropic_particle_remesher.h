@@ -344,6 +344,16 @@ public:
   ///       other force policies}
   ///     \cgalParamType{double} \cgalParamDefault{1e-5}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{energy_tolerance}
+  ///     \cgalParamDescription{stop when the lowest energy reached has fallen by at most this fraction
+  ///       of its value over the last 10 iterations (`stop_reason` `"energy"`); 0 turns the test off.
+  ///       The best energy, not the last one, is compared, since the non-monotone line search lets
+  ///       the energy bump near the equilibrium.  It saves the evaluations of a stalled run (the
+  ///       cyclide of the benchmark, 8,000 particles: 1e-5 stops at iteration 62 after 86
+  ///       evaluations instead of 77 and 175), at a small cost in quality (G_avg 0.916 instead of
+  ///       0.918): the mesh still improves while the energy stalls}
+  ///     \cgalParamType{double, non-negative} \cgalParamDefault{0 (off)}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{neighbor_skin}
   ///     \cgalParamDescription{the margin of the neighbour lists, in units of the \f$ 5\sigma \f$ cut-off:
   ///       the lists are searched with a larger radius and reused until two particles may
@@ -376,6 +386,7 @@ public:
     s.history = choose_parameter(get_parameter(np, APR::internal_np::lbfgs_history_size), 7);
     s.gradient_tolerance = choose_parameter(get_parameter(np, APR::internal_np::gradient_tolerance), 1e-7);
     s.displacement_tolerance = choose_parameter(get_parameter(np, APR::internal_np::displacement_tolerance), 1e-5);
+    s.energy_tolerance = choose_parameter(get_parameter(np, APR::internal_np::energy_tolerance), 0.0);
     const double skin = choose_parameter(get_parameter(np, APR::internal_np::neighbor_skin), 0.5);
 
     APR::Default_visitor default_visitor;

@@ -211,6 +211,49 @@ TEST(Optimizer, VisitorStopsEarly)
   EXPECT_EQ(v.energies.size(), 5u);
 }
 
+// The energy test stops a run that has stalled: at the stop, the lowest energy reached
+// fell by at most energy_tolerance times its value over the last 10 iterations, and at
+// no earlier iteration did it (the test looks at the best energy, not at the bumps of
+// the non-monotone line search); without the test the same run goes on.
+TEST(Optimizer, EnergyToleranceStopsAStalledRun)
+{
+  const Mesh m = unit_sphere(3);
+  const APR::Uniform_metric_field metric;
+  const double tol = 1e-4;
+  auto run = [&](double tolerance, Recording_visitor& v)
+  {
+    CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(m, metric);
+    r.initialize_particles(300, CGAL::parameters::random_seed(5));
+    return r.optimize(APR::parameters::energy_tolerance(tolerance,
+                        APR::parameters::visitor(std::ref(v), CGAL::parameters::number_of_iterations(300))));
+  };
+  Recording_visitor v;
+  const auto res = run(tol, v);
+  EXPECT_EQ(res.stop_reason, "energy");
+  EXPECT_TRUE(res.converged);
+  EXPECT_EQ(res.separated_particles, 0u);   // no relaxation run after the main one
+  ASSERT_EQ(v.energies.size(), std::size_t(res.iterations));
+  ASSERT_GT(res.iterations, 10);
+  EXPECT_LT(res.iterations, 300);
+  std::vector<double> best = {res.energy_initial};
+  for(double e : v.energies) best.push_back(std::min(best.back(), e));
+  const auto stalled = [&](std::size_t k) { return best[k - 10] - best[k] <= tol * std::abs(best[k]); };
+  EXPECT_TRUE(stalled(best.size() - 1));
+  for(std::size_t k = 10; k + 1 < best.size(); ++k)
+    EXPECT_FALSE(stalled(k)) << "the run should have stopped at iteration " << k;
+  EXPECT_EQ(res.energy_final, v.energies.back());
+  std::cout << "energy test: stopped at iteration " << res.iterations << " (" << res.evaluations
+            << " evaluations), energy " << res.energy_initial << " -> " << res.energy_final << std::endl;
+
+  Recording_visitor w;
+  const auto off = run(0.0, w);
+  EXPECT_NE(off.stop_reason, "energy");
+  EXPECT_GT(off.iterations, res.iterations);
+  // the same iterations up to the stop
+  ASSERT_GE(w.energies.size(), v.energies.size());
+  for(std::size_t k = 0; k < v.energies.size(); ++k) EXPECT_EQ(w.energies[k], v.energies[k]);
+}
+
 // Same seed, same result; one thread and two threads agree bitwise, and so do the
 // sequential and parallel instantiations.
 TEST(Optimizer, DeterministicAndThreadIndependent)

@@ -185,6 +185,35 @@ unspecified_type displacement_tolerance(const T& value, const NamedParameters& n
 
 /*!
 \ingroup PkgAnisotropicParticleRemeshingNamedParameters
+starts a sequence of named parameters with `energy_tolerance`: stop when the lowest energy reached has fallen by at most this fraction of its value over the last 10 iterations (`stop_reason` `"energy"`); default 0, which turns the test off.  The test takes the best energy so far, not the last one, since the non-monotone line search lets the energy bump up and down near the equilibrium.  It saves the evaluations of a stalled run (cyclide 360x360, 8,000 particles, 100 iterations: 1e-5 stops at iteration 62 after 86 evaluations instead of 77 and 175, G_avg 0.916 instead of 0.918), but the mesh still improves slowly while the energy stalls, so it is not the default.
+
+Read by `CGAL::Anisotropic_particle_remesher::optimize()`.
+
+\tparam T double
+\param value the value of the parameter
+\return a named parameter pack holding `value`, to which CGAL's named parameters can be
+        chained (`energy_tolerance(value).number_of_iterations(50)`)
+*/
+template <typename T>
+unspecified_type energy_tolerance(const T& value);
+
+/*!
+\ingroup PkgAnisotropicParticleRemeshingNamedParameters
+adds `energy_tolerance` in front of the named parameters `np`.  This is how several named
+parameters of this package are combined, since they cannot be chained with a dot:
+`energy_tolerance(value, lbfgs_history_size(5).number_of_iterations(50))`.
+
+\tparam T as for the first overload
+\tparam NamedParameters a sequence of named parameters
+\param value the value of the parameter
+\param np the named parameters to extend
+\return a named parameter pack holding `value` and the contents of `np`
+*/
+template <typename T, typename NamedParameters>
+unspecified_type energy_tolerance(const T& value, const NamedParameters& np);
+
+/*!
+\ingroup PkgAnisotropicParticleRemeshingNamedParameters
 starts a sequence of named parameters with `number_of_threads`: the number of worker threads of a stage when the package is linked with TBB and the concurrency tag is parallel; 0 (the default) means all cores.  The results do not depend on it.
 
 Read by `CGAL::Anisotropic_particle_remesher::initialize_particles()`, `CGAL::Anisotropic_particle_remesher::optimize()` and `CGAL::Anisotropic_particle_remesher::extract_mesh()`.

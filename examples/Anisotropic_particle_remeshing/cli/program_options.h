@@ -43,6 +43,7 @@ struct Options
   std::size_t vertices = 8000;
   Metric_spec metric;
   unsigned int iterations = 100;
+  double energy_tolerance = 0.0;   // stop on a stalled energy (0: off)
   unsigned int seed = 0;
   int threads = 0;
   std::string report, svg, histogram;
@@ -254,6 +255,9 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     ("vertices,n", po::value<std::string>(&vertices)->default_value(vertices), "target number of output vertices")
     ("metric", po::value<std::string>(&metric)->default_value("curvature"), "the metric: see Metrics below")
     ("iterations", po::value<std::string>(&iterations)->default_value(iterations), "maximum number of optimizer iterations")
+    ("energy-tolerance", po::value<double>(&opt.energy_tolerance)->default_value(0.0, "0"),
+     "stop early when the lowest energy fell by at most this fraction over the last 10 iterations "
+     "(stop_reason \"energy\"; 0: off, run to --iterations)")
     ("seed", po::value<std::string>(&seed)->default_value(seed), "random seed of the initialization")
     ("threads", po::value<std::string>(&threads)->default_value(threads), "worker threads (0: all cores)")
     ("report", po::value<std::string>(&opt.report), "write the JSON report to this file")
@@ -371,6 +375,8 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
       throw Usage_error("--sharp-angle must be a number of degrees in (0, 180]");
     if(!(opt.kernel_width_factor > 0.0) || !std::isfinite(opt.kernel_width_factor))
       throw Usage_error("--kernel-width-factor must be a positive number");
+    if(!(opt.energy_tolerance >= 0.0) || !std::isfinite(opt.energy_tolerance))
+      throw Usage_error("--energy-tolerance must be a non-negative number");
     if(opt.force != "eq21" && opt.force != "eq24" && opt.force != "eq25")
       throw Usage_error("--force must be eq21, eq24 or eq25, got '" + opt.force + "'");
     if(vm.count("input") && opt.input.empty())

@@ -86,7 +86,8 @@ template <typename Remesher>
 Optimization_result optimize(Remesher& r, const Options& opt, Progress_visitor& progress)
 {
   auto np = parameters::visitor(std::ref(progress),
-              parameters::number_of_threads(opt.threads, CGAL::parameters::number_of_iterations(opt.iterations)));
+              parameters::energy_tolerance(opt.energy_tolerance,
+                parameters::number_of_threads(opt.threads, CGAL::parameters::number_of_iterations(opt.iterations))));
   if(opt.force == "eq24") return r.optimize(parameters::force_policy(ASPH_force(), np));
   if(opt.force == "eq25") return r.optimize(parameters::force_policy(Unscaled_force(), np));
   return r.optimize(np);

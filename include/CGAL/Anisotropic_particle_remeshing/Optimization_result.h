@@ -78,7 +78,7 @@ struct Optimization_result
   /// found no decrease (the particles are then at an equilibrium of the force up to
   /// rounding); `false` when the iteration cap or the visitor ended it
   bool converged = false;
-  /// why the main run stopped: `"gradient"`, `"displacement"` (the tolerances),
+  /// why the main run stopped: `"gradient"`, `"displacement"`, `"energy"` (the tolerances),
   /// `"iterations"` (the cap), `"line_search"` or `"visitor"`
   std::string stop_reason;
   /// energy and force evaluations in total

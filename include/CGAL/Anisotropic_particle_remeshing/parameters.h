@@ -24,6 +24,7 @@ enum visitor_t                  { visitor };
 enum lbfgs_history_size_t       { lbfgs_history_size };
 enum gradient_tolerance_t       { gradient_tolerance };
 enum displacement_tolerance_t   { displacement_tolerance };
+enum energy_tolerance_t         { energy_tolerance };
 enum number_of_threads_t        { number_of_threads };
 enum neighbor_skin_t            { neighbor_skin };
 enum initial_points_t           { initial_points };
@@ -67,6 +68,8 @@ CGAL_APR_ADD_NAMED_PARAMETER(lbfgs_history_size_t, lbfgs_history_size)
 CGAL_APR_ADD_NAMED_PARAMETER(gradient_tolerance_t, gradient_tolerance)
 /// stop when no particle moves more than this many sigma in an iteration; default 1e-5
 CGAL_APR_ADD_NAMED_PARAMETER(displacement_tolerance_t, displacement_tolerance)
+/// stop when the lowest energy reached fell by at most this fraction over the last 10 iterations; default 0 (off)
+CGAL_APR_ADD_NAMED_PARAMETER(energy_tolerance_t, energy_tolerance)
 /// number of worker threads (parallel builds only); default: all cores
 CGAL_APR_ADD_NAMED_PARAMETER(number_of_threads_t, number_of_threads)
 /// neighbour-list skin, in units of the 5 sigma cut-off; default 0.5

@@ -40,6 +40,13 @@ struct Lbfgs_settings
   int max_line_search_quasi_newton = 2;
   double armijo = 1e-4;
   int nonmonotone_window = 5;           // energies the non-monotone test compares with
+  // Stop when the lowest energy reached has fallen by at most `energy_tolerance` times
+  // its value over the last `energy_window` iterations (0 disables the test).  The
+  // non-monotone line search lets the energy bump up and down once the particles are
+  // near the equilibrium of the force, so the test takes the best energy so far, not the
+  // last one: it fires when the run has stalled, not at a bump.
+  double energy_tolerance = 0.0;
+  int energy_window = 10;
 };
 
 // ---- small vector helpers (sequential sums: results independent of threads) ----
@@ -117,6 +124,7 @@ Optimization_result lbfgs_optimize(System& sys, State& st, const Lbfgs_settings&
   int failures = 0;
   std::deque<double> recent;
   res.stop_reason = "iterations";
+  std::vector<double> best(1, E);   // best[k]: the lowest energy after k iterations
 
   for(int k = 1; k <= s.max_iterations; ++k)
   {
@@ -217,6 +225,13 @@ Optimization_result lbfgs_optimize(System& sys, State& st, const Lbfgs_settings&
     if(!visitor.on_iteration(info)) { res.stop_reason = "visitor"; break; }
     if(max_norm(g) * sigma <= s.gradient_tolerance * g_scale) { res.stop_reason = "gradient"; res.converged = true; break; }
     if(info.max_displacement <= s.displacement_tolerance) { res.stop_reason = "displacement"; res.converged = true; break; }
+    // one entry per accepted iteration (a failed one does not reach here)
+    best.push_back(std::min(best.back(), E));
+    if(s.energy_tolerance > 0.0 && s.energy_window > 0 && best.size() > std::size_t(s.energy_window))
+    {
+      const double b = best.back(), b_before = best[best.size() - 1 - std::size_t(s.energy_window)];
+      if(b_before - b <= s.energy_tolerance * std::abs(b)) { res.stop_reason = "energy"; res.converged = true; break; }
+    }
   }
   res.energy_final = E;
   res.gradient_norm_final = norm(g);
