@@ -245,9 +245,19 @@ public:
     });
   }
 
+  // A curve particle stays at least this fraction of the interval between its two curve
+  // neighbours away from each (consecutive intervals then differ at most 3 times).  The
+  // Gaussian repulsion vanishes at short range (its force peaks at sqrt(2) sigma), so a
+  // curve particle pushed by the surface particles next to it towards a neighbour that
+  // holds still (a corner, or a kink of the input's polyline) used to slide onto it: pinion
+  // of CGAL's data set, 4,000 vertices, three curve particles within 0.0012 of one input
+  // vertex (spacing 0.058) after 60 iterations, and thin triangles 0.75 degrees there.
+  static constexpr double curve_gap_fraction = 0.25;
+
   // moves the curve particle i of `base` along its curve by the part along the curve of
   // the step dz (embedding coordinates for Eq. 21), within half-way to its neighbours on
-  // the curve (so that no two cross), and writes it in `out`
+  // the curve (so that no two cross) and within the middle of the interval between them
+  // (curve_gap_fraction), and writes it in `out`
   void slide(const State& base, std::size_t i, const Vector3& dz, State& out) const
   {
     const Vector3 dx = ForcePolicy::embedding_step ? Vector3(base.inverse_root(i) * dz) : dz;
@@ -257,8 +267,11 @@ public:
     const Feature_curve& fc = m_features->curves[std::size_t(c)];
     curve_location(m_surface, *m_features, c, base.curve_s[i], &t, &ratio);
     const double s0 = base.curve_s[i];
-    const double lo = 0.5 * (s0 + neighbour_s(base, base.curve_prev[i], 0.0));
-    const double hi = 0.5 * (s0 + neighbour_s(base, base.curve_next[i], fc.length()));
+    const double s_prev = neighbour_s(base, base.curve_prev[i], 0.0);
+    const double s_next = neighbour_s(base, base.curve_next[i], fc.length());
+    const double gap = curve_gap_fraction * (s_next - s_prev);
+    const double lo = std::min(s0, std::max(0.5 * (s0 + s_prev), s_prev + gap));
+    const double hi = std::max(s0, std::min(0.5 * (s0 + s_next), s_next - gap));
     const double s = std::clamp(s0 + dx.dot(t) * ratio, lo, hi);
     out.curve_s[i] = s;
     out.location[i] = curve_location(m_surface, *m_features, c, s);
