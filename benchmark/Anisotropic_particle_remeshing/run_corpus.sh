@@ -46,14 +46,15 @@ fail=0
 # with OPTIONS (features), the report must also show feature curves and every input
 # corner as an output vertex (max corner distance 0)
 run() {
-  local name="$1" n="$2" metric="$3" gavg="$4" tmin="$5" input="${6:-}" options="${7:-}"
+  local name="$1" n="$2" metric="$3" gavg="$4" tmin="$5" input="${6:-}" options="${7:-}" features=1
+  [ "$options" = "--no-features" ] && features=""
   local out="$work/out.off" rep="$work/report.json" rc=0
   rm -f "$out" "$rep"
   "$prog" $input -n "$n" --metric "$metric" --iterations 60 $options -o "$out" --report "$rep" --quiet 2> err.txt || rc=$?
   if [ "$rc" -ne 0 ]; then
     fail=$((fail + 1)); echo "FAILED: $name n=$n $metric $options: exit $rc: $(cat err.txt)"; return
   fi
-  if python3 - "$rep" "$n" "$gavg" "$tmin" "${options:+1}" > check.txt 2>&1 <<'EOF'
+  if python3 - "$rep" "$n" "$gavg" "$tmin" "$features" > check.txt 2>&1 <<'EOF'
 import json, sys
 r = json.load(open(sys.argv[1]))
 n, gavg, tmin, with_features = int(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), sys.argv[5] == "1"
@@ -83,8 +84,8 @@ EOF
 rejects() {
   local name="$1" n="$2" metric="$3" input="$4" note="$5" what="$6" rc=0
   rm -f "$work/out.off" "$work/report.json"
-  "$prog" $input -n "$n" --metric "$metric" --iterations 60 -o "$work/out.off" --report "$work/report.json" \
-    --quiet 2> err.txt || rc=$?
+  "$prog" $input -n "$n" --metric "$metric" --iterations 60 --no-features -o "$work/out.off" \
+    --report "$work/report.json" --quiet 2> err.txt || rc=$?
   if [ "$rc" -eq 4 ] && [ "$(wc -l < err.txt)" -eq 1 ] && grep -q "$note" err.txt \
      && [ ! -e "$work/out.off" ] && [ ! -e "$work/report.json" ]; then
     pass=$((pass + 1)); echo "ok: $name n=$n $metric: rejected (exit 4, $what named)"
@@ -94,12 +95,13 @@ rejects() {
 }
 
 # name vertices metric min_G_avg min_theta_min [exit4 | exit4-fold | features | sharp:DEG]
-# (features: --features, the borders are feature curves; sharp:DEG: --sharp-angle DEG)
+# (features: the borders are feature curves, --sharp-angle 180; sharp:DEG: borders and the
+# edges above DEG, --sharp-angle DEG; otherwise --no-features, the paper's method)
 while read -r name n metric gavg tmin known; do
   [ -z "$name" ] || [ "${name#\#}" != "$name" ] && continue
-  options=""
+  options="--no-features"   # the paper's method unless the line asks for features
   case "$known" in
-    features) options="--features" ;;
+    features) options="--features --sharp-angle 180" ;;   # the borders only
     sharp:*) options="--sharp-angle ${known#sharp:}" ;;
   esac
   input=""
@@ -227,8 +229,11 @@ horizons 4000 curvature 0.832 11.1 features
 plane 2000 isotropic 0.924 24.2 features
 # repaired next to the features since session 10 (exit 4 before: regions of feature
 # particles pinched or sharing two arcs); their smallest angles are at the features
-pinion 4000 curvature 0.787 2.2 sharp:60
-dino 4000 curvature 0.823 1.3 sharp:60
+# (pinion: theta_min 2.8 until curve particles were kept off their curve neighbours in
+# session 12, Particle_system::curve_gap_fraction; dino: 1.3 degrees in a sector of a
+# corner, 3.6 away from such sectors)
+pinion 4000 curvature 0.791 9.7 sharp:60
+dino 4000 curvature 0.825 1.3 sharp:60
 CASES
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -8,9 +8,10 @@
 # Usage: run_data_set_sweep.sh PROGRAM [METRIC [VERTICES [MIN_FACES [DATA_TARBALL]]]]
 #   defaults: curvature, 4000, 300, /usr/share/doc/libcgal-dev/data.tar.gz
 # EXTRA_OPTIONS (environment): more options of every run, e.g.
-#   EXTRA_OPTIONS="--features --sharp-angle 60" run_data_set_sweep.sh PROGRAM
-# (a run whose features the mesh could not keep, remeshed without them, says
-# "features dropped"; add --strict-features to count them as exit 4)
+#   EXTRA_OPTIONS="--no-features" run_data_set_sweep.sh PROGRAM   (the paper's method)
+# (with the features, the program's default, a run whose features the mesh could not keep,
+# remeshed without them, says "features dropped"; add --strict-features to count them as
+# exit 4)
 set -u
 prog="$(readlink -f "$1")"
 metric="${2:-curvature}"

@@ -1052,7 +1052,7 @@ EOF2
   fi
   rm -f strict.off strict.json strict.err fallback.off fallback.json
   check "features dropped: no file left behind" [ "$(listing)" = "$before" ]
-  fails 2 "--strict-features needs features" square.off --strict-features "${O[@]}"
+  fails 2 "--strict-features needs features" square.off --no-features --strict-features "${O[@]}"
 else
   skip "features dropped on cylinder_locally_refined.off (CGAL's data set $data_tarball is missing)"
 fi
@@ -1170,8 +1170,8 @@ assert n['parameters']['post_pass'] is False and n['extraction']['flips'] == 0 a
 EOF
 
 # ------------------------------------------------------------------------------------
-# features: --features keeps the border and the corners of the square exactly,
-# --sharp-angle must be in (0, 180]
+# features (the default): the border and the corners of the square are kept exactly,
+# --no-features is the paper's method, --sharp-angle must be in (0, 180]
 
 fails 2 "--sharp-angle must be a number of degrees in \(0, 180\]" square.off --sharp-angle 0 "${O[@]}"
 fails 2 "--sharp-angle must be a number of degrees in \(0, 180\]" square.off --sharp-angle 200 "${O[@]}"
@@ -1185,10 +1185,13 @@ assert r['features']['conformity']['corners'] == 4 and r['features']['conformity
 EOF
 fi
 if succeeds square.off --metric isotropic -n 120 --iterations 30 --features -o feat.off --report feat.json --quiet \
-   && succeeds square.off --metric isotropic -n 120 --iterations 30 -o nofeat.off --report nofeat.json --quiet; then
+   && succeeds square.off --metric isotropic -n 120 --iterations 30 -o default.off --report default.json --quiet \
+   && succeeds square.off --metric isotropic -n 120 --iterations 30 --no-features -o nofeat.off --report nofeat.json --quiet; then
+  check "features are the default: the same mesh as with --features" cmp -s feat.off default.off
   pycheck "--features: 4 curves, 4 corners, the border kept exactly, the area of the square" <<'EOF'
 import check as c
 f, n = c.report('feat.json'), c.report('nofeat.json')
+assert f['parameters']['sharp_angle_deg'] == 60.0 and c.report('default.json')['features'] == f['features']
 F, N = f['features'], n['features']
 assert F['enabled'] is True and N['enabled'] is False, (F, N)
 assert F['curves'] == 4 and F['corners'] == 4 and F['curve_particles'] > 4, F

@@ -54,8 +54,8 @@ struct Options
   std::string force = "eq21";
   bool post_pass = true;
   unsigned int smoothing = 1;
-  double sharp_angle = 180.0;      // dihedral angle of a sharp edge (180: none)
-  bool features = false;           // borders and sharp edges as feature curves
+  double sharp_angle = 60.0;       // dihedral angle of a sharp edge (180: none)
+  bool features = true;            // borders and sharp edges as feature curves (--no-features: off)
   bool strict_features = false;    // fail rather than remesh without the features
   bool view_given = false;         // --view: the direction of the --svg picture
   std::array<double, 3> view{{0.0, 0.0, 0.0}};
@@ -217,7 +217,9 @@ inline const char* usage_examples()
          "                                          into ellipsoid_remeshed.off and ellipsoid_remeshed.json\n"
          "  anisotropic_remesh bunny.off -n 5000 --metric curvature:max_stretch=6 -o out.ply --report r.json\n"
          "  anisotropic_remesh square.off --metric uniform:100,0,1 --svg square.svg\n"
-         "  anisotropic_remesh fandisk.off --sharp-angle 60 -n 3000 --svg fandisk.svg --view -1,1,1\n"
+         "  anisotropic_remesh fandisk.off -n 3000 --svg fandisk.svg --view -1,1,1\n"
+         "                                          its borders and creases above 60 degrees kept\n"
+         "  anisotropic_remesh fandisk.off -n 3000 --no-features   the paper's method, creases rounded off\n"
          "  anisotropic_remesh head.obj --metric density -n 10000 --histogram angles.svg\n"
          "  anisotropic_remesh part.off --metric file:part_metric.txt --threads 1 --seed 3\n"
          "  anisotropic_remesh fandisk.off --metric 6d:0.03 -n 4000\n"
@@ -279,13 +281,13 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     ("smoothing", po::value<std::string>(&smoothing)->default_value(smoothing),
      "guarded metric smoothing steps after the flips (higher G and angles, slightly less even areas)")
     ("no-post-pass", "skip the metric edge flips and smoothing after the dual")
-    ("sharp-angle", po::value<double>(&opt.sharp_angle)->default_value(180.0, "180"),
-     "with --features: edges whose dihedral angle exceeds this many degrees are feature curves too, "
-     "for example 60 on a CAD part (180: none); an angle below 180 implies --features")
-    ("features", "borders (and the edges of --sharp-angle) are feature curves: sampled by 1D particle "
-     "systems, kept by the mesh (default: off, the paper's method, particles projected onto the surface)")
-    ("no-features", "the paper's method even with --sharp-angle, whose edges then only measure the "
-     "report's conformity (to compare with a run with features)")
+    ("sharp-angle", po::value<double>(&opt.sharp_angle)->default_value(60.0, "60"),
+     "edges whose dihedral angle exceeds this many degrees are feature curves besides the borders "
+     "(180: borders only)")
+    ("features", "borders and the edges of --sharp-angle are feature curves: sampled by 1D particle "
+     "systems, kept by the mesh (the default)")
+    ("no-features", "the paper's method: particles projected onto the surface, borders and creases not "
+     "kept; the edges of --sharp-angle then only measure the report's conformity (to compare)")
     ("strict-features", "with features: fail (exit 4) when the mesh cannot keep them, instead of "
      "remeshing without them (with a warning, and the reason in the report's features.dropped)");
   po::options_description hidden;
@@ -362,7 +364,7 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
         throw Usage_error("--view sets the direction of the --svg picture: give --svg FILE too");
     }
     opt.post_pass = vm.count("no-post-pass") == 0;
-    opt.features = vm.count("features") > 0 || opt.sharp_angle < 180.0;
+    opt.features = true;
     if(vm.count("no-features"))
     {
       if(vm.count("features")) throw Usage_error("--features and --no-features exclude each other");
@@ -370,7 +372,7 @@ inline int parse_command_line(int argc, char** argv, Options& opt)
     }
     opt.strict_features = vm.count("strict-features") > 0;
     if(opt.strict_features && !opt.features)
-      throw Usage_error("--strict-features needs features (--features or --sharp-angle below 180)");
+      throw Usage_error("--strict-features needs features: drop --no-features");
     if(!(opt.sharp_angle > 0.0 && opt.sharp_angle <= 180.0))
       throw Usage_error("--sharp-angle must be a number of degrees in (0, 180]");
     if(!(opt.kernel_width_factor > 0.0) || !std::isfinite(opt.kernel_width_factor))
