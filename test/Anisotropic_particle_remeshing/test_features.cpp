@@ -495,3 +495,73 @@ TEST(Features, AcuteCornerSectorsAreFound)
   const APR::Acute_corners s = APR::compute_acute_corners(tri, out, stretched, 60.0, 40.0);
   EXPECT_NEAR(s.min_sector_angle_deg, 2.0 * std::atan(std::tan(half) / 2.0) * 180.0 / pi, 1e-6);
 }
+
+TEST(Features, SmallIslandsOfSharpEdgesArePruned)
+{
+  // a unit sphere (level-3 icosphere, 642 vertices) with one of its 5-valent vertices
+  // pushed out by 30 %: a spike whose 5 faces are bounded by sharp edges only (5 spokes of
+  // 0.339 and 5 base edges of 0.162, dihedral angles 62 to 67 degrees)
+  Mesh sphere;
+  APR::make_ellipsoid(sphere, 1.0, 1.0, 1.0, 3);
+  ASSERT_EQ(num_vertices(sphere), 642u);
+  Mesh::Vertex_index apex;
+  for(auto v : vertices(sphere))
+    if(degree(v, sphere) == 5) { apex = v; break; }
+  ASSERT_NE(apex, Mesh::null_vertex());
+  sphere.point(apex) = CGAL::ORIGIN + 1.3 * (sphere.point(apex) - CGAL::ORIGIN);
+  std::vector<char> sharp(num_edges(sphere), 0), kept(num_edges(sphere), 0), constrained(num_vertices(sphere), 0);
+  PMP::detect_sharp_edges(sphere, 60.0, boost::make_iterator_property_map(sharp.begin(), get(boost::edge_index, sphere)));
+  ASSERT_EQ(std::count(sharp.begin(), sharp.end(), 1), 10);
+  auto length = [&](Mesh::Halfedge_index g) {
+    return std::sqrt(CGAL::squared_distance(sphere.point(source(g, sphere)), sphere.point(target(g, sphere)))); };
+  auto area = [&](Mesh::Face_index f) {
+    const Mesh::Halfedge_index h = halfedge(f, sphere);
+    return std::sqrt(CGAL::squared_area(sphere.point(source(h, sphere)), sphere.point(target(h, sphere)),
+                                        sphere.point(target(next(h, sphere), sphere)))); };
+  double face = 0.0;   // the area of a face of the spike
+  for(auto f : faces_around_target(halfedge(apex, sphere), sphere)) face = std::max(face, area(f));
+  const auto eimap = get(boost::edge_index, sphere);
+  // every chain is one edge between vertices of feature degree 3 or 5: no spur, no loop
+  std::vector<char> s = sharp;
+  APR::internal::prune_short_sharp_chains(sphere, eimap, get(boost::vertex_index, sphere), kept, constrained, 1.0,
+                                          length, s);
+  EXPECT_EQ(s, sharp);
+  // islands of one face (area 0.027, perimeter 0.84): with L = 0.45 (h = 0.225, a cell of
+  // sqrt(3) / 2 h^2 = 0.044, 2 L = 0.9) each face of the spike is one; with L = 0.4 (a cell
+  // of 0.035, but 2 L = 0.8) none is.  The big patch (the rest of the sphere, bounded by the
+  // 5 base edges, perimeter 0.81 < 0.9) is no island: its area is not small
+  const double L_above = 0.45, L_below = 0.4;
+  EXPECT_FALSE(APR::internal::prune_small_sharp_islands(sphere, eimap, kept, L_below, length, area, s));
+  EXPECT_EQ(s, sharp);
+  EXPECT_TRUE(APR::internal::prune_small_sharp_islands(sphere, eimap, kept, L_above, length, area, s));
+  EXPECT_EQ(std::count(s.begin(), s.end(), 1), 0);
+  // a constrained (kept) spoke: its two faces are no islands, the three others join the
+  // patches around them; the base edges of the two faces stay (between two large patches)
+  s = sharp;
+  std::vector<char> k2 = kept;
+  for(auto e : edges(sphere))
+    if(sharp[get(eimap, e)] && (source(halfedge(e, sphere), sphere) == apex || target(halfedge(e, sphere), sphere) == apex))
+    { k2[get(eimap, e)] = 1; s[get(eimap, e)] = 0; break; }
+  EXPECT_TRUE(APR::internal::prune_small_sharp_islands(sphere, eimap, k2, L_above, length, area, s));
+  EXPECT_EQ(std::count(s.begin(), s.end(), 1), 2);
+  // through the remesher, whose chains must be 2 spacings long (sqrt(2 A / (sqrt(3) n)),
+  // A about 4 pi): at 100 particles (spacing 0.38, a cell 0.13) the spike's faces (0.027)
+  // go, at 2,000 (spacing 0.085, a cell 0.0063) they stay, 10 curves between 6 corners
+  const APR::Uniform_metric_field field;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> coarse(sphere, field), fine(sphere, field);
+  coarse.initialize_particles(100, APR::parameters::sharp_angle(60.0));
+  EXPECT_EQ(coarse.number_of_feature_curves(), 0u);
+  fine.initialize_particles(2000, APR::parameters::sharp_angle(60.0));
+  EXPECT_EQ(fine.number_of_feature_curves(), 10u);
+  EXPECT_EQ(fine.number_of_corners(), 6u);
+  EXPECT_GT(face, 0.02);
+  EXPECT_LT(face, 0.035);
+  // faces of no area but a perimeter above 2 L are no islands (long thin facets)
+  s = sharp;
+  EXPECT_FALSE(APR::internal::prune_small_sharp_islands(sphere, eimap, kept, 0.4, length,
+                                                        [&](Mesh::Face_index) { return 0.0; }, s));
+  // and with the perimeter small but the area above one cell, neither
+  EXPECT_FALSE(APR::internal::prune_small_sharp_islands(sphere, eimap, kept, 0.45, length,
+                                                        [&](Mesh::Face_index) { return 1.0; }, s));
+  EXPECT_EQ(s, sharp);
+}

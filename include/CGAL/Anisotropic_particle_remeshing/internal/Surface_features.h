@@ -186,6 +186,76 @@ void prune_short_sharp_chains(const Mesh& tm, EdgeIndexMap eimap, VertexIndexMap
   }
 }
 
+/// Removes from `sharp` the edges around the islands of the tessellation: patches (faces
+/// connected across non-feature edges) bounded by sharp edges only (no border, no
+/// constrained edge) whose area is below that of one particle's cell, the hexagon of
+/// spacing h = `min_length` / 2 (sqrt(3) / 2 h^2), and whose perimeter is below 4 h (the
+/// curve through 4 particles).  Such a patch can hold no particle of its own, and its curves
+/// only make slivers; on organic meshes they are single triangles or small fans whose edges
+/// are all sharp: spikes and fins of the tessellation (bull of CGAL's data set at 60
+/// degrees: 38 of its 39 patches).  A long thin facet (pinion's, under the curvature metric:
+/// below one cell in area, but long) keeps its creases.  The island joins the patches around
+/// it.  `length(h)` measures halfedge `h` and `area(f)` face `f`, in the same metric.
+/// Returns whether an edge was removed.
+template <class Mesh, class EdgeIndexMap, class HalfedgeLength, class FaceArea>
+bool prune_small_sharp_islands(const Mesh& tm, EdgeIndexMap eimap, const std::vector<char>& kept, double min_length,
+                               const HalfedgeLength& length, const FaceArea& area, std::vector<char>& sharp)
+{
+  if(!(min_length > 0.0)) return false;
+  const double cell_area = 0.5 * std::sqrt(3.0) * CGAL::square(0.5 * min_length);
+  const auto fimap = CGAL::get_initialized_face_index_map(tm);
+  const std::size_t nf = num_faces(tm);
+  // the patches: union-find over the faces across the edges that are not features
+  std::vector<std::size_t> parent(nf);
+  for(std::size_t f = 0; f < nf; ++f) parent[f] = f;
+  auto find = [&](std::size_t f) {
+    while(parent[f] != f) { parent[f] = parent[parent[f]]; f = parent[f]; }
+    return f;
+  };
+  for(auto e : edges(tm))
+  {
+    const std::size_t ei = get(eimap, e);
+    if(sharp[ei] || kept[ei] || CGAL::is_border(e, tm)) continue;
+    const auto h = halfedge(e, tm);
+    const std::size_t a = find(get(fimap, face(h, tm))), b = find(get(fimap, face(opposite(h, tm), tm)));
+    if(a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+  // the area and perimeter of each patch, the area infinite if a border or a constrained
+  // edge bounds it
+  std::vector<double> patch_area(nf, 0.0), perimeter(nf, 0.0);
+  for(auto f : faces(tm))
+    patch_area[find(get(fimap, f))] += area(f);
+  for(auto e : edges(tm))
+  {
+    const std::size_t ei = get(eimap, e);
+    const bool border_or_kept = kept[ei] || CGAL::is_border(e, tm);
+    if(!(border_or_kept || sharp[ei])) continue;
+    for(auto h : {halfedge(e, tm), opposite(halfedge(e, tm), tm)})
+    {
+      if(CGAL::is_border(h, tm)) continue;
+      const std::size_t p = find(get(fimap, face(h, tm)));
+      if(border_or_kept) patch_area[p] = std::numeric_limits<double>::infinity();
+      else perimeter[p] += length(h);
+    }
+  }
+  auto is_island = [&](std::size_t p) { return patch_area[p] < cell_area && perimeter[p] < 2.0 * min_length; };
+  bool changed = false;
+  for(auto e : edges(tm))
+  {
+    const std::size_t ei = get(eimap, e);
+    if(!sharp[ei] || kept[ei]) continue;
+    const auto h = halfedge(e, tm);
+    for(auto g : {h, opposite(h, tm)})
+      if(is_island(find(get(fimap, face(g, tm)))))
+      {
+        sharp[ei] = 0;
+        changed = true;
+        break;
+      }
+  }
+  return changed;
+}
+
 /// The edges of `tm` that are features: borders, constrained edges, sharp edges; with
 /// `ecm` and `vcm` the user's maps (`Static_boolean_property_map` false when absent).
 /// Fills `features` (curves, anchors, patches, adjacency), metric lengths excepted.
@@ -222,19 +292,31 @@ void detect_features(const SurfaceTraits& surface, const Feature_settings& setti
   for(auto v : vertices(tm))
     if(get(vcm, v)) { constrained_vertex[get(vimap, v)] = 1; any = true; }
   const auto fimap = [&](typename GT::face_descriptor f) { return int(surface.face_index(f)); };
-  prune_short_sharp_chains(tm, eimap, vimap, kept, constrained_vertex, settings.min_sharp_length,
-                           [&](halfedge_descriptor h) {
-                             if(CGAL::is_border(h, tm)) h = opposite(h, tm);
-                             const int f = fimap(face(h, tm));
-                             const auto fv = surface.face_vertices(std::size_t(f));
-                             int ka = 0, kb = 0;
-                             for(int k = 0; k < 3; ++k)
-                             {
-                               if(fv[k] == source(h, tm)) ka = k;
-                               if(fv[k] == target(h, tm)) kb = k;
-                             }
-                             return length(f, ka, kb);
-                           }, sharp);
+  const auto halfedge_length = [&](halfedge_descriptor h) {
+    if(CGAL::is_border(h, tm)) h = opposite(h, tm);
+    const int f = fimap(face(h, tm));
+    const auto fv = surface.face_vertices(std::size_t(f));
+    int ka = 0, kb = 0;
+    for(int k = 0; k < 3; ++k)
+    {
+      if(fv[k] == source(h, tm)) ka = k;
+      if(fv[k] == target(h, tm)) kb = k;
+    }
+    return length(f, ka, kb);
+  };
+  // the area of a face from the lengths of its edges (Heron), in the same metric
+  const auto face_area = [&](typename GT::face_descriptor fd) {
+    const int f = fimap(fd);
+    const double a = length(f, 0, 1), b = length(f, 1, 2), c = length(f, 2, 0);
+    const double q = (a + b + c) * (-a + b + c) * (a - b + c) * (a + b - c);
+    return q > 0.0 ? 0.25 * std::sqrt(q) : 0.0;
+  };
+  // short spurs and loops, then the islands they leave, until nothing changes (an island
+  // removed may leave spurs, and a spur removed may open an island)
+  do
+    prune_short_sharp_chains(tm, eimap, vimap, kept, constrained_vertex, settings.min_sharp_length, halfedge_length,
+                             sharp);
+  while(prune_small_sharp_islands(tm, eimap, kept, settings.min_sharp_length, halfedge_length, face_area, sharp));
   std::vector<char> is_feature(ne, 0);
   for(edge_descriptor e : edges(tm))
   {
