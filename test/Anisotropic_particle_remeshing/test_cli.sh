@@ -1011,16 +1011,17 @@ else
   skip "determinism on elephant.off (CGAL's data set $data_tarball is missing: scripts/setup.sh installs libcgal-demo)"
 fi
 
-# Features the mesh cannot keep: cylinder_locally_refined.off of CGAL's data set at 500
-# vertices with sharp edges above 60 degrees, where the topology repair near the features
-# does not succeed today (a region touches itself at the rim, where the surface comes back
-# 3e-21 away; part.off, the case before, is repaired since its folded triangles move their
-# surface particles).  --strict-features fails then (exit 4, nothing written), and without it the
-# program remeshes without the features: exit 0, one warning naming the failure, and the
-# report says why (features.dropped, features.enabled false).  If the run with features
-# succeeds (the repair improved), both runs must agree and nothing is dropped.
-if [ -r "$data_tarball" ] && tar xzf "$data_tarball" --strip-components=2 data/meshes/cylinder_locally_refined.off 2> /dev/null; then
-  P=(cylinder_locally_refined.off -n 500 --metric curvature --iterations 20 --sharp-angle 60)
+# Features the mesh cannot keep: ALSTOM_TEST4.off of CGAL's data set at 1,000 vertices
+# with sharp edges above 60 degrees (the default), where the topology repair near the
+# features does not succeed today (a region meets the border in two arcs; the input
+# self-intersects; cylinder_locally_refined.off, the case before, keeps its features since
+# the islands of sharp edges are left out, and part.off before it since folded triangles
+# move their surface particles).  --strict-features fails then (exit 4, nothing written),
+# and without it the program remeshes without the features: exit 0, one warning naming the
+# failure, and the report says why (features.dropped, features.enabled false).  If the run
+# with features succeeds (the repair improved), both runs must agree and nothing is dropped.
+if [ -r "$data_tarball" ] && tar xzf "$data_tarball" --strip-components=2 data/meshes/ALSTOM_TEST4.off 2> /dev/null; then
+  P=(ALSTOM_TEST4.off -n 1000 --metric curvature --iterations 20 --sharp-angle 60)
   before="$(listing)"
   remesh "${P[@]}" --strict-features -o strict.off --report strict.json --quiet 2> strict.err
   strict_rc=$?
@@ -1038,7 +1039,7 @@ assert F['enabled'] is False and F['curves'] == 0 and F['curve_particles'] == 0,
 assert F['dropped'].startswith("the restricted Voronoi dual is not a valid mesh"), F
 assert r['parameters']['features'] is True and r['extraction']['valid'] is True, r['parameters']
 assert F['conformity']['max_feature_distance_percent'] > 0.0, F   # measured against --sharp-angle
-assert r['output']['vertices'] >= 500 and r['quality']['theta_min_deg'] > 0.0, r['output']
+assert r["output"]["vertices"] >= 1000 and r['quality']['theta_min_deg'] > 0.0, r['output']
 EOF2
     else
       check "--strict-features: exit 0 or 4, got $strict_rc" [ "$strict_rc" -eq 0 ]
@@ -1054,7 +1055,7 @@ EOF2
   check "features dropped: no file left behind" [ "$(listing)" = "$before" ]
   fails 2 "--strict-features needs features" square.off --no-features --strict-features "${O[@]}"
 else
-  skip "features dropped on cylinder_locally_refined.off (CGAL's data set $data_tarball is missing)"
+  skip "features dropped on ALSTOM_TEST4.off (CGAL's data set $data_tarball is missing)"
 fi
 for k in 0 3 40; do
   remesh cylinder.off -n 200 --iterations $k -o it$k.off --report it$k.json --quiet || bad "--iterations $k failed"
