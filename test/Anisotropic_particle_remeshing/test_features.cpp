@@ -526,11 +526,11 @@ TEST(Features, SmallIslandsOfSharpEdgesArePruned)
   APR::internal::prune_short_sharp_chains(sphere, eimap, get(boost::vertex_index, sphere), kept, constrained, 1.0,
                                           length, s);
   EXPECT_EQ(s, sharp);
-  // islands of one face (area 0.027, perimeter 0.84): with L = 0.45 (h = 0.225, a cell of
-  // sqrt(3) / 2 h^2 = 0.044, 2 L = 0.9) each face of the spike is one; with L = 0.4 (a cell
-  // of 0.035, but 2 L = 0.8) none is.  The big patch (the rest of the sphere, bounded by the
-  // 5 base edges, perimeter 0.81 < 0.9) is no island: its area is not small
-  const double L_above = 0.45, L_below = 0.4;
+  // islands of one face (area 0.027, perimeter 0.84): with L = 0.55 (h = 0.275, half a cell
+  // of sqrt(3) / 2 h^2 is 0.033, 2 L = 1.1) each face of the spike is one; with L = 0.4 (half
+  // a cell 0.017, 2 L = 0.8) none is.  The big patch (the rest of the sphere, bounded by the
+  // 5 base edges, perimeter 0.81 < 1.1) is no island: its area is not small
+  const double L_above = 0.55, L_below = 0.4;
   EXPECT_FALSE(APR::internal::prune_small_sharp_islands(sphere, eimap, kept, L_below, length, area, s));
   EXPECT_EQ(s, sharp);
   EXPECT_TRUE(APR::internal::prune_small_sharp_islands(sphere, eimap, kept, L_above, length, area, s));
@@ -545,8 +545,9 @@ TEST(Features, SmallIslandsOfSharpEdgesArePruned)
   EXPECT_TRUE(APR::internal::prune_small_sharp_islands(sphere, eimap, k2, L_above, length, area, s));
   EXPECT_EQ(std::count(s.begin(), s.end(), 1), 2);
   // through the remesher, whose chains must be 2 spacings long (sqrt(2 A / (sqrt(3) n)),
-  // A about 4 pi): at 100 particles (spacing 0.38, a cell 0.13) the spike's faces (0.027)
-  // go, at 2,000 (spacing 0.085, a cell 0.0063) they stay, 10 curves between 6 corners
+  // A about 4 pi): at 100 particles (spacing 0.38, half a cell 0.063) the spike's faces
+  // (0.027) go, at 2,000 (spacing 0.085, half a cell 0.0031) they stay, 10 curves between 6
+  // corners
   const APR::Uniform_metric_field field;
   CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> coarse(sphere, field), fine(sphere, field);
   coarse.initialize_particles(100, APR::parameters::sharp_angle(60.0));
@@ -561,7 +562,7 @@ TEST(Features, SmallIslandsOfSharpEdgesArePruned)
   EXPECT_FALSE(APR::internal::prune_small_sharp_islands(sphere, eimap, kept, 0.4, length,
                                                         [&](Mesh::Face_index) { return 0.0; }, s));
   // and with the perimeter small but the area above one cell, neither
-  EXPECT_FALSE(APR::internal::prune_small_sharp_islands(sphere, eimap, kept, 0.45, length,
+  EXPECT_FALSE(APR::internal::prune_small_sharp_islands(sphere, eimap, kept, L_above, length,
                                                         [&](Mesh::Face_index) { return 1.0; }, s));
   EXPECT_EQ(s, sharp);
 }

@@ -140,6 +140,22 @@ Feature_conformity feature_conformity(const TriangleMesh& input, const Surface_f
   return r;
 }
 
+/// the features of `input` as the remesher defines them (borders, edges of a dihedral angle
+/// above `sharp_angle`, their corners), every sharp chain kept (no length to prune with)
+template <typename TriangleMesh>
+Surface_features every_sharp_feature(const TriangleMesh& input, double sharp_angle)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  Feature_settings settings;
+  settings.sharp_angle = sharp_angle;
+  Surface_features F;
+  detect_features(Triangle_mesh_surface_traits<TriangleMesh>(input), settings,
+                  CGAL::Static_boolean_property_map<edge_descriptor, false>(),
+                  CGAL::Static_boolean_property_map<vertex_descriptor, false>(), F);
+  return F;
+}
+
 /// the angle at `c` between `a - c` and `b - c` in the metric `M` (the identity when it
 /// is null), in degrees
 inline double metric_angle_deg(const Vector3& c, const Vector3& a, const Vector3& b, const Matrix3& M)
@@ -281,15 +297,8 @@ template <typename TriangleMesh, typename TensorVector>
 Acute_corners compute_acute_corners(const TriangleMesh& input, const TriangleMesh& output, const TensorVector& metrics,
                                     double sharp_angle = 60.0, double max_angle_deg = 40.0)
 {
-  typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  internal::Feature_settings settings;
-  settings.sharp_angle = sharp_angle;
-  internal::Surface_features F;
-  internal::detect_features(Triangle_mesh_surface_traits<TriangleMesh>(input), settings,
-                            CGAL::Static_boolean_property_map<edge_descriptor, false>(),
-                            CGAL::Static_boolean_property_map<vertex_descriptor, false>(), F);
-  return internal::acute_corners(input, F, output, metrics, max_angle_deg);
+  return internal::acute_corners(input, internal::every_sharp_feature(input, sharp_angle), output, metrics,
+                                 max_angle_deg);
 }
 
 /// \ingroup PkgAnisotropicParticleRemeshingRef
@@ -308,15 +317,7 @@ template <typename TriangleMesh>
 Feature_conformity compute_feature_conformity(const TriangleMesh& input, const TriangleMesh& output,
                                               double sharp_angle = 60.0)
 {
-  typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  internal::Feature_settings settings;
-  settings.sharp_angle = sharp_angle;
-  internal::Surface_features F;
-  internal::detect_features(Triangle_mesh_surface_traits<TriangleMesh>(input), settings,
-                            CGAL::Static_boolean_property_map<edge_descriptor, false>(),
-                            CGAL::Static_boolean_property_map<vertex_descriptor, false>(), F);
-  return internal::feature_conformity(input, F, output);
+  return internal::feature_conformity(input, internal::every_sharp_feature(input, sharp_angle), output);
 }
 
 } // namespace Anisotropic_particle_remeshing

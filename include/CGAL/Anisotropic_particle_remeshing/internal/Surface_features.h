@@ -188,13 +188,14 @@ void prune_short_sharp_chains(const Mesh& tm, EdgeIndexMap eimap, VertexIndexMap
 
 /// Removes from `sharp` the edges around the islands of the tessellation: patches (faces
 /// connected across non-feature edges) bounded by sharp edges only (no border, no
-/// constrained edge) whose area is below that of one particle's cell, the hexagon of
+/// constrained edge) whose area is below half that of one particle's cell, the hexagon of
 /// spacing h = `min_length` / 2 (sqrt(3) / 2 h^2), and whose perimeter is below 4 h (the
 /// curve through 4 particles).  Such a patch can hold no particle of its own, and its curves
 /// only make slivers; on organic meshes they are single triangles or small fans whose edges
 /// are all sharp: spikes and fins of the tessellation (bull of CGAL's data set at 60
 /// degrees: 38 of its 39 patches).  A long thin facet (pinion's, under the curvature metric:
-/// below one cell in area, but long) keeps its creases.  The island joins the patches around
+/// below one cell in area, but long) keeps its creases, and so does a cube's face at 6
+/// particles (one cell each: too few vertices for the features, which must be said).  The island joins the patches around
 /// it.  `length(h)` measures halfedge `h` and `area(f)` face `f`, in the same metric.
 /// Returns whether an edge was removed.
 template <class Mesh, class EdgeIndexMap, class HalfedgeLength, class FaceArea>
@@ -202,7 +203,7 @@ bool prune_small_sharp_islands(const Mesh& tm, EdgeIndexMap eimap, const std::ve
                                const HalfedgeLength& length, const FaceArea& area, std::vector<char>& sharp)
 {
   if(!(min_length > 0.0)) return false;
-  const double cell_area = 0.5 * std::sqrt(3.0) * CGAL::square(0.5 * min_length);
+  const double half_cell = 0.25 * std::sqrt(3.0) * CGAL::square(0.5 * min_length);
   const auto fimap = CGAL::get_initialized_face_index_map(tm);
   const std::size_t nf = num_faces(tm);
   // the patches: union-find over the faces across the edges that are not features
@@ -238,7 +239,7 @@ bool prune_small_sharp_islands(const Mesh& tm, EdgeIndexMap eimap, const std::ve
       else perimeter[p] += length(h);
     }
   }
-  auto is_island = [&](std::size_t p) { return patch_area[p] < cell_area && perimeter[p] < 2.0 * min_length; };
+  auto is_island = [&](std::size_t p) { return patch_area[p] < half_cell && perimeter[p] < 2.0 * min_length; };
   bool changed = false;
   for(auto e : edges(tm))
   {
