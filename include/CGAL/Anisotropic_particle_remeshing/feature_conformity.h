@@ -70,6 +70,11 @@ struct Acute_corners
 
 namespace internal {
 
+/// an AABB tree of the segments of a `std::vector<K::Segment_3>`, for distances to polylines
+template <typename K>
+using Segment_tree = CGAL::AABB_tree<AABB_traits_t<
+  K, AABB_segment_primitive_t<K, typename std::vector<typename K::Segment_3>::const_iterator> > >;
+
 /// the conformity of `output` to the features `F` of `input` (Surface_features.h)
 template <typename TriangleMesh, typename OutputMesh>
 Feature_conformity feature_conformity(const TriangleMesh& input, const Surface_features& F, const OutputMesh& output)
@@ -78,9 +83,7 @@ Feature_conformity feature_conformity(const TriangleMesh& input, const Surface_f
   typedef typename Traits::Geom_traits K;
   typedef typename K::Point_3 Point;
   typedef typename K::Segment_3 Segment;
-  typedef typename std::vector<Segment>::const_iterator Iterator;
-  typedef internal::AABB_segment_primitive_t<K, Iterator> Primitive;
-  typedef CGAL::AABB_tree<internal::AABB_traits_t<K, Primitive> > Tree;
+  typedef Segment_tree<K> Tree;
 
   Feature_conformity r;
   const Traits in(input);
@@ -181,9 +184,7 @@ Acute_corners acute_corners(const TriangleMesh& input, const Surface_features& F
   typedef typename Traits::Geom_traits K;
   typedef typename K::Point_3 Point;
   typedef typename K::Segment_3 Segment;
-  typedef typename std::vector<Segment>::const_iterator Iterator;
-  typedef internal::AABB_segment_primitive_t<K, Iterator> Primitive;
-  typedef CGAL::AABB_tree<internal::AABB_traits_t<K, Primitive> > Tree;
+  typedef Segment_tree<K> Tree;
   typedef boost::graph_traits<OutputMesh> OGT;
 
   Acute_corners r;
