@@ -513,6 +513,64 @@ TEST(Dual, PlanarSquareStretched)
   EXPECT_GT(gsum / num_faces(out), 0.85);
 }
 
+// Under a stretch of 50 the faces of a 16 x 64 grid of [-1, 1]^2 are needles in the metric,
+// 21 times the longest edge h allowed and a tenth of h wide: they are cut into strips
+// (Refined_surface::slice_needles()), about 2 L / h faces each where longest-edge
+// bisection alone makes 3^5 = 243; the refined surface stays a consistent, positively
+// oriented triangulation of the same square, with every site in its own triangle, and the
+// dual is valid
+TEST(Dual, NeedleFacesAreCutIntoStrips)
+{
+  const double S = 50.0;
+  const Mesh in = make_param_grid(16, 64, false, false, [](double u, double v) { return Point(2 * u - 1, 2 * v - 1, 0); });
+  const Traits traits(in);
+  const APR::Uniform_metric_field metric(APR::internal::lift_planar_tensor(S * S, 0.0, 1.0));
+  Sites s = project_sites(traits, stretched_lattice(S, 0.5, [](double x, double y) {
+    return std::abs(x) < 0.99 && std::abs(y) < 0.99; }));
+  APR::internal::Labelled_refinement<Traits, APR::Uniform_metric_field, CGAL::Sequential_tag> lr(traits, metric);
+  std::string failure;
+  ASSERT_TRUE(lr.build(failure)) << failure;
+  lr.set_sites(s.points, s.locations);
+  const double cell = lr.metric_area() / double(s.points.size()), h = 0.6 * std::sqrt(cell);
+  ASSERT_TRUE(lr.refine_to(cell / 20, h, 10000000));
+  const std::size_t nt = lr.number_of_triangles(), per_face = nt / num_faces(in);
+  std::cout << "[dual] needles S=50: " << s.points.size() << " sites, " << nt << " refined faces, " << per_face
+            << " per input face (edge of " << 2.0 / 16 * S / h << " h)" << std::endl;
+  EXPECT_LE(nt, num_faces(in) * std::size_t(2 * std::ceil(2.0 / 16 * S / h) + 8));
+  double area = 0.0;
+  for(std::size_t t = 0; t < nt; ++t)
+  {
+    const auto& v = lr.triangle(int(t));
+    const Vector3 n = (lr.vertex(v[1]) - lr.vertex(v[0])).cross(lr.vertex(v[2]) - lr.vertex(v[0]));
+    EXPECT_GT(n.z(), 0.0) << "triangle " << t;
+    area += 0.5 * n.z();
+    for(int k = 0; k < 3; ++k)
+    {
+      const int nb = lr.neighbor(int(t), k);
+      if(nb < 0) continue;
+      ASSERT_EQ(lr.neighbor(nb / 3, nb % 3), int(3 * t + k));
+      const auto& w = lr.triangle(nb / 3);   // the same edge, the other way
+      EXPECT_EQ(w[nb % 3], v[(k + 1) % 3]);
+      EXPECT_EQ(w[(nb % 3 + 1) % 3], v[k]);
+    }
+  }
+  EXPECT_NEAR(area, 4.0, 1e-9);
+  for(std::size_t i = 0; i < lr.number_of_sites(); ++i)
+  {
+    const auto& v = lr.triangle(lr.site_face(int(i)));
+    const Vector3 p = lr.site(int(i));
+    for(int k = 0; k < 3; ++k)
+      EXPECT_GE((lr.vertex(v[(k + 1) % 3]) - lr.vertex(v[k])).cross(p - lr.vertex(v[k])).z(), -1e-12) << "site " << i;
+  }
+  Mesh out;
+  const std::size_t n = s.points.size();
+  const auto st = run_dual(traits, metric, s, out);
+  report("needles S=50", st, s.points.size());
+  ASSERT_TRUE(st.valid) << st.failure;
+  expect_valid_dual(in, traits, out, s.points.size());
+  EXPECT_EQ(s.points.size(), n + st.inserted_particles);
+}
+
 TEST(Dual, PlanarAnnulusStretched)
 {
   const double S = 4.0;

@@ -425,9 +425,11 @@ public:
 
   /// bisects (longest-edge propagation path, Rivara) every triangle whose metric area
   /// exceeds `max_area` or whose longest metric edge exceeds `max_edge`; returns false if
-  /// `max_triangles` would be exceeded
+  /// `max_triangles` would be exceeded.  Called on the unrefined copy, it first cuts the
+  /// input faces that are needles in the metric into strips (`slice_needles()`)
   bool refine_to(double max_area, double max_edge, std::size_t max_triangles)
   {
+    if(!m_split_done && !slice_needles(max_edge, max_triangles)) return false;
     const double h2 = max_edge * max_edge;
     std::vector<char> big(m_tv.size());
     parallel_for_each_index<ConcurrencyTag>(m_tv.size(), [&](std::size_t t) {
@@ -749,7 +751,8 @@ protected:
   // sane refinement allows marks the refinement as degenerate and stops
   void lepp_bisect(int t0)
   {
-    std::vector<int> stack(1, t0);
+    std::vector<int>& stack = m_lepp_stack;   // kept: one allocation, not one per bisection
+    stack.assign(1, t0);
     for(std::size_t steps = 0; !stack.empty(); ++steps)
     {
       if(steps > 100000) { m_degenerate = true; return; }
@@ -847,9 +850,275 @@ protected:
     after_split(t, t2);
   }
 
+  // ---------------------------------------------------------- needle slicing
+  // Longest-edge bisection of a needle (two long edges of length L, a short one) makes
+  // three needles of length L / 2, so cutting it down to edges of length h takes
+  // 3^ceil(log2(L / h)) ~ (L / h)^1.585 triangles (81 per input face for the unit square as
+  // a 160 x 160 grid under diag(1000^2, 1), L = 14.7 h), where a strip of rungs across it
+  // takes 2 ceil(L / h) - 1 (29).  An input face is a needle here when its shortest metric
+  // edge is at most h and the two others exceed `needle_ratio` h (4: bisection would make
+  // 27 triangles or more, the strip at most 15; with 3, needles of 3 to 4 h on CAD meshes
+  // were cut for no gain and the corpus figures moved, blade 4,000 isotropic theta_min
+  // 8.9 -> 6.3): these two edges are cut into ceil(length / h) equal pieces (the same from
+  // both sides: the edge length is symmetric), and every face with cut edges is
+  // triangulated again inside itself (new points on its edges or at its centroid: the
+  // geometry does not change): two cut edges, a strip of rungs from their common vertex,
+  // each rung step taken on the side whose next point is the nearer in arc fraction; one
+  // cut edge, a fan from the opposite vertex; three, a fan from the centroid.  The
+  // longest-edge bisection then goes on from there.  Sequential: the same for any number
+  // of threads.
+  static constexpr double needle_ratio = 4.0;
+
+  // room for `n` triangles (and about half as many vertices) in every per-triangle array
+  void reserve_triangles(std::size_t n)
+  {
+    m_tv.reserve(n); m_tn.reserve(n); m_parent.reserve(n);
+    if(m_fs != nullptr) m_te.reserve(n);
+    if(!m_fixed.empty()) m_fixed.reserve(n);
+    if(!m_face_site.empty()) m_face_site.reserve(n);
+    const std::size_t nv = m_points.size() + (n - std::min(n, m_tv.size())) / 2 + 16;
+    m_points.reserve(nv);
+    if constexpr(with_embedding) m_vphi.reserve(nv); else m_vmetric.reserve(nv);
+    if(m_fs != nullptr) { m_vcurve.reserve(nv); m_vanchor.reserve(nv); m_vs.reserve(nv); }
+  }
+
+  // the point of edge (a, b) at fraction `lambda` from a, as a new vertex (on curve
+  // `curve`, or -1)
+  int new_vertex_at(int a, int b, double lambda, int parent_face, int curve)
+  {
+    const Vector3 p = (1.0 - lambda) * m_points[a] + lambda * m_points[b];
+    m_points.push_back(p);
+    if(m_fs != nullptr)
+    {
+      m_vcurve.push_back(curve);
+      m_vanchor.push_back(-1);
+      m_vs.push_back(curve >= 0 ? (1.0 - lambda) * arc_length(curve, a, b) + lambda * arc_length(curve, b, a) : 0.0);
+    }
+    if constexpr(with_embedding) m_vphi.push_back(m_metric.embedding(locate(p, parent_face), to_point(p)));
+    else m_vmetric.push_back(Matrix3(m_metric(locate(p, parent_face), to_point(p))));
+    return int(m_points.size()) - 1;
+  }
+
+  bool slice_needles(double max_edge, std::size_t max_triangles)
+  {
+    const int nf = int(m_tv.size());
+    const double h = max_edge;
+    if(!(h > 0.0) || !std::isfinite(h)) return true;
+    // pieces of each face edge (packed 3 t + k); 1: not cut
+    std::vector<int> pieces(3 * std::size_t(nf), 1);
+    bool any = false;
+    for(int t = 0; t < nf; ++t)
+    {
+      const Triple& v = m_tv[t];
+      double l[3];
+      for(int k = 0; k < 3; ++k) l[k] = std::sqrt(edge_length2(v[k], v[(k + 1) % 3]));
+      int ks = 0;
+      for(int k = 1; k < 3; ++k) if(l[k] < l[ks]) ks = k;
+      const double lo = std::min(l[(ks + 1) % 3], l[(ks + 2) % 3]);
+      if(!(l[ks] <= h) || !(lo > needle_ratio * h)) continue;
+      for(int k = 0; k < 3; ++k)
+      {
+        if(k == ks) continue;
+        const double n = std::ceil(l[k] / h);
+        if(!(n < double(max_triangles))) return false;
+        const int c = 3 * t + k, nb = m_tn[t][k];
+        pieces[c] = std::max(pieces[c], int(n));
+        if(nb >= 0) pieces[nb] = std::max(pieces[nb], int(n));
+        any = true;
+      }
+    }
+    if(!any) return true;
+    // the faces to triangulate again, and how many triangles they make
+    std::size_t total = std::size_t(nf);
+    std::vector<char> cut(nf, 0);
+    for(int t = 0; t < nf; ++t)
+    {
+      int c = 0, sum = 0;
+      for(int k = 0; k < 3; ++k) { if(pieces[3 * t + k] > 1) ++c; sum += pieces[3 * t + k]; }
+      if(c == 0) continue;
+      cut[t] = 1;
+      total += std::size_t(c == 1 ? sum - 2 - 1 : (c == 2 ? sum - 1 - 2 : sum - 1));
+      if(total > max_triangles) return false;
+    }
+    m_split_done = true;
+    reserve_triangles(total);
+    const std::vector<Triple> tn0(m_tn.begin(), m_tn.end());   // the input's adjacency
+    // the vertices along each cut edge, from its smaller vertex index to its larger one,
+    // made once (by the first face that has it)
+    std::vector<int> chain_at(3 * std::size_t(nf), -1), chain;
+    for(int t = 0; t < nf; ++t)
+      for(int k = 0; k < 3; ++k)
+      {
+        const int c = 3 * t + k, n = pieces[c];
+        if(n <= 1) continue;
+        const int nb = tn0[t][k];
+        if(nb >= 0 && chain_at[nb] >= 0) { chain_at[c] = chain_at[nb]; continue; }
+        int a = m_tv[t][k], b = m_tv[t][(k + 1) % 3];
+        if(a > b) std::swap(a, b);
+        const int curve = m_fs != nullptr ? m_te[t][k] : -1;
+        chain_at[c] = int(chain.size());
+        chain.push_back(a);
+        for(int j = 1; j < n; ++j) chain.push_back(new_vertex_at(a, b, double(j) / double(n), t, curve));
+        chain.push_back(b);
+      }
+    // the j-th vertex of edge k of t, from its corner k
+    auto along = [&](int t, int k, int j) {
+      const int c = 3 * t + k, n = pieces[c];
+      if(n <= 1) return j == 0 ? m_tv[t][k] : m_tv[t][(k + 1) % 3];
+      const int a = m_tv[t][k], b = m_tv[t][(k + 1) % 3];
+      return a < b ? chain[std::size_t(chain_at[c] + j)] : chain[std::size_t(chain_at[c] + n - j)];
+    };
+    // per face edge: the packed corners of the new triangles along it, from its corner k
+    std::vector<int> seg_at(3 * std::size_t(nf), -1), seg;
+    struct Local_edge { int a, b, corner; };
+    std::vector<Triple> tris, tags;
+    std::vector<int> index;
+    std::vector<Local_edge> inner;
+    for(int t = 0; t < nf; ++t)
+    {
+      if(!cut[t]) continue;
+      const Triple v = m_tv[t];
+      const Triple te = m_fs != nullptr ? m_te[t] : Triple{{-1, -1, -1}};
+      int n[3], c = 0, uncut = -1, lone = -1;
+      for(int k = 0; k < 3; ++k)
+      {
+        n[k] = pieces[3 * t + k];
+        if(n[k] > 1) { ++c; lone = k; } else uncut = k;
+      }
+      // the new triangles, and for each of their edges the piece (edge k of t, piece j,
+      // packed n_max k + j) it is, or -1 inside t
+      tris.clear();
+      tags.clear();
+      const int nm = std::max({n[0], n[1], n[2]});
+      auto piece = [&](int k, int j) { return nm * k + j; };
+      if(c == 1)   // a fan from the opposite vertex
+        for(int j = 0; j < n[lone]; ++j)
+        {
+          tris.push_back(Triple{{along(t, lone, j), along(t, lone, j + 1), v[(lone + 2) % 3]}});
+          tags.push_back(Triple{{piece(lone, j), j + 1 == n[lone] ? piece((lone + 1) % 3, 0) : -1,
+                                 j == 0 ? piece((lone + 2) % 3, 0) : -1}});
+        }
+      else if(c == 2)   // a strip from the vertex opposite the uncut edge
+      {
+        const int ka = (uncut + 2) % 3, kb = (uncut + 1) % 3, na = n[ka], nb = n[kb];
+        auto A = [&](int i) { return along(t, ka, i); };
+        auto B = [&](int j) { return along(t, kb, nb - j); };
+        tris.push_back(Triple{{A(0), A(1), B(1)}});
+        tags.push_back(Triple{{piece(ka, 0), -1, piece(kb, nb - 1)}});
+        for(int i = 1, j = 1; i < na || j < nb; )
+        {
+          if(j == nb || (i < na && double(i + 1) * nb <= double(j + 1) * na))
+          {
+            tris.push_back(Triple{{A(i), A(i + 1), B(j)}});
+            tags.push_back(Triple{{piece(ka, i), i + 1 == na && j == nb ? piece(uncut, 0) : -1, -1}});
+            ++i;
+          }
+          else
+          {
+            tris.push_back(Triple{{A(i), B(j + 1), B(j)}});
+            tags.push_back(Triple{{i == na && j + 1 == nb ? piece(uncut, 0) : -1, piece(kb, nb - j - 1), -1}});
+            ++j;
+          }
+        }
+      }
+      else   // a fan from the centroid
+      {
+        const Vector3 g = (m_points[v[0]] + m_points[v[1]] + m_points[v[2]]) / 3.0;
+        m_points.push_back(g);
+        if(m_fs != nullptr) { m_vcurve.push_back(-1); m_vanchor.push_back(-1); m_vs.push_back(0.0); }
+        typename Location::second_type third = {{1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0}};
+        const Location loc(m_surface.face(std::size_t(t)), third);
+        if constexpr(with_embedding) m_vphi.push_back(m_metric.embedding(loc, to_point(g)));
+        else m_vmetric.push_back(Matrix3(m_metric(loc, to_point(g))));
+        const int gi = int(m_points.size()) - 1;
+        for(int k = 0; k < 3; ++k)
+          for(int j = 0; j < n[k]; ++j)
+          {
+            tris.push_back(Triple{{along(t, k, j), along(t, k, j + 1), gi}});
+            tags.push_back(Triple{{piece(k, j), -1, -1}});
+          }
+      }
+      // the sites of t, taken off it
+      std::vector<int> sites;
+      for(int s = m_face_site.empty() ? -1 : m_face_site[t]; s >= 0; s = m_site_next[s]) sites.push_back(s);
+      if(!m_face_site.empty()) m_face_site[t] = -1;
+      index.assign(tris.size(), t);
+      for(std::size_t i = 1; i < tris.size(); ++i) index[i] = new_triangle(t);
+      for(int k = 0; k < 3; ++k) { seg_at[3 * t + k] = int(seg.size()); seg.resize(seg.size() + std::size_t(n[k]), -1); }
+      inner.clear();
+      for(std::size_t i = 0; i < tris.size(); ++i)
+      {
+        const int x = index[i];
+        m_tv[x] = tris[i];
+        if(m_fs != nullptr) m_te[x] = Triple{{-1, -1, -1}};
+        for(int e = 0; e < 3; ++e)
+        {
+          const int a = tris[i][e], b = tris[i][(e + 1) % 3], g = tags[i][e];
+          if(g < 0) { inner.push_back(Local_edge{std::min(a, b), std::max(a, b), 3 * x + e}); continue; }
+          const int k = g / nm, j = g % nm;
+          CGAL_assertion(along(t, k, j) == a && along(t, k, j + 1) == b);
+          seg[std::size_t(seg_at[3 * t + k] + j)] = 3 * x + e;
+          if(m_fs != nullptr) m_te[x][e] = te[k];
+        }
+      }
+      std::sort(inner.begin(), inner.end(), [](const Local_edge& p, const Local_edge& q) {
+        return p.a < q.a || (p.a == q.a && (p.b < q.b || (p.b == q.b && p.corner < q.corner))); });
+      for(std::size_t i = 0; i + 1 < inner.size(); i += 2)
+      {
+        CGAL_assertion(inner[i].a == inner[i + 1].a && inner[i].b == inner[i + 1].b);
+        link(inner[i].corner / 3, inner[i].corner % 3, inner[i + 1].corner);
+      }
+      if(std::size_t(t) < m_unsplit.size()) m_unsplit[t] = 0;
+      for(int x : index) m_touched.push_back(x);
+      // each site goes to the new triangle it is the most inside of
+      const Vector3& nt = face_normal(t);
+      for(int s : sites)
+      {
+        int best = index[0];
+        double bv = -std::numeric_limits<double>::infinity();
+        for(std::size_t i = 0; i < tris.size(); ++i)
+        {
+          double w = std::numeric_limits<double>::infinity();
+          for(int e = 0; e < 3; ++e)
+          {
+            const Vector3& p = m_points[tris[i][e]];
+            const Vector3& q = m_points[tris[i][(e + 1) % 3]];
+            const double len = (q - p).norm();
+            w = std::min(w, len > 0.0 ? (q - p).cross(m_site[s] - p).dot(nt) / len : -std::numeric_limits<double>::infinity());
+          }
+          if(w > bv) { bv = w; best = index[i]; }
+        }
+        push_site(s, best);
+      }
+    }
+    // the pieces of the input edges, linked across
+    for(int t = 0; t < nf; ++t)
+    {
+      if(!cut[t]) continue;
+      for(int k = 0; k < 3; ++k)
+      {
+        const int n = pieces[3 * t + k], nb = tn0[t][k];
+        for(int j = 0; j < n; ++j)
+        {
+          const int corner = seg[std::size_t(seg_at[3 * t + k] + j)];
+          CGAL_assertion(corner >= 0);
+          if(nb < 0) { m_tn[corner / 3][corner % 3] = -1; continue; }
+          const int u = nb / 3;
+          if(cut[u]) { if(u > t) link(corner / 3, corner % 3, seg[std::size_t(seg_at[nb] + n - 1 - j)]); }
+          else link(corner / 3, corner % 3, nb);
+        }
+      }
+    }
+    if(!m_fixed.empty())
+      for(std::size_t x = 0; x < m_tv.size(); ++x)
+        if(std::size_t(x) >= std::size_t(nf) || cut[x]) m_fixed[x] = feature_owner(int(x));
+    return true;
+  }
+
   // keeps sites, classification data and labels up to date after t was split into (t, t2)
   void after_split(int t, int t2)
   {
+    m_split_done = true;
     if(std::size_t(t) < m_unsplit.size()) m_unsplit[t] = 0;
     m_touched.push_back(t);
     m_touched.push_back(t2);
@@ -1192,6 +1461,8 @@ protected:
   std::vector<char> m_unsplit;             // input faces never split (centroid at (1/3, 1/3, 1/3))
   bool m_data_ready = false;
   bool m_degenerate = false;               // a bisection did not end (degenerate geometry)
+  bool m_split_done = false;               // a triangle was split or sliced
+  std::vector<int> m_lepp_stack;           // the path of lepp_bisect()
   std::vector<int> m_touched;
   // input topology
   std::vector<int> m_input_component;
