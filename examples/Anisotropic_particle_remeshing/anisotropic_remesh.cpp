@@ -133,6 +133,10 @@ int remesh_once(const Mesh& input, const Metric& metric, const CLI::Options& opt
                         APR::parameters::number_of_threads(opt.threads,
                           CGAL::parameters::number_of_relaxation_steps(opt.smoothing))));
   report.timing["extraction"] = seconds_since(t);
+  report.timing["extraction_refinement"] = stats.time_refinement;   // its parts
+  report.timing["extraction_labelling"] = stats.time_labelling;
+  report.timing["extraction_dual"] = stats.time_dual;
+  report.timing["extraction_post_pass"] = stats.time_post;
   report.set_extraction(stats);
   if(!stats.valid)
     throw APR::Meshing_failure("the restricted Voronoi dual is not a valid mesh of the input's topology: "
@@ -195,7 +199,8 @@ int remesh(const Mesh& input, const Metric& metric, const CLI::Options& opt, CLI
     report.theta_min_away_from_acute_corners = -1.0;
     const std::map<std::string, double> first = report.timing;
     const int code = remesh_once(input, metric, plain, report, progress);
-    for(const char* k : {"initialization", "optimization", "extraction"})   // both runs count
+    for(const char* k : {"initialization", "optimization", "extraction", "extraction_refinement",
+                         "extraction_labelling", "extraction_dual", "extraction_post_pass"})   // both runs count
       if(first.count(k)) report.timing[k] += first.at(k);
     return code;
   }

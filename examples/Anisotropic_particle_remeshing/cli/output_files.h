@@ -230,6 +230,9 @@ struct Report
     j["timing"] = nlohmann::json::object();
     for(const char* k : {"load", "metric", "initialization", "optimization", "extraction", "measures", "total"})
       j["timing"][k] = timing.count(k) ? timing.at(k) : 0.0;
+    // the parts of the extraction (Extraction_statistics::time_*), when it ran
+    for(const char* k : {"extraction_refinement", "extraction_labelling", "extraction_dual", "extraction_post_pass"})
+      if(timing.count(k)) j["timing"][k] = timing.at(k);
     // what the paper's timings count: initialization, optimization and extraction
     j["timing"]["remeshing"] = remeshing_seconds();
     j["quality"] = {{"G_min", quality.G_min}, {"G_avg", quality.G_avg},
