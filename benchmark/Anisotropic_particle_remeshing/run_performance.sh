@@ -1,25 +1,70 @@
 #!/usr/bin/env bash
 # Runs the optimizer benchmark cases of the README, one process per case, and prints
 # one line per case.  Usage: benchmark/Anisotropic_particle_remeshing/run_performance.sh [BUILD_DIR]
+# (case 8 runs the program, BUILD_DIR/examples/Anisotropic_particle_remeshing/anisotropic_remesh;
+# APR_CASES="8" runs only the listed cases)
 set -euo pipefail
 build="${1:-build}"
 bin="$build/benchmark/Anisotropic_particle_remeshing/optimizer_benchmark"
-[ -x "$bin" ] || { echo "build it first: cmake --build $build --target optimizer_benchmark" >&2; exit 1; }
+prog="$build/examples/Anisotropic_particle_remeshing/anisotropic_remesh"
+cases="${APR_CASES:-1 2 3 4 5 6 7 8}"
+want() { case " $cases " in *" $1 "*) return 0;; *) return 1;; esac; }
+if [ "$cases" != "8" ]; then
+  [ -x "$bin" ] || { echo "build it first: cmake --build $build --target optimizer_benchmark" >&2; exit 1; }
+fi
+if want 1; then
 echo "# 1. Dupin cyclide 360x360 (129,600 vertices), curvature metric, 8,000 particles, 50 iterations"
 "$bin" --surface cyclide --grid 360 --vertices 8000 --iterations 50 --extract
+fi
+if want 2; then
 echo "# 2. cost per iteration against n (cyclide 360x360, 20 iterations)"
 for n in 2000 8000 32000 128000; do
   "$bin" --surface cyclide --grid 360 --vertices "$n" --iterations 20
 done
+fi
+if want 3; then
 echo "# 3. memory: 128,000 particles on a 1,036,800-triangle cyclide (720x720), 20 iterations"
 "$bin" --surface cyclide --grid 720 --vertices 128000 --iterations 20
+fi
+if want 4; then
 echo "# 4. ellipsoid (10,1,1), level 6 (40,962 vertices), 8,000 particles, 50 iterations, with extraction"
 "$bin" --surface ellipsoid --level 6 --vertices 8000 --iterations 50 --extract
+fi
+if want 5; then
 echo "# 5. the 6D mode (Sec. 4.4): cyclide 360x360, S = 0.15 (3 % of the diagonal), 8,000 particles, 50 iterations, with extraction"
 "$bin" --surface cyclide --grid 360 --vertices 8000 --iterations 50 --extract --six-d 0.15
+fi
+if want 6; then
 echo "# 6. the 6D mode at the scale of the paper's Sec. 5.3: 50,000 particles on the 1,036,800-triangle cyclide, 100 iterations"
 "$bin" --surface cyclide --grid 720 --vertices 50000 --iterations 100 --extract --six-d 0.15
+fi
+if want 7; then
 echo "# 7. extraction against input size: 8,000 particles, curvature metric, 50 iterations, on the cyclide at 64,800 / 259,200 / 1,036,800 triangles"
 for g in 180 360 720; do
   "$bin" --surface cyclide --grid "$g" --vertices 8000 --iterations 50 --extract
 done
+fi
+if want 8; then
+  echo "# 8. extraction under stretch (the paper's Fig. 5 case at s = 1000): the unit square as a 160 x 160 grid (make_planar_inputs.py), uniform metric diag(s^2, 1), 2,000 vertices, the program with --no-features (the paper's method) and with its default (features); timing.extraction and its split from the report"
+  [ -x "$prog" ] || { echo "build it first: cmake --build $build --target anisotropic_remesh" >&2; exit 1; }
+  dir="$(mktemp -d)"
+  python3 "$(dirname "${BASH_SOURCE[0]}")/make_planar_inputs.py" "$dir" >/dev/null
+  for s in 10 100 1000; do
+    awk -v s="$s" '{ print s * s, 0, 1 }' "$dir/square_fig5.tensor" > "$dir/square_s$s.tensor"
+    for f in --no-features --features; do
+      "$prog" "$dir/square.off" -n 2000 --metric "file:$dir/square_s$s.tensor" -o "$dir/out.off" --report "$dir/r.json" --quiet "$f" \
+        || { echo "stretch $s $f: exit $?"; continue; }
+      python3 - "$s" "$f" "$dir/r.json" <<'EOF'
+import json, sys
+s, f, r = sys.argv[1:4]
+j = json.load(open(r)); e = j["extraction"]; t = j["timing"]; q = j["quality"]
+print("stretch %4s %-13s extraction %6.3f s (refinement %.3f, labelling %.3f, dual %.3f, post-pass %.3f) | "
+      "%7d refined faces | optimization %.3f s | %d vertices, G_avg %.4f, theta_min %.2f"
+      % (s, f, t["extraction"], t["extraction_refinement"], t["extraction_labelling"], t["extraction_dual"],
+         t["extraction_post_pass"], e["refined_faces"], t["optimization"], j["output"]["vertices"],
+         q["G_avg"], q["theta_min_deg"]))
+EOF
+    done
+  done
+  rm -rf "$dir"
+fi
