@@ -19,10 +19,13 @@
 #include <CGAL/Anisotropic_particle_remeshing/Triangle_mesh_surface_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Restricted_voronoi_dual.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/aabb_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/curvature_tensor.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/input_defects.h>
 #include <CGAL/Anisotropic_particle_remeshing/mesh_quality.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -36,6 +39,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -878,6 +883,75 @@ TEST(Dual, CyclideWithCloseSheets)
   expect_valid_dual(in, Traits(in), out, num_vertices(out));
   EXPECT_EQ(st.inserted_particles, 0u);
   EXPECT_EQ(num_faces(out), 2 * num_vertices(out));   // genus 1: V - E + F = 0
+}
+
+// The output triangles whose normal makes more than 90 degrees with the input's normal at
+// the closest point of their centroid, found independently of the package: CGAL's AABB
+// tree on the input's faces.  A closest point on an edge or corner of the input is shared
+// by the faces around it, and a triangle agreeing with one of them at the same distance
+// is not counted.
+std::size_t triangles_facing_away(const Mesh& in, const Mesh& out)
+{
+  typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+  typedef CGAL::AABB_tree<APR::internal::AABB_traits_t<K, Primitive> > Tree;   // CGAL 5.5 and 6
+  Tree tree(faces(in).first, faces(in).second, in);
+  tree.accelerate_distance_queries();
+  std::size_t away = 0;
+  for(auto f : faces(out))
+  {
+    const auto h = halfedge(f, out);
+    const Point a = out.point(source(h, out)), b = out.point(target(h, out)), c = out.point(target(next(h, out), out));
+    const K::Vector_3 n = CGAL::cross_product(b - a, c - a);
+    const Point g = CGAL::centroid(a, b, c);
+    const auto pp = tree.closest_point_and_primitive(g);
+    const double d2 = CGAL::squared_distance(g, pp.first);
+    bool agrees = false;
+    for(auto v : vertices_around_face(halfedge(pp.second, in), in))
+      for(auto fi : faces_around_target(halfedge(v, in), in))
+        if(fi != Mesh::null_face() && !agrees)
+        {
+          const auto hi = halfedge(fi, in);
+          const K::Triangle_3 t(in.point(source(hi, in)), in.point(target(hi, in)), in.point(target(next(hi, in), in)));
+          agrees = (fi == pp.second || CGAL::squared_distance(g, t) <= d2 * (1.0 + 1e-9))
+                   && n * t.supporting_plane().orthogonal_vector() > 0;
+        }
+    if(!agrees) ++away;
+  }
+  return away;
+}
+
+// An independent check finds no output triangle facing away from the input: the validation
+// takes the global closest point of each triangle's centroid, not only the local one its
+// vertices' sheet gives.  CGAL's camel.off (Debian's libcgal-demo; APR_CGAL_DATA names
+// another copy of data.tar.gz), the program's curvature metric without features, 4,000
+// vertices, 60 iterations, seed 0: 3 triangles in the mouth (whose lips are 0.00064 apart)
+// were closer to the other lip and facing against it (the normals' dot product down to
+// -0.99) before; the repair inserts particles there now.
+TEST(Dual, NoTriangleFacesAwayFromTheInputAtItsClosestPoint)
+{
+#if defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "4,000 particles on a real mesh: too slow under ThreadSanitizer, which the other tests cover";
+#endif
+  const char* env = std::getenv("APR_CGAL_DATA");
+  const std::string tarball = env != nullptr ? env : "/usr/share/doc/libcgal-dev/data.tar.gz";
+  const std::string dir = testing::TempDir() + "apr_facing_away";
+  if(!std::ifstream(tarball).good()) GTEST_SKIP() << "CGAL's data set " << tarball << " is missing";
+  const std::string cmd = "mkdir -p '" + dir + "' && tar xzf '" + tarball + "' -C '" + dir
+                          + "' --strip-components=2 data/meshes/camel.off";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  Mesh in;
+  ASSERT_TRUE(CGAL::IO::read_OFF(dir + "/camel.off", in));
+  const auto metric = APR::make_curvature_metric_field(in);
+  typedef std::remove_const_t<decltype(metric)> Metric;
+  CGAL::Anisotropic_particle_remesher<Mesh, Metric> r(in, metric);
+  r.initialize_particles(4000, APR::parameters::features(false, CGAL::parameters::random_seed(0)));
+  r.optimize(CGAL::parameters::number_of_iterations(60));
+  Mesh out;
+  const auto st = r.extract_mesh(out, CGAL::parameters::number_of_relaxation_steps(1));
+  report("camel, curvature, 4000 particles", st, num_vertices(out));
+  ASSERT_TRUE(st.valid) << st.failure;
+  EXPECT_EQ(triangles_facing_away(in, out), 0u);
+  expect_valid_dual(in, r.surface(), out, num_vertices(out));
 }
 
 } // namespace

@@ -5,14 +5,25 @@
 #ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_DUAL_MESH_H
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_INTERNAL_DUAL_MESH_H
 
+#include <CGAL/Anisotropic_particle_remeshing/internal/Fuzzy_ellipsoid.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/Refined_surface.h>
+#include <CGAL/Anisotropic_particle_remeshing/internal/parallel.h>
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
+
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/property_map.h>
+
+#include <boost/iterator/counting_iterator.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -138,10 +149,13 @@ inline bool spans_rim(const Dual_mesh& m, int a, int b, int c)
 /// That point is first sought by walking from the locations of the three vertices
 /// (`locations`); unless the three walks agree with the triangle and land within 5 % of
 /// its longest edge from the centroid, the AABB tree gives the global closest point,
-/// which decides (a triangle straddling a sharp rim reaches both sides).
+/// which decides (a triangle straddling a sharp rim reaches both sides).  When they do
+/// and `other_sheets` (another sheet of the surface may be near: `near_facing_away()`),
+/// the global closest point decides too if it is strictly closer than theirs.
 template <class SurfaceTraits>
 int input_agreement(const Dual_mesh& m, const SurfaceTraits& surface,
-                    const std::vector<typename SurfaceTraits::Location>& locations, int ia, int ib, int ic)
+                    const std::vector<typename SurfaceTraits::Location>& locations, int ia, int ib, int ic,
+                    bool other_sheets = true)
 {
   const Vector3 &a = m.points[ia], &b = m.points[ib], &c = m.points[ic];
   const Vector3 n = (b - a).cross(c - a);
@@ -151,14 +165,30 @@ int input_agreement(const Dual_mesh& m, const SurfaceTraits& surface,
   const Vector3 g = (a + b + c) / 3.0;
   const P q(g.x(), g.y(), g.z());
   bool sure = true;
+  double walked = std::numeric_limits<double>::infinity();   // the closest of the walks' points
   for(int v : {ia, ib, ic})
   {
     const auto pl = surface.project(q, locations[v]);
     const double dl = (g - Vector3(pl.first.x(), pl.first.y(), pl.first.z())).squaredNorm();
     sure = n.dot(surface.normal(pl.second)) > 0.0 && dl <= 0.0025 * l2;
     if(!sure) break;
+    walked = std::min(walked, dl);
   }
-  if(!sure && !(n.dot(surface.normal(surface.project(q).second)) > 0.0))
+  bool flipped = false;
+  if(!sure)
+    flipped = !(n.dot(surface.normal(surface.project(q).second)) > 0.0);
+  else if(other_sheets)
+  {
+    // The walks find a closest point of the sheet the vertices are on; another sheet can
+    // be closer still (a thin part, the two lips of a hairpin fold: camel's mouth, 0.00064
+    // apart), and an independent check takes the global closest point.  That one decides
+    // when it is strictly closer (a tie is an edge or corner of the input, whose faces
+    // include the walks' one, which agrees)
+    const auto pg = surface.project(q);
+    const double dg = (g - Vector3(pg.first.x(), pg.first.y(), pg.first.z())).squaredNorm();
+    flipped = dg < (1.0 - 1e-9) * walked && !(n.dot(surface.normal(pg.second)) > 0.0);
+  }
+  if(flipped)
   {
 #ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
     const auto pl = surface.project(q);
@@ -172,6 +202,65 @@ int input_agreement(const Dual_mesh& m, const SurfaceTraits& surface,
     return 2;
   }
   return 0;
+}
+
+/// Per vertex of `m`: whether a particle whose normal is at 90 degrees or more to its own
+/// lies within twice its longest edge or twice the median of the vertices' longest edges,
+/// whichever is longer, measured in its guarded metric (a thin part, a fold, a crease of
+/// 90 degrees or more, another component).  Only near such a particle can another sheet of
+/// the input be closer to a triangle than the sheet of its vertices (the other sheet holds
+/// particles at about the spacing of the metric, and it is closer than 5 % of the
+/// triangle's longest edge; the median covers the small triangles of inserted particles:
+/// camel's mouth, edges of 0.001 where the other lip's particles are 0.003 away), so only
+/// there does the validation ask the global closest point of a triangle whose vertices'
+/// walks agree: a smooth input (the ellipsoid) never builds the AABB tree for it.  A
+/// Kd-tree of the particles, one ellipsoid per vertex (a sphere, in lengths, where the
+/// metric is singular).
+template <class ConcurrencyTag>
+std::vector<char> near_facing_away(const Dual_mesh& m)
+{
+  typedef CGAL::Simple_cartesian<double> SC;
+  typedef SC::Point_3 Tree_point;
+  typedef CGAL::Pointer_property_map<Tree_point>::const_type Tree_point_map;
+  typedef CGAL::Search_traits_adapter<std::size_t, Tree_point_map, CGAL::Search_traits_3<SC> > Tree_traits;
+  typedef CGAL::Kd_tree<Tree_traits, CGAL::Sliding_midpoint<Tree_traits>, CGAL::Tag_true, CGAL::Tag_true> Tree;
+  struct Access
+  {
+    const std::vector<Vector3>* pts;
+    const Vector3& operator()(std::size_t i) const { return (*pts)[i]; }
+  };
+  const std::size_t n = m.points.size();
+  // squared longest incident edge, in the vertex's metric if it has full rank
+  std::vector<char> full(n, 0);
+  for(std::size_t i = 0; i < n; ++i) full[i] = i < m.metrics.size() && m.metrics[i].determinant() > 0.0;
+  std::vector<double> reach(n, 0.0);
+  for(const auto& t : m.triangles)
+    for(int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const Vector3 e = m.points[a] - m.points[b];
+      reach[a] = std::max(reach[a], full[a] ? e.dot(m.metrics[a] * e) : e.squaredNorm());
+      reach[b] = std::max(reach[b], full[b] ? e.dot(m.metrics[b] * e) : e.squaredNorm());
+    }
+  std::vector<double> sorted(reach);
+  const double median = sorted.empty() ? 0.0 : (std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end()), sorted[n / 2]);
+  std::vector<Tree_point> tp(n);
+  for(std::size_t i = 0; i < n; ++i) tp[i] = Tree_point(m.points[i].x(), m.points[i].y(), m.points[i].z());
+  Tree tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(n),
+            typename Tree::Splitter(), Tree_traits(Tree_point_map(tp.data())));
+  tree.build();
+  const Access access{&m.points};
+  std::vector<char> near(n, 0);
+  parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t v) {
+    if(!(reach[v] > 0.0)) return;
+    std::vector<std::size_t> out;
+    Fuzzy_ellipsoid<Tree_traits, Access> q(m.points[v], full[v] ? m.metrics[v] : Matrix3::Identity(),
+                                           2.0 * std::sqrt(std::max(reach[v], median)), access);
+    tree.search(std::back_inserter(out), q);
+    for(std::size_t j : out)
+      if(j != v && !(m.normals[j].dot(m.normals[v]) > 0.0)) { near[v] = 1; break; }
+  }, 64);
+  return near;
 }
 
 /// a problem of the dual, with the particles (dual vertices) whose regions are to blame
@@ -250,7 +339,8 @@ inline Dual_components dual_components(const Dual_mesh& m, const std::vector<std
 /// characteristics and boundary loops as the input (`site_component`: input component of
 /// each particle).  With `surface`, also no degenerate triangle and no triangle whose
 /// normal disagrees with the input normal at the closest point of its centroid
-/// (`input_agreement()`).
+/// (`input_agreement()`), that point taken on the whole input where another sheet may be
+/// near (`near_facing_away()`), as an independent check takes it.
 /// Returns at most `max_issues` problems (empty: valid).
 template <class ConcurrencyTag, class SurfaceTraits>
 std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology& input,
@@ -328,9 +418,10 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
   if(surface != nullptr)
   {
     std::vector<char> bad(m.triangles.size(), 0);
+    const std::vector<char> near = near_facing_away<ConcurrencyTag>(m);
     parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), [&](std::size_t i) {
       const auto& t = m.triangles[i];
-      bad[i] = char(input_agreement(m, *surface, *locations, t[0], t[1], t[2]));
+      bad[i] = char(input_agreement(m, *surface, *locations, t[0], t[1], t[2], near[t[0]] || near[t[1]] || near[t[2]]));
     });
     for(std::size_t i = 0; i < bad.size(); ++i)
       if(bad[i])
