@@ -22,3 +22,7 @@ endforeach()
 target_compile_options(fuzz_mesh_reader PRIVATE -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/ubsan_ignorelist.txt)
 target_include_directories(fuzz_command_line PRIVATE ${PROJECT_SOURCE_DIR}/examples/Anisotropic_particle_remeshing)
 target_link_libraries(fuzz_command_line PRIVATE Boost::program_options)
+# the three side by side (make builds the targets named on one command line one after the
+# other, the dependencies of one target in parallel): scripts/fuzz.sh all, CI's short run
+add_custom_target(fuzz_targets)
+add_dependencies(fuzz_targets fuzz_mesh_reader fuzz_metric_reader fuzz_command_line)

@@ -7,6 +7,7 @@
 #   bash scripts/setup.sh doc                    install doxygen too, configure ./build and
 #                                                build the documentation only (build/doc/html)
 #   bash scripts/setup.sh sanitize               the sanitizer stages only (see below)
+#   bash scripts/setup.sh fuzz                   the fuzzing stage only (see below)
 #
 # Missing packages are detected with dpkg-query.  As root they are installed with
 # apt-get (the only network use); otherwise the exact command is printed and the script
@@ -43,6 +44,14 @@
 #                     exists; otherwise `apt-get source` with a source list and lists folder
 #                     of its own, the system's apt set-up left alone), built once into
 #                     <BUILD_DIR>-tsan/tbb.  ctest runs test_apr_parallel's tests (-L thread).
+#
+# Fuzzing: in test mode, APR_FUZZING=auto (the default) runs a short libFuzzer stage in CI
+# (CI=true), APR_FUZZING=1 anywhere, APR_FUZZING=0 skips it; the `fuzz` mode runs it
+# alone.  `scripts/fuzz.sh all` with clang-14 (the packages clang-14 and libclang-rt-14-dev
+# are then installed too): the three fuzz targets only, built side by side in
+# <BUILD_DIR>-fuzz, then each fuzzed APR_FUZZ_MINUTES (default 0.5: 30 s) from the seed
+# corpus of fuzz/seeds/; a crash, hang or leak fails the stage (findings in
+# <BUILD_DIR>-fuzz/findings/).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -51,6 +60,7 @@ readonly PACKAGES=(cmake g++ make libcgal-dev libeigen3-dev libtbb-dev libboost-
                    libboost-program-options-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev
                    python3 libcgal-demo)
 readonly DOC_PACKAGES=(doxygen)
+readonly FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
 
 usage() {
   awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"
@@ -73,6 +83,7 @@ missing_packages() {
 install_packages() {
   local wanted=("${PACKAGES[@]}")
   [ "$WITH_DOC" = 1 ] && wanted+=("${DOC_PACKAGES[@]}")
+  if fuzzing_selected; then wanted+=("${FUZZ_PACKAGES[@]}"); fi
   if ! command -v dpkg-query >/dev/null 2>&1; then
     echo "setup.sh: dpkg-query not found (not Debian?); make sure these are installed:" \
          "${wanted[*]}" >&2
@@ -178,6 +189,33 @@ test_sanitizers() {
   echo "setup.sh: ThreadSanitizer stage: $((SECONDS - started)) s" >&2
 }
 
+# Whether the fuzzing stage runs (see the header of this file).
+fuzzing_selected() {
+  case "$MODE" in
+    fuzz) return 0 ;;
+    test) ;;
+    *) return 1 ;;
+  esac
+  case "${APR_FUZZING:-auto}" in
+    0) return 1 ;;
+    auto) [ "${CI:-}" = true ] ;;
+    1) return 0 ;;
+    *) die "APR_FUZZING must be 0, 1 or auto, got '${APR_FUZZING}'" ;;
+  esac
+}
+
+# The fuzzing stage (see the header of this file).
+test_fuzz() {
+  if ! fuzzing_selected; then
+    [ "${APR_FUZZING:-auto}" = auto ] && echo "setup.sh: not in CI: fuzzing stage skipped (APR_FUZZING=1 runs it)" >&2
+    return 0
+  fi
+  local started=$SECONDS
+  # fuzz.sh takes clang++-14 when CXX is empty
+  CXX="" FUZZ_DIR="$BUILD_DIR-fuzz" JOBS="$JOBS" bash "$ROOT/scripts/fuzz.sh" all "${APR_FUZZ_MINUTES:-0.5}"
+  echo "setup.sh: fuzzing stage: $((SECONDS - started)) s" >&2
+}
+
 # sanitized_build DIR SANITIZERS [CMAKE_ARGS...]: configures DIR with APR_SANITIZE and
 # builds the sanitizer_tests target only.
 sanitized_build() {
@@ -252,6 +290,7 @@ for arg in "$@"; do
     deps|build|test) MODE="$arg" ;;
     doc) MODE=doc; WITH_DOC=1 ;;
     sanitize) MODE=sanitize ;;
+    fuzz) MODE=fuzz ;;
     -h|--help) usage; exit 0 ;;
     *) usage >&2; die "unknown argument '$arg'" ;;
   esac
@@ -266,6 +305,7 @@ case "$MODE" in
   deps) ;;
   build) build ;;
   doc) build_doc ;;
-  test) build; run_tests; test_cgal6; test_sanitizers ;;
+  test) build; run_tests; test_cgal6; test_sanitizers; test_fuzz ;;
   sanitize) APR_SANITIZERS=1 test_sanitizers ;;
+  fuzz) test_fuzz ;;
 esac
