@@ -51,10 +51,12 @@ fi
 
 # ---- build
 if [ ! -f "$FUZZ_DIR/CMakeCache.txt" ]; then
+  # the log inside the build folder: nothing lands next to it (CI's is <repo>/build-fuzz)
+  mkdir -p "$FUZZ_DIR"
   cmake -S "$ROOT" -B "$FUZZ_DIR" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$CXX" \
         -DAPR_FUZZ=ON -DAPR_USE_TBB=OFF -DAPR_BUILD_EXAMPLES=OFF -DAPR_BUILD_BENCHMARKS=OFF \
-        -DBUILD_TESTING=OFF > "$FUZZ_DIR.configure.log" 2>&1 \
-    || { cat "$FUZZ_DIR.configure.log" >&2; die "configuration failed"; }
+        -DBUILD_TESTING=OFF > "$FUZZ_DIR/configure.log" 2>&1 \
+    || { cat "$FUZZ_DIR/configure.log" >&2; die "configuration failed"; }
 fi
 build_started=$SECONDS
 nice -n 19 cmake --build "$FUZZ_DIR" -j "$JOBS" --target "$BUILD_TARGET"
