@@ -1345,7 +1345,6 @@ protected:
       if(m_fs->anchor[k] >= 0) m_anchor_site[m_fs->anchor[k]] = int(k);
       else m_curve_sites[m_fs->curve[k]].push_back(std::make_pair(m_fs->s[k], int(k)));
     }
-    m_curve_gap.assign(F.curves.size(), std::numeric_limits<double>::infinity());
     m_anchor_gap.assign(F.anchors.size(), std::numeric_limits<double>::infinity());
     for(std::size_t c = 0; c < F.curves.size(); ++c)
     {
@@ -1353,7 +1352,6 @@ protected:
       l.push_back(std::make_pair(0.0, m_anchor_site[F.curves[c].first_anchor]));
       l.push_back(std::make_pair(F.curves[c].length(), m_anchor_site[F.curves[c].last_anchor]));
       std::sort(l.begin(), l.end());
-      for(std::size_t i = 1; i < l.size(); ++i) m_curve_gap[c] = std::min(m_curve_gap[c], l[i].first - l[i - 1].first);
       m_anchor_gap[F.curves[c].first_anchor] = std::min(m_anchor_gap[F.curves[c].first_anchor], l[1].first - l[0].first);
       m_anchor_gap[F.curves[c].last_anchor] = std::min(m_anchor_gap[F.curves[c].last_anchor],
                                                        l[l.size() - 1].first - l[l.size() - 2].first);
@@ -1435,7 +1433,7 @@ protected:
   std::vector<double> m_vs;                // arc length on its curve
   std::vector<std::vector<std::pair<double, int> > > m_curve_sites;
   std::vector<int> m_anchor_site;
-  std::vector<double> m_curve_gap, m_anchor_gap;
+  std::vector<double> m_anchor_gap;
   std::vector<int> m_fixed;                // per triangle: the feature particle it belongs to, or -1
   std::vector<int> m_site_patch;           // per site: its patch, -1 for a feature particle
   std::vector<char> m_confined;            // per site: a feature particle confined to its strip

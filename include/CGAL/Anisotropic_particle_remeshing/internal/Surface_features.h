@@ -78,8 +78,6 @@ public:
   {
     return std::size_t(std::count(anchor_is_corner.begin(), anchor_is_corner.end(), char(1)));
   }
-  /// whether edge k (corners k, k+1) of input face f is a feature edge
-  bool is_barrier(std::size_t f, int k) const { return !edge_curve.empty() && edge_curve[f][k] >= 0; }
   int patch_of_face(std::size_t f) const { return patch.empty() ? 0 : patch[f]; }
   std::size_t number_of_patches() const { return std::size_t(number_patches); }
 
