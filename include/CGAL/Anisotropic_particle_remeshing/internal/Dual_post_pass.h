@@ -313,12 +313,41 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
   return moves;
 }
 
+/// whether the angle of a triangle at its vertex `o` is the input's: `o` is an anchor of
+/// the features and `p` and `q` are particles of two curves that end at it, so that the
+/// angle is the one between the curves there, whatever the places of `p` and `q` on them
+inline bool forced_corner_angle(const Dual_mesh& m, int o, int p, int q)
+{
+  if(m.feature_sites == nullptr || m.features == nullptr) return false;
+  const Feature_sites& fs = *m.feature_sites;
+  const std::size_t n = fs.size();
+  if(std::size_t(o) >= n || std::size_t(p) >= n || std::size_t(q) >= n) return false;
+  const int a = fs.anchor[std::size_t(o)];
+  if(fs.curve[std::size_t(o)] >= 0 || a < 0) return false;
+  auto ends_at_o = [&](int v) {
+    const int c = fs.curve[std::size_t(v)];
+    if(c < 0) return false;
+    const Feature_curve& fc = m.features->curves[std::size_t(c)];
+    return fc.first_anchor == a || fc.last_anchor == a; };
+  return fs.curve[std::size_t(p)] != fs.curve[std::size_t(q)] && ends_at_o(p) && ends_at_o(q);
+}
+
+/// whether one of the angles of triangle `t` is the input's (forced_corner_angle())
+inline bool has_forced_angle(const Dual_mesh& m, const std::array<int, 3>& t)
+{
+  for(int k = 0; k < 3; ++k)
+    if(forced_corner_angle(m, t[k], t[(k + 1) % 3], t[(k + 2) % 3])) return true;
+  return false;
+}
+
 /// the smallest angle (degrees) of the triangle (a, b, c) of `m` in the mean metric of its
-/// vertices (in R^6 with an explicit embedding)
-inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c)
+/// vertices (in R^6 with an explicit embedding); with `free_only`, of the angles that are
+/// not the input's (forced_corner_angle(); infinity when none is left)
+inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c, bool free_only = false)
 {
   const int v[3] = {a, b, c};
   double cmax = -1.0;   // the cosine of the smallest angle
+  bool any = false;
   const Matrix3 M = (m.metrics[a] + m.metrics[b] + m.metrics[c]) / 3.0;
   for(int k = 0; k < 3; ++k)
   {
@@ -335,8 +364,11 @@ inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c)
       dot = e1.dot(M * e2); l1 = e1.dot(M * e1); l2 = e2.dot(M * e2);
     }
     if(!(l1 > 0.0 && l2 > 0.0)) return 0.0;
+    if(free_only && forced_corner_angle(m, o, p, q)) continue;
+    any = true;
     cmax = std::max(cmax, dot / std::sqrt(l1 * l2));
   }
+  if(!any) return std::numeric_limits<double>::infinity();
   return std::acos(std::clamp(cmax, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
 }
 
@@ -351,13 +383,20 @@ inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c)
 /// where the rows of different spacing meet; no triangle of a star gets flipped, so
 /// orientations and the topology are kept.  A particle of a feature curve (not an anchor)
 /// moves the same way along its curve, at most half-way to its neighbours on it, so that it
-/// stays on the curve and the curve stays a chain of output edges in the same order.
-/// Vertices in the order of their index, one after the other (deterministic).  Updates
-/// `locations`; returns the moves.
+/// stays on the curve and the curve stays a chain of output edges in the same order
+/// (unless `move_curve_particles` is false).  An angle that is the input's
+/// (`forced_corner_angle()`: at a corner, between particles of two of its curves) does not
+/// count in the smallest angle of a star, nor the quality of its triangle in the star's
+/// smallest G, since no move changes it: counted, the sector of an acute corner held every
+/// star around it at its angle, and the triangles beside it could not rise (fandisk, 5,000
+/// vertices, isotropic: 27.2 degrees next to its 19.5-degree corner).  Vertices in the
+/// order of their index, one after the other (deterministic).  Updates `locations`;
+/// returns the moves.
 template <class SurfaceTraits, class MetricField>
 std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, const MetricField& metric,
                                 std::vector<typename SurfaceTraits::Location>& locations, double threshold,
-                                const std::vector<char>& frozen, const Surface_flip_guard<SurfaceTraits>& guard)
+                                const std::vector<char>& frozen, const Surface_flip_guard<SurfaceTraits>& guard,
+                                bool move_curve_particles = true)
 {
   typedef typename SurfaceTraits::Point_3 Point_3;
   typedef typename SurfaceTraits::Location Location;
@@ -375,8 +414,10 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
     {
       const auto& t = m.triangles[inc[i]];
       const double g = guard.quality(t[0], t[1], t[2]);
-      r.G = std::min(r.G, g);
-      r.angle = std::min(r.angle, g < 0.0 ? -1.0 : triangle_min_angle(m, t[0], t[1], t[2]));
+      if(g < 0.0) { r.angle = -1.0; r.G = std::min(r.G, g); continue; }
+      const double a = triangle_min_angle(m, t[0], t[1], t[2], true);
+      r.angle = std::min(r.angle, a);
+      if(!has_forced_angle(m, t)) r.G = std::min(r.G, g);
     }
     return r; };
   // a move must raise the smallest angle and keep the smallest quality
@@ -392,7 +433,7 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
   };
   std::size_t moves = 0;
   // the particles of the curves, along them
-  if(m.feature_sites != nullptr && m.features != nullptr)
+  if(move_curve_particles && m.feature_sites != nullptr && m.features != nullptr)
   {
     const Feature_sites& fs = *m.feature_sites;
     const std::size_t nfs = std::min(fs.size(), std::size_t(nv));
