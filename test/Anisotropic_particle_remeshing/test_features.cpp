@@ -464,22 +464,33 @@ Mesh make_acute_triangle()
   return tri;
 }
 
+// `tri` remeshed with its features, isotropic, 300 vertices, seed 1; its corner count in
+// `corners` (the output is empty if the extraction failed)
+Mesh remesh_acute_triangle(const Mesh& tri, unsigned iterations, std::size_t& corners)
+{
+  typedef APR::Planar_domain_traits<Mesh> Domain;
+  const Domain domain(tri);
+  const APR::Uniform_metric_field field(Domain::tensor(1.0, 0.0, 1.0));
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
+  r.initialize_particles(300, APR::parameters::features(true, CGAL::parameters::random_seed(1)));
+  r.optimize(CGAL::parameters::number_of_iterations(iterations));
+  Mesh out;
+  const auto st = r.extract_mesh(out);
+  EXPECT_TRUE(st.valid) << st.failure;
+  if(!st.valid) out.clear();
+  corners = r.number_of_corners();
+  return out;
+}
+
 TEST(Features, AcuteCornerSectorsAreFound)
 {
   // the output's feature edges at a corner lie on the input's sides, so the sector there
   // is the input's angle exactly, in any metric (measured in the metric at the corner)
   const double pi = 3.14159265358979323846, half = 10.0 * pi / 180.0;
   const Mesh tri = make_acute_triangle();
-  typedef APR::Planar_domain_traits<Mesh> Domain;
-  const Domain domain(tri);
-  const APR::Uniform_metric_field field(Domain::tensor(1.0, 0.0, 1.0));
-  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
-  r.initialize_particles(300, APR::parameters::features(true, CGAL::parameters::random_seed(1)));
-  r.optimize(CGAL::parameters::number_of_iterations(40));
-  Mesh out;
-  const auto st = r.extract_mesh(out);
-  ASSERT_TRUE(st.valid) << st.failure;
-  ASSERT_EQ(r.number_of_corners(), 3u);
+  std::size_t corners = 0;
+  const Mesh out = remesh_acute_triangle(tri, 40, corners);
+  ASSERT_EQ(corners, 3u);
 
   const std::vector<Eigen::Matrix3d> euclidean;
   const APR::Acute_corners a = APR::compute_acute_corners(tri, out, euclidean, 60.0, 40.0);
@@ -532,16 +543,8 @@ TEST(Features, TrianglesBesideAnAcuteCornerAreNotHeldByIt)
   // two neighbours could not rise above it, 24.5 degrees there.  (Over seeds 1 to 6 the
   // smallest angle beside the corner is 23.6 to 37.2 with and 24.5 to 31.8 without: the
   // rule frees the stars, it does not guarantee 30 on every run.)
-  const Mesh tri = make_acute_triangle();
-  typedef APR::Planar_domain_traits<Mesh> Domain;
-  const Domain domain(tri);
-  const APR::Uniform_metric_field field(Domain::tensor(1.0, 0.0, 1.0));
-  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field, Domain> r(domain, field);
-  r.initialize_particles(300, APR::parameters::features(true, CGAL::parameters::random_seed(1)));
-  r.optimize(CGAL::parameters::number_of_iterations(100));
-  Mesh out;
-  const auto st = r.extract_mesh(out);
-  ASSERT_TRUE(st.valid) << st.failure;
+  std::size_t corners = 0;
+  const Mesh out = remesh_acute_triangle(make_acute_triangle(), 100, corners);
   Mesh::Vertex_index apex;
   for(auto v : vertices(out))
     if(CGAL::squared_distance(out.point(v), Point(0, 0, 0)) == 0.0) apex = v;
