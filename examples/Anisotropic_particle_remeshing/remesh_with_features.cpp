@@ -6,8 +6,8 @@
 //   remesh_with_features [INPUT [N]]
 //
 // Without INPUT: a unit cube whose faces are finely triangulated (12 creases, 8 corners),
-// 2,000 vertices, isotropic (measured: G_avg 0.918, theta_min 21.8 at a crease, 0.40 % of
-// the triangles below 30 degrees).  The program checks the conformity figures
+// 2,000 vertices, isotropic (measured: G_avg 0.918, theta_min 30.0, no triangle below 30
+// degrees; 21.8 at a crease and 0.40 % below 30 before the post-pass ran in rounds).  The program checks the conformity figures
 // (compute_feature_conformity(): every corner an output vertex, the creases chains of
 // output edges, exactly on the cube's straight edges) and the quality, and writes
 // features_remeshed.off.  With INPUT (for example fandisk.off of CGAL's data set), it
@@ -93,7 +93,7 @@ int main(int argc, char** argv)
     // the cube's edges are straight: the chains of output edges lie on them
     ok = ok && remesher.number_of_feature_curves() == 12 && remesher.number_of_corners() == 8
          && c.max_feature_distance < 1e-9 && std::abs(c.area_ratio - 1.0) < 1e-9
-         && q.G_avg > 0.9 && q.theta_min_deg >= 20.0;   // measured: 0.918 and 21.8 (issue 11's floor at creases: 20)
+         && q.G_avg > 0.9 && q.theta_min_deg >= 20.0;   // measured: 0.918 and 30.0 (issue 11's floor at creases: 20)
   }
   if(!ok) std::cerr << "a check failed" << std::endl;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
