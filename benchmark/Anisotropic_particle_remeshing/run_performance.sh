@@ -2,14 +2,15 @@
 # Runs the optimizer benchmark cases of the README, one process per case, and prints
 # one line per case.  Usage: benchmark/Anisotropic_particle_remeshing/run_performance.sh [BUILD_DIR]
 # (case 8 runs the program, BUILD_DIR/examples/Anisotropic_particle_remeshing/anisotropic_remesh;
-# APR_CASES="8" runs only the listed cases)
+# APR_CASES="8" runs only the listed cases; case 9, 1,000,000 particles on 4,147,200
+# triangles, about 6 minutes and 2.3 GB, runs only when listed: APR_CASES=9)
 set -euo pipefail
 build="${1:-build}"
 bin="$build/benchmark/Anisotropic_particle_remeshing/optimizer_benchmark"
 prog="$build/examples/Anisotropic_particle_remeshing/anisotropic_remesh"
 cases="${APR_CASES:-1 2 3 4 5 6 7 8}"
 want() { case " $cases " in *" $1 "*) return 0;; *) return 1;; esac; }
-if [ "$cases" != "8" ]; then
+if [ "$cases" != "8" ]; then   # every case but 8 runs the benchmark program
   [ -x "$bin" ] || { echo "build it first: cmake --build $build --target optimizer_benchmark" >&2; exit 1; }
 fi
 if want 1; then
@@ -67,4 +68,10 @@ EOF
     done
   done
   rm -rf "$dir"
+fi
+if want 9; then
+  echo "# 9. scale (issue 12): the cyclide 1440x1440 (4,147,200 triangles), exact curvature metric, 8,000 / 32,000 / 128,000 / 512,000 / 1,000,000 particles, 8 iterations; the AABB tree built before the timed run (tree_s); steady_ms_per_iteration: the mean of iterations 2-8"
+  for n in 8000 32000 128000 512000 1000000; do
+    "$bin" --surface cyclide --grid 1440 --vertices "$n" --iterations 8 --prebuild-tree --iteration-times
+  done
 fi

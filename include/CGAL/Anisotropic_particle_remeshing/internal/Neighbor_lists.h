@@ -78,8 +78,11 @@ public:
       f.reserve(out.size());
       for(std::size_t j : out)
         if(j != i) f.push_back(static_cast<std::uint32_t>(j));
+      std::sort(f.begin(), f.end());
     }, 64);
 
+    m_candidates_found = 0;
+    for(const auto& f : found) m_candidates_found += f.size();
     symmetrize<ConcurrencyTag>(found);
     index_pairs<ConcurrencyTag>();
     // the energy only walks the pairs: the CSR neighbour array and the tree points are
@@ -87,8 +90,6 @@ public:
     std::vector<std::uint32_t>().swap(m_neighbors);
     std::vector<Tree_point>().swap(m_tree_points);
     m_reference = x;
-    m_candidates_found = 0;
-    for(const auto& f : found) m_candidates_found += f.size();
     ++m_builds;
   }
 
@@ -109,45 +110,67 @@ public:
   bool valid() const { return !m_reference.empty(); }
 
 private:
-  // union of "i found j" and "j found i", each list sorted (deterministic order; the
-  // lists are sorted in parallel, each by one thread, and compacted in order)
+  // union of "i found j" and "j found i", each list sorted (deterministic order).  Each
+  // found list is sorted (by its query); the lists of who found i are made sorted by a
+  // counting sort in index order; the two are merged per particle in parallel.  (Sorting
+  // the unsorted union of both in place instead took 1.8 s of the 6.2 s of a rebuild for
+  // 1,000,000 particles on the 4M-triangle cyclide, twice the time per particle of
+  // 128,000; the merge takes 0.93 s.)
   template <typename ConcurrencyTag>
-  void symmetrize(const std::vector<std::vector<std::uint32_t> >& found)
+  void symmetrize(std::vector<std::vector<std::uint32_t> >& found)
   {
     const std::size_t n = found.size();
-    std::vector<std::size_t> count(n, 0);
-    for(std::size_t i = 0; i < n; ++i)
-      for(std::uint32_t j : found[i]) { ++count[i]; ++count[j]; }
-    m_offsets.assign(n + 1, 0);
-    for(std::size_t i = 0; i < n; ++i) m_offsets[i + 1] = m_offsets[i] + count[i];
-    m_neighbors.resize(m_offsets[n]);
-    std::vector<std::size_t> fill(m_offsets.begin(), m_offsets.end() - 1);
-    for(std::size_t i = 0; i < n; ++i)
-      for(std::uint32_t j : found[i])
-      {
-        m_neighbors[fill[i]++] = j;
-        m_neighbors[fill[j]++] = static_cast<std::uint32_t>(i);
-      }
-    // sort and remove duplicates in place, then compact
-    std::vector<std::size_t> unique_count(n, 0);
+    std::vector<std::size_t> found_by_offsets;
+    std::vector<std::uint32_t> found_by;
+    transpose(found, found_by_offsets, found_by);
+    std::vector<std::size_t> count(n);
     parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t i)
     {
-      auto b = m_neighbors.begin() + m_offsets[i], e = m_neighbors.begin() + m_offsets[i + 1];
-      std::sort(b, e);
-      unique_count[i] = std::size_t(std::unique(b, e) - b);
-    }, 64);
-    std::size_t w = 0;
-    std::vector<std::size_t> new_offsets(n + 1, 0);
-    for(std::size_t i = 0; i < n; ++i)
+      count[i] = union_size(found[i].data(), found[i].data() + found[i].size(),
+                            found_by.data() + found_by_offsets[i], found_by.data() + found_by_offsets[i + 1]);
+    }, 256);
+    m_offsets.assign(n + 1, 0);
+    for(std::size_t i = 0; i < n; ++i) m_offsets[i + 1] = m_offsets[i] + count[i];
+    std::vector<std::size_t>().swap(count);
+    m_neighbors.resize(m_offsets[n]);
+    parallel_for_each_index<ConcurrencyTag>(n, [&](std::size_t i)
     {
-      const auto b = m_neighbors.begin() + m_offsets[i];
-      new_offsets[i] = w;
-      if(w != m_offsets[i]) std::copy(b, b + unique_count[i], m_neighbors.begin() + w);
-      w += unique_count[i];
+      std::set_union(found[i].begin(), found[i].end(),
+                     found_by.begin() + found_by_offsets[i], found_by.begin() + found_by_offsets[i + 1],
+                     m_neighbors.begin() + m_offsets[i]);
+      std::vector<std::uint32_t>().swap(found[i]);
+    }, 256);
+  }
+
+  // the lists of the particles that found each particle, in CSR form: filled in index
+  // order, so each list is sorted
+  static void transpose(const std::vector<std::vector<std::uint32_t> >& found,
+                        std::vector<std::size_t>& offsets, std::vector<std::uint32_t>& by)
+  {
+    const std::size_t n = found.size();
+    offsets.assign(n + 1, 0);
+    for(const auto& f : found)
+      for(std::uint32_t j : f) ++offsets[j + 1];
+    for(std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
+    by.resize(offsets[n]);
+    std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::uint32_t j : found[i]) by[fill[j]++] = static_cast<std::uint32_t>(i);
+  }
+
+  // the size of the union of two sorted ranges without repeated elements
+  static std::size_t union_size(const std::uint32_t* a, const std::uint32_t* ae,
+                                const std::uint32_t* b, const std::uint32_t* be)
+  {
+    std::size_t common = 0;
+    const std::size_t total = std::size_t(ae - a) + std::size_t(be - b);
+    while(a != ae && b != be)
+    {
+      if(*a < *b) ++a;
+      else if(*b < *a) ++b;
+      else { ++common; ++a; ++b; }
     }
-    new_offsets[n] = w;
-    m_neighbors.resize(w);
-    m_offsets.swap(new_offsets);
+    return total - common;
   }
 
   // numbers the pairs i < j in list order and links every CSR entry to its pair (the
