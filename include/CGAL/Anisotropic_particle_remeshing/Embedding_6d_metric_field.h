@@ -101,6 +101,7 @@ public:
     auto data = std::make_shared<Data>();
     data->vertex_normal = internal::unit_vertex_normals_in_index_order(tm, np);
     data->face.resize(num_faces(tm));
+    std::vector<std::array<internal::Vector3, 3> > gradient(num_faces(tm));   // until dn is known
     for(auto f : faces(tm))
     {
       Face& F = data->face[get(m_fimap, f)];
@@ -116,9 +117,11 @@ public:
           throw Bad_input_error("the 6D embedding needs a normal at every vertex; vertex "
                                 + std::to_string(F.corner[k]) + " has none (degenerate faces around it)");
       }
-      init_face(F, p);
+      init_face(F, gradient[get(m_fimap, f)], p);
     }
     smooth_normals(tm, vimap, normal_smoothing_iterations, data->vertex_normal);
+    for(std::size_t i = 0; i < data->face.size(); ++i)
+      init_normal_derivative(data->face[i], gradient[i], data->vertex_normal);
     m_data = data;
   }
 
@@ -165,11 +168,7 @@ public:
     const Face& F = m_data->face[get(m_fimap, loc.first)];
     Jacobian J;
     J.template topRows<3>() = internal::tangent_projector(F.normal);
-    // n = sum_k b_k n_k: dn = sum_k n_k (grad b_k . dx)
-    internal::Matrix3 dn = internal::Matrix3::Zero();
-    for(int k = 0; k < 3; ++k)
-      dn += m_data->vertex_normal[F.corner[k]] * F.gradient[k].transpose();
-    J.template bottomRows<3>() = m_s * dn;
+    J.template bottomRows<3>() = m_s * F.dn;
     return J;
   }
 
@@ -191,7 +190,11 @@ private:
   struct Face
   {
     std::array<std::uint32_t, 3> corner;
-    std::array<internal::Vector3, 3> gradient;   // of the barycentric coordinates
+    // dn/dx, constant on the face: n = sum_k b_k n_k, so dn = sum_k n_k (grad b_k . dx).
+    // Stored rather than rebuilt from the gradients at every call of
+    // embedding_jacobian(), which reads the three vertex normals (6D mode, 50,000
+    // particles on the 1,036,800-triangle cyclide: 17 % of the run in that function)
+    internal::Matrix3 dn;
     internal::Vector3 normal;                    // unit (zero for a degenerate face)
   };
   struct Data
@@ -224,15 +227,25 @@ private:
 
   // grad b_k = n_f x (p_{k+2} - p_{k+1}) / (2 A): it points from the opposite edge to
   // corner k and has length 1 / (height of k)
-  static void init_face(Face& F, const std::array<internal::Vector3, 3>& p)
+  static void init_face(Face& F, std::array<internal::Vector3, 3>& gradient, const std::array<internal::Vector3, 3>& p)
   {
     const internal::Vector3 c = (p[1] - p[0]).cross(p[2] - p[0]);
     const double twice_area = c.norm();
     F.normal = twice_area > 0.0 ? internal::Vector3(c / twice_area) : internal::Vector3::Zero();
     for(int k = 0; k < 3; ++k)
-      F.gradient[k] = twice_area > 0.0
-                    ? internal::Vector3(F.normal.cross(p[(k + 2) % 3] - p[(k + 1) % 3]) / twice_area)
-                    : internal::Vector3::Zero();
+      gradient[k] = twice_area > 0.0
+                  ? internal::Vector3(F.normal.cross(p[(k + 2) % 3] - p[(k + 1) % 3]) / twice_area)
+                  : internal::Vector3::Zero();
+  }
+
+  // dn = sum_k n_k grad b_k^T with the smoothed vertex normals (the derivative of the
+  // normal part of Eq. 28 on the face)
+  static void init_normal_derivative(Face& F, const std::array<internal::Vector3, 3>& gradient,
+                                     const std::vector<internal::Vector3>& vertex_normal)
+  {
+    F.dn = internal::Matrix3::Zero();
+    for(int k = 0; k < 3; ++k)
+      F.dn += vertex_normal[F.corner[k]] * gradient[k].transpose();
   }
 
   typedef typename CGAL::GetInitializedFaceIndexMap<TriangleMesh>::const_type Face_index_map;
