@@ -313,6 +313,32 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
   return moves;
 }
 
+/// The chord error of curve `c` of `features` between arc lengths s0 < s1: the largest
+/// distance of the vertices of its input polyline strictly between them from the chord
+/// joining its points at s0 and s1 (Euclidean).
+template <class SurfaceTraits>
+double chord_deviation(const SurfaceTraits& surface, const Surface_features& features, int c, double s0, double s1)
+{
+  const Feature_curve& fc = features.curves[std::size_t(c)];
+  auto point = [&](const typename SurfaceTraits::Location& loc) {
+    const auto q = surface.point(loc);
+    return Vector3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())); };
+  const Vector3 a = point(curve_location(surface, features, c, s0)), b = point(curve_location(surface, features, c, s1));
+  const Vector3 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  const std::size_t m = fc.vertices.size();
+  double d = 0.0;
+  for(std::size_t i = std::size_t(std::upper_bound(fc.u.begin(), fc.u.end(), s0) - fc.u.begin()); i < m && fc.u[i] < s1; ++i)
+  {
+    const std::size_t seg = std::min(i, m - 2);
+    const auto q = surface.face_points(std::size_t(fc.segment_face[seg]))[fc.segment_corners[seg][i == m - 1 ? 1 : 0]];
+    const Vector3 x(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    const double t = l2 > 0.0 ? std::clamp((x - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+    d = std::max(d, (x - a - t * ab).norm());
+  }
+  return d;
+}
+
 /// whether the angle of a triangle at its vertex `o` is the input's: `o` is an anchor of
 /// the features and `p` and `q` are particles of two curves that end at it, so that the
 /// angle is the one between the curves there, whatever the places of `p` and `q` on them
@@ -383,8 +409,11 @@ inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c, bool f
 /// where the rows of different spacing meet; no triangle of a star gets flipped, so
 /// orientations and the topology are kept.  A particle of a feature curve (not an anchor)
 /// moves the same way along its curve, at most half-way to its neighbours on it, so that it
-/// stays on the curve and the curve stays a chain of output edges in the same order
-/// (unless `move_curve_particles` is false).  An angle that is the input's
+/// stays on the curve and the curve stays a chain of output edges in the same order, and
+/// only where the chord errors of its two chords stay within the curves' bound
+/// (`Surface_features::chord_tolerance`) or the larger does not grow (`chord_deviation()`;
+/// without it, fandisk's feature max rose from 0.033 % to 0.055 % of the diagonal with the
+/// stars below 40 degrees); not at all if `move_curve_particles` is false.  An angle that is the input's
 /// (`forced_corner_angle()`: at a corner, between particles of two of its curves) does not
 /// count in the smallest angle of a star, nor the quality of its triangle in the star's
 /// smallest G, since no move changes it: counted, the sector of an acute corner held every
@@ -456,6 +485,12 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
         const double lo = j == 0 ? 0.0 : s[std::size_t(a[j - 1])], hi = j + 1 == a.size() ? L : s[std::size_t(a[j + 1])];
         const double smin = 0.5 * (lo + s[std::size_t(v)]), smax = 0.5 * (s[std::size_t(v)] + hi);
         double step = 0.25 * std::min(s[std::size_t(v)] - lo, hi - s[std::size_t(v)]);
+        // a move keeps the chord errors of the particle's two chords within the bound of the
+        // curves' sampling (adapt_curves()), or does not raise the larger: the angles do not
+        // buy a curve that the output follows less closely
+        auto deviation = [&](double x) {
+          return std::max(chord_deviation(surface, *m.features, int(c), lo, x), chord_deviation(surface, *m.features, int(c), x, hi)); };
+        const double deviation_bound = std::max(deviation(s[std::size_t(v)]), m.features->chord_tolerance);
         for(int round = 0; round < 8 && step > 0.0; ++round)
         {
           const Vector3 p = m.points[v], n0 = m.normals[v];
@@ -466,6 +501,7 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
           for(double ds : {-step, step})
           {
             const double sc = std::clamp(s[std::size_t(v)] + ds, smin, smax);
+            if(deviation(sc) > deviation_bound) continue;
             place(v, curve_location(surface, *m.features, int(c), sc));
             const Star qc = star_quality(v);
             if(better(qc, best)) { best = qc; best_s = sc; }

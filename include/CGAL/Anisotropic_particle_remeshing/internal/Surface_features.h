@@ -96,6 +96,8 @@ public:
   int number_patches = 1;
   // the largest density of the chord-error bound over the surface's (adapt_curves())
   double max_chord_density = 2.0;
+  // the chord error that adapt_curves() bounds the curves' sampling with (Euclidean)
+  double chord_tolerance = 0.0;
   static constexpr std::uint32_t no_face = std::uint32_t(-1);
 };
 
@@ -586,6 +588,7 @@ template <class SurfaceTraits>
 void adapt_curves(const SurfaceTraits& surface, Surface_features& features, double h, double eps)
 {
   const double max_density = features.max_chord_density;
+  features.chord_tolerance = eps;
   for(Feature_curve& fc : features.curves)
   {
     const std::size_t m = fc.vertices.size();
