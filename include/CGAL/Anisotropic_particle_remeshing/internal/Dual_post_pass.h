@@ -413,7 +413,8 @@ inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c, bool f
 /// only where the chord errors of its two chords stay within the curves' bound
 /// (`Surface_features::chord_tolerance`) or the larger does not grow (`chord_deviation()`;
 /// without it, fandisk's feature max rose from 0.033 % to 0.055 % of the diagonal with the
-/// stars below 40 degrees); not at all if `move_curve_particles` is false.  An angle that is the input's
+/// stars below 40 degrees; moved in every round without it, the curve particles crowded a
+/// curve of couplingdown, 8.4 degrees).  An angle that is the input's
 /// (`forced_corner_angle()`: at a corner, between particles of two of its curves) does not
 /// count in the smallest angle of a star, nor the quality of its triangle in the star's
 /// smallest G, since no move changes it: counted, the sector of an acute corner held every
@@ -424,8 +425,7 @@ inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c, bool f
 template <class SurfaceTraits, class MetricField>
 std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, const MetricField& metric,
                                 std::vector<typename SurfaceTraits::Location>& locations, double threshold,
-                                const std::vector<char>& frozen, const Surface_flip_guard<SurfaceTraits>& guard,
-                                bool move_curve_particles = true)
+                                const std::vector<char>& frozen, const Surface_flip_guard<SurfaceTraits>& guard)
 {
   typedef typename SurfaceTraits::Point_3 Point_3;
   typedef typename SurfaceTraits::Location Location;
@@ -462,7 +462,7 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
   };
   std::size_t moves = 0;
   // the particles of the curves, along them
-  if(move_curve_particles && m.feature_sites != nullptr && m.features != nullptr)
+  if(m.feature_sites != nullptr && m.features != nullptr)
   {
     const Feature_sites& fs = *m.feature_sites;
     const std::size_t nfs = std::min(fs.size(), std::size_t(nv));

@@ -411,20 +411,19 @@ void post_pass(const SurfaceTraits& surface, const MetricField& metric, const Su
     st.smoothing_moves = smooth_vertices<ConcurrencyTag>(dm, surface, metric, locations,
                                                          options.smoothing_iterations, options.smoothing_step,
                                                          options.smoothing_area_tolerance, frozen, guard);
-    st.flips = first_flips + (st.smoothing_moves > 0 ? flip_edges(dm, options.flip_passes, frozen, guard) : 0);
     // the worst stars, in rounds: a move lets a neighbour's star rise in the next one (the
-    // Fig. 6 square: 26.9 -> 30.4 degrees); curve particles in the first round only, since
-    // moved again they crowd a curve and the flips then cut across a thin strip
-    // (couplingdown of CGAL's data set: a triangle of three particles of one curve, 8.4 degrees)
+    // Fig. 6 square: 26.9 -> 30.3 degrees); the flips once, after all the moves (after each
+    // round, they turned the edges of test_cli.sh's coarse cylinder off the direction of its
+    // metric, and with curve particles moved in the first round only pinion fell below its
+    // corpus floor)
     if(dm.features != nullptr && options.worst_star_angle > 0.0)
       for(int round = 0; round < 3; ++round)
       {
-        const std::size_t moves = improve_worst_stars(dm, surface, metric, locations, options.worst_star_angle, frozen, guard,
-                                                      round == 0);
-        if(moves == 0) break;
+        const std::size_t moves = improve_worst_stars(dm, surface, metric, locations, options.worst_star_angle, frozen, guard);
         st.smoothing_moves += moves;
-        st.flips += flip_edges(dm, options.flip_passes, frozen, guard);
+        if(moves == 0) break;
       }
+    st.flips = first_flips + (st.smoothing_moves > 0 ? flip_edges(dm, options.flip_passes, frozen, guard) : 0);
     std::vector<Dual_issue> found = issues();
     if(found.empty()) return;
     if(st.smoothing_moves > 0)
