@@ -319,6 +319,15 @@ printf 'OFF BINARY\n\0\0\0\3\0\0\0\1\0\0\0\0' > binaryshort.off
 printf 'OFF\370252222222 0 0\n0 0 0\n' > manyvertices.off   # "OFF", a byte, then the counts
 printf 'ply\nformat ascii 1.0\nproperty float x\nend_header\n' > noelement.ply
 printf 'ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\nend_header\n0\n' > hugeelement.ply
+# a PLY list length that asks for gigabytes before a value is read (CGAL's reader makes
+# room first: an out-of-memory found by fuzz/fuzz_mesh_reader), text and binary, a negative
+# one, one out of the range of its type, and a binary file that ends inside a list's length
+ply_head() { printf 'ply\nformat %s 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list %s int vertex_indices\nend_header\n' "$1" "$2"; }
+{ ply_head ascii int; printf '0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n'; } > hugelist.ply
+{ ply_head ascii uchar; printf '0 0 0\n1 0 0\n0 1 0\n\n300 0 1 2\n'; } > rangelist.ply
+{ ply_head binary_little_endian uint; head -c 36 /dev/zero; printf '\377\377\377\177\0\0\0\0\1\0\0\0\2\0\0\0'; } > binarylist.ply
+{ ply_head binary_big_endian int; head -c 36 /dev/zero; printf '\377\377\377\375\0\0\0\0\0\0\0\1\0\0\0\2'; } > negativelist.ply
+{ ply_head binary_little_endian uint; head -c 36 /dev/zero; printf '\3\0'; } > shortlist.ply
 fails 3 "negsize\.off:6: face 0: expected the number of its vertices followed by their indices, got '-1'" \
         negsize.off "${O[@]}"
 fails 3 "negindex\.off:8: face 1: vertex index '-1' is not between 0 and 3" negindex.off "${O[@]}"
@@ -345,6 +354,14 @@ fails 3 "manyvertices\.off: the OFF header announces 252222222 vertices, 0 faces
 fails 3 "noelement\.ply:3: a property before any element" noelement.ply "${O[@]}"
 fails 3 "hugeelement\.ply:3: the element 'vertex' announces 99999999999 items, more than a file of 78 bytes" \
         hugeelement.ply "${O[@]}"
+fails 3 "hugelist\.ply:13: the list 'vertex_indices' of face 0 announces 2000000000 values, more than the rest of the file can hold" \
+        hugelist.ply "${O[@]}"
+fails 3 "rangelist\.ply:14: the list 'vertex_indices' of face 0 announces 300 values, out of the range of its type" \
+        rangelist.ply "${O[@]}"
+fails 3 "binarylist\.ply: the list 'vertex_indices' of face 0 announces 2147483647 values, more than the rest of the file can hold" \
+        binarylist.ply "${O[@]}"
+fails 3 "negativelist\.ply: the list 'vertex_indices' of face 0 announces a negative number of values" negativelist.ply "${O[@]}"
+fails 3 "shortlist\.ply: the file ends inside face 0 of 1 \(truncated file\)" shortlist.ply "${O[@]}"
 # colors outside [0, 256) in a COFF file (CGAL converts them with a static_cast, undefined
 # there: fuzz/ubsan_ignorelist.txt): read, the colors dropped
 printf 'COFF\n4 2 0\n0 0 0 1785 0 0\n1 0 0 0 -3 0\n0 1 0 0.5 0.5 0.5\n1 1 0 7.5 0 0\n3 0 1 2 1785 7.5 0\n3 1 3 2 -1000 0 0\n' > colors.off

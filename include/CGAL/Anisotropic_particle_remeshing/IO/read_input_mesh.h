@@ -553,50 +553,212 @@ inline void check_off_face_numbers(const std::string& path)
   }
 }
 
-// CGAL's PLY reader (PLY_reader::init(), CGAL 5.5.1) adds each "property" line to the
-// last "element" line read: before any element, that is past the end of an empty vector,
-// and the program crashed (a segmentation fault; found by fuzz/fuzz_mesh_reader on the
-// header "ply", "format ascii 1.0", "property float x", "end_header").  An element
-// announcing more items than the file has bytes would make it allocate or loop for
-// nothing.  This reads the header as that reader does and refuses both, with the line.
-inline void check_ply_header(const std::string& path)
+// A property of a PLY element as CGAL's reader declares it (PLY_reader::init(), CGAL
+// 5.5.1): a scalar of one of its eight types, or a list with a count of one of its six
+// integer types; a property of another type is skipped there (no value is read for it),
+// so it is skipped here too.
+struct Ply_property
+{
+  std::string name;
+  int value_bytes = 0;   // 0: a type CGAL does not know
+  int count_bytes = 0;   // lists: the bytes of the count (1, 2 or 4); 0: a scalar
+  bool count_signed = false;
+};
+
+struct Ply_element
+{
+  std::string name;
+  std::size_t count = 0;
+  std::vector<Ply_property> properties;
+};
+
+inline int ply_value_bytes(const std::string& t)
+{
+  if(t == "char" || t == "int8" || t == "uchar" || t == "uint8") return 1;
+  if(t == "short" || t == "int16" || t == "ushort" || t == "uint16") return 2;
+  if(t == "int" || t == "int32" || t == "uint" || t == "uint32" || t == "float" || t == "float32") return 4;
+  if(t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+// the count types of CGAL's lists (TRY_TO_GENERATE_LIST_PROPERTY): integers, not floats
+inline int ply_count_bytes(const std::string& t)
+{
+  return (t == "float" || t == "float32" || t == "double" || t == "float64") ? 0 : ply_value_bytes(t);
+}
+
+inline bool ply_count_is_signed(const std::string& t)
+{
+  return t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32";
+}
+
+// The PLY header as CGAL's reader reads it.  Returns false where that reader refuses
+// the file itself (or the file is no PLY file); throws on what it gets wrong: a property
+// before any element (it adds it past the end of an empty vector, a segmentation fault
+// found by fuzz/fuzz_mesh_reader on "ply", "format ascii 1.0", "property float x",
+// "end_header"), and an element announcing more items than the file has bytes.
+inline bool read_ply_header(const std::string& path, std::istream& in, std::uintmax_t size,
+                            int& format, std::vector<Ply_element>& elements, std::size_t& lines)
+{
+  std::string line, keyword;
+  for(lines = 1; std::getline(in, line); ++lines)
+  {
+    std::istringstream words(line);
+    if(!(words >> keyword))
+      return false;
+    if(lines == 1)
+    {
+      if(keyword != "ply")
+        return false;
+      continue;
+    }
+    if(lines == 2)
+    {
+      std::string kind;
+      words >> kind;
+      format = kind == "ascii" ? 0 : kind == "binary_little_endian" ? 1 : kind == "binary_big_endian" ? 2 : -1;
+      if(format < 0)
+        return false;
+      continue;
+    }
+    if(keyword == "property")
+    {
+      if(elements.empty())
+        throw Bad_input_error(path, lines, "a property before any element (the header must declare "
+                                           "an element, as 'element vertex 8', before its properties)");
+      std::string type, name;
+      if(!(words >> type >> name))
+        return false;
+      Ply_property p;
+      if(type == "list")
+      {
+        std::string value_type;
+        if(!(words >> value_type >> p.name))
+          return false;
+        p.count_bytes = ply_count_bytes(name);
+        p.count_signed = ply_count_is_signed(name);
+        p.value_bytes = p.count_bytes == 0 ? 0 : ply_value_bytes(value_type);
+      }
+      else
+      {
+        p.name = name;
+        p.value_bytes = ply_value_bytes(type);
+      }
+      if(p.value_bytes > 0)
+        elements.back().properties.push_back(p);
+    }
+    else if(keyword == "element")
+    {
+      Ply_element e;
+      if(!(words >> e.name >> e.count))
+        return false;
+      if(e.count > size)
+        throw Bad_input_error(path, lines, "the element '" + e.name + "' announces " + std::to_string(e.count)
+                              + " items, more than a file of " + std::to_string(size)
+                              + " bytes can hold (truncated or corrupt file)");
+      elements.push_back(e);
+    }
+    else if(keyword == "end_header")
+      return true;
+  }
+  return false;
+}
+
+// "the list 'vertex_indices' of face 3 announces " + what
+inline std::string ply_list_problem(const Ply_element& e, std::size_t item, const Ply_property& p,
+                                    const std::string& what)
+{
+  return "the list '" + p.name + "' of " + e.name + " " + std::to_string(item) + " announces " + what;
+}
+
+// CGAL's PLY reader makes room for a list's values before reading them
+// (PLY_read_typed_list_with_typed_size::get()), with the length of the file: a corrupt
+// length (a text "4000000000", a binary 0xffffffff) asks for up to 32 GB (an
+// out-of-memory found by fuzz/fuzz_mesh_reader), and in a binary file that ends inside
+// a list's length it reads an uninitialized one.  This walks the body as that reader does
+// and refuses a list longer than the rest of the file can hold and a truncated binary
+// file, naming the element, its item and (text files) the line.
+inline void check_ply_body(const std::string& path, std::istream& in, int format,
+                           const std::vector<Ply_element>& elements, std::size_t header_lines)
+{
+  const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const char* const end = body.data() + body.size();
+  const char* at = body.data();
+  std::size_t line = header_lines + 1;
+  // text: the next token, or false at the end of the file
+  auto token = [&](const char*& first, const char*& last) {
+    while(at != end && std::isspace(static_cast<unsigned char>(*at)))
+      line += (*at++ == '\n');
+    first = at;
+    while(at != end && !std::isspace(static_cast<unsigned char>(*at)))
+      ++at;
+    last = at;
+    return first != last;
+  };
+  for(const Ply_element& e : elements)
+    for(std::size_t item = 0; item < e.count; ++item)
+      for(const Ply_property& p : e.properties)
+      {
+        if(format == 0)
+        {
+          const char *first, *last;
+          if(!token(first, last))
+            return; // CGAL's reader finds the file truncated
+          if(p.count_bytes == 0)
+            continue;
+          const bool negative = *first == '-';
+          const char* digits = (negative || *first == '+') ? first + 1 : first;
+          unsigned long long n = 0;
+          const std::from_chars_result r = std::from_chars(digits, last, n);
+          if(r.ptr == digits)
+            return; // not a number: CGAL's reader refuses the file
+          const std::string text(first, r.ptr);
+          const unsigned long long type_max = p.count_signed ? (1ull << (8 * p.count_bytes - 1)) - 1
+                                                             : (1ull << (8 * p.count_bytes)) - 1;
+          if((negative && n > 0) || r.ec != std::errc() || n > type_max)
+            throw Bad_input_error(path, line, ply_list_problem(e, item, p, text + " values, out of the range of its type"));
+          // a value takes a character and a separator at least
+          if(n > (static_cast<std::size_t>(end - at) + 1) / 2)
+            throw Bad_input_error(path, line, ply_list_problem(e, item, p, text + " values, more than the rest of the file can hold (truncated or corrupt file)"));
+          for(unsigned long long v = 0; v < n; ++v)
+            if(!token(first, last))
+              return;
+          continue;
+        }
+        const int bytes = p.count_bytes > 0 ? p.count_bytes : p.value_bytes;
+        if(end - at < bytes)
+          throw Bad_input_error(path + ": the file ends inside " + e.name + " " + std::to_string(item) + " of "
+                                + std::to_string(e.count) + " (truncated file)");
+        if(p.count_bytes == 0)
+        {
+          at += bytes;
+          continue;
+        }
+        unsigned long long n = 0;
+        for(int b = 0; b < bytes; ++b) // the count's bytes, most significant first
+          n = (n << 8) | static_cast<unsigned char>(at[format == 2 ? b : bytes - 1 - b]);
+        at += bytes;
+        if(p.count_signed && (n >> (8 * bytes - 1)) != 0)
+          throw Bad_input_error(path + ": " + ply_list_problem(e, item, p, "a negative number of values (corrupt file)"));
+        if(n * static_cast<unsigned long long>(p.value_bytes) > static_cast<unsigned long long>(end - at))
+          throw Bad_input_error(path + ": " + ply_list_problem(e, item, p, std::to_string(n)
+                                + " values, more than the rest of the file can hold (truncated or corrupt file)"));
+        at += n * p.value_bytes;
+      }
+}
+
+// The checks of CGAL's PLY reader's input it does not make (read_ply_header(),
+// check_ply_body()).
+inline void check_ply_file(const std::string& path)
 {
   std::ifstream in(path, std::ios::in | std::ios::binary);
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  std::string line, keyword;
-  bool element = false;
-  for(std::size_t number = 1; std::getline(in, line); ++number)
-  {
-    std::istringstream words(line);
-    if(!(words >> keyword))
-      return; // CGAL's reader refuses the file
-    if(number == 1)
-    {
-      if(keyword != "ply")
-        return;
-      continue;
-    }
-    if(number == 2)
-      continue; // the format: checked by CGAL's reader
-    if(keyword == "property" && !element)
-      throw Bad_input_error(path, number, "a property before any element (the header must declare "
-                                          "an element, as 'element vertex 8', before its properties)");
-    if(keyword == "element")
-    {
-      std::string name;
-      std::size_t count = 0;
-      if(!(words >> name >> count))
-        return;
-      if(!ec && count > size)
-        throw Bad_input_error(path, number, "the element '" + name + "' announces " + std::to_string(count)
-                              + " items, more than a file of " + std::to_string(size)
-                              + " bytes can hold (truncated or corrupt file)");
-      element = true;
-    }
-    if(keyword == "end_header")
-      return;
-  }
+  int format = 0;
+  std::vector<Ply_element> elements;
+  std::size_t header_lines = 0;
+  if(!ec && read_ply_header(path, in, size, format, elements, header_lines))
+    check_ply_body(path, in, format, elements, header_lines);
 }
 
 // CGAL's binary STL reader merges points through a lexicographic map, where a NaN
@@ -770,7 +932,7 @@ void read_soup(const std::string& path, const std::string& ext, std::vector<Poin
       check_off_face_numbers(path);
   }
   if(ext == "ply")
-    check_ply_header(path);
+    check_ply_file(path);
   if(ext == "stl")
     check_binary_stl_coordinates(path);
   bool ok = false;
