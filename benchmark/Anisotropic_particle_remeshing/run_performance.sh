@@ -3,7 +3,9 @@
 # one line per case.  Usage: benchmark/Anisotropic_particle_remeshing/run_performance.sh [BUILD_DIR]
 # (case 8 runs the program, BUILD_DIR/examples/Anisotropic_particle_remeshing/anisotropic_remesh;
 # APR_CASES="8" runs only the listed cases; case 9, 1,000,000 particles on 4,147,200
-# triangles, about 6 minutes and 2.3 GB, runs only when listed: APR_CASES=9)
+# triangles, about 6 minutes and 2.3 GB, runs only when listed: APR_CASES=9; case 8 ends
+# with the s = 1000 square as 160 x 160 / 40 / 10 grids: the extraction time follows the
+# input's resolution across the cells, not the stretch)
 set -euo pipefail
 build="${1:-build}"
 bin="$build/benchmark/Anisotropic_particle_remeshing/optimizer_benchmark"
@@ -64,6 +66,43 @@ print("stretch %4s %-13s extraction %6.3f s (refinement %.3f, labelling %.3f, du
       % (s, f, t["extraction"], t["extraction_refinement"], t["extraction_labelling"], t["extraction_dual"],
          t["extraction_post_pass"], e["refined_faces"], t["optimization"], j["output"]["vertices"],
          q["G_avg"], q["theta_min_deg"]))
+EOF
+    done
+  done
+  echo "# 8 (grids). the same square and metric at s = 1000 (uniform:1000000,0,1) as 160 x 160 / 40 / 10 grids: faces 0.006 / 0.025 / 0.1 wide in the metric where a cell is about 0.7, 6.25 long"
+  python3 - "$dir" <<'EOF'
+import sys
+d = sys.argv[1]
+for ny in (160, 40, 10):
+    nx, idx, verts, tris = 160, {}, [], []
+    for j in range(ny):
+        for i in range(nx):
+            cs = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
+            for c in cs:
+                if c not in idx:
+                    idx[c] = len(verts)
+                    verts.append((c[0] / nx, c[1] / ny))
+            a, b, c, e = (idx[x] for x in cs)
+            tris += [(a, b, c), (a, c, e)] if (i + j) % 2 == 0 else [(a, b, e), (b, c, e)]
+    with open("%s/grid160x%d.off" % (d, ny), "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(verts), len(tris)))
+        for x, y in verts:
+            f.write("%.17g %.17g 0\n" % (x, y))
+        for t in tris:
+            f.write("3 %d %d %d\n" % t)
+EOF
+  for ny in 160 40 10; do
+    for f in --no-features --features; do
+      "$prog" "$dir/grid160x$ny.off" -n 2000 --metric uniform:1000000,0,1 -o "$dir/out.off" --report "$dir/r.json" --quiet "$f" \
+        || { echo "grid 160x$ny $f: exit $?"; continue; }
+      python3 - "160x$ny" "$f" "$dir/r.json" <<'EOF'
+import json, sys
+g, f, r = sys.argv[1:4]
+j = json.load(open(r)); e = j["extraction"]; t = j["timing"]; q = j["quality"]
+print("grid %-7s %-13s extraction %6.3f s (refinement %.3f, labelling %.3f, dual %.3f, post-pass %.3f) | "
+      "%7d refined faces | %d vertices, G_avg %.4f, theta_min %.2f"
+      % (g, f, t["extraction"], t["extraction_refinement"], t["extraction_labelling"], t["extraction_dual"],
+         t["extraction_post_pass"], e["refined_faces"], j["output"]["vertices"], q["G_avg"], q["theta_min_deg"]))
 EOF
     done
   done
