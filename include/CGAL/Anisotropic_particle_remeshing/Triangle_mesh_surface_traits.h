@@ -14,11 +14,13 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <cmath>
 #include <memory>
@@ -243,6 +245,37 @@ public:
     return CGAL::to_double(tree().squared_distance(q));
   }
 
+  /// \name Self-intersections (computed once, on demand)
+  /// @{
+
+  /// computes, the first time only, which faces cross another face
+  /// (`CGAL::Polygon_mesh_processing::self_intersections()`, sequential); thread-safe, but
+  /// better called outside parallel loops: it takes 0.1 s per 75,000 faces
+  void compute_self_intersections() const
+  {
+    std::call_once(m_crossings->once, [this]() {
+      typedef std::pair<face_descriptor, face_descriptor> Face_pair;
+      std::vector<Face_pair> pairs;
+      CGAL::Polygon_mesh_processing::self_intersections<CGAL::Sequential_tag>(
+        *m_tm, std::back_inserter(pairs), CGAL::parameters::vertex_point_map(m_vpm).geom_traits(m_gt));
+      m_crossings->pairs = pairs.size();
+      std::vector<char>& crossing = m_crossings->crossing;
+      crossing.assign(m_faces.size(), 0);
+      for(const Face_pair& fp : pairs) { crossing[face_index(fp.first)] = 1; crossing[face_index(fp.second)] = 1; }
+      m_crossings->ready.store(true, std::memory_order_release);
+    });
+  }
+  /// \return whether `compute_self_intersections()` has run
+  bool self_intersections_computed() const { return m_crossings->ready.load(std::memory_order_acquire); }
+  /// \return the number of pairs of faces that intersect other than along a shared vertex
+  ///         or edge (`compute_self_intersections()` must have run)
+  std::size_t number_of_self_intersections() const { return m_crossings->pairs; }
+  /// \param i a face number
+  /// \return whether the `i`-th face crosses another face (`compute_self_intersections()`
+  ///         must have run)
+  bool crosses_another_face(std::size_t i) const { return m_crossings->crossing[i] != 0; }
+  /// @}
+
   /// removes the component of `v` along the normal at `loc` (Eq.\ 27).
   /// \param v a vector
   /// \param loc a location on the surface
@@ -417,6 +450,14 @@ private:
     std::unique_ptr<AABB_tree> tree;
   };
   std::shared_ptr<Lazy_tree> m_tree;   // shared by the copies of the traits
+  struct Crossings
+  {
+    std::once_flag once;
+    std::atomic<bool> ready{false};
+    std::size_t pairs = 0;
+    std::vector<char> crossing;   // per face: whether it crosses another
+  };
+  std::shared_ptr<Crossings> m_crossings = std::make_shared<Crossings>();
 };
 
 } // namespace Anisotropic_particle_remeshing

@@ -39,7 +39,36 @@ struct Region_complex
   std::vector<int> faces;                    // number of refined faces per region
   std::vector<int> farthest_face;            // face farthest from the site (-1: only the site's face)
   std::vector<double> farthest_distance;
+  // the input faces under each region (`Dual_mesh::cell_faces`)
+  std::vector<int> cell_first, cell_faces;
 };
+
+/// the input faces under each region of `lr`, without repetition and sorted, region `s`
+/// at `faces[first[s]]` to `faces[first[s + 1]]`: the sheet its particle stands on, found
+/// by the front propagation over the input's connectivity (a counting sort by label)
+template <class Refinement>
+void collect_cell_faces(const Refinement& lr, std::vector<int>& first, std::vector<int>& faces)
+{
+  const int nt = int(lr.number_of_triangles()), ns = int(lr.number_of_sites());
+  first.assign(std::size_t(ns) + 1, 0);
+  for(int t = 0; t < nt; ++t) ++first[std::size_t(lr.label(t)) + 1];
+  for(int s = 0; s < ns; ++s) first[s + 1] += first[s];
+  faces.resize(std::size_t(nt));
+  std::vector<int> pos(first.begin(), first.end() - 1);
+  for(int t = 0; t < nt; ++t) faces[std::size_t(pos[lr.label(t)]++)] = lr.parent(t);
+  int out = 0;
+  for(int s = 0; s < ns; ++s)
+  {
+    const auto b = faces.begin() + first[s], e = faces.begin() + first[s + 1];
+    std::sort(b, e);
+    const int n = int(std::unique(b, e) - b);
+    std::copy(b, b + n, faces.begin() + out);
+    first[s] = out;
+    out += n;
+  }
+  first[ns] = out;
+  faces.resize(std::size_t(out));
+}
 
 /// fills `rc` from the labels of `lr` (every triangle must be labelled)
 template <class ConcurrencyTag, class Refinement>
@@ -202,6 +231,7 @@ void analyse_regions(const Refinement& lr, Region_complex& rc)
     if(arcs[s] > 1)
       rc.violations.push_back(Dual_issue{"the region of particle " + std::to_string(s)
                                          + " meets the boundary in " + std::to_string(arcs[s]) + " arcs", {s}});
+  if(rc.violations.empty()) collect_cell_faces(lr, rc.cell_first, rc.cell_faces);
 }
 
 /// splits the dual polygons into triangles: k = 4 by the larger minimum metric quality of
@@ -212,6 +242,8 @@ inline void triangulate_polygons(const Region_complex& rc, Dual_mesh& dm, std::s
 {
   dm.triangles.clear();
   dm.junction_faces.clear();
+  dm.cell_first = rc.cell_first;
+  dm.cell_faces = rc.cell_faces;
   auto penalty = [&](int x, int y) {
     return std::binary_search(rc.pairs.begin(), rc.pairs.end(), edge_key(std::min(x, y), std::max(x, y))) ? 10.0 : 0.0; };
   for(std::size_t pi = 0; pi < rc.polygons.size(); ++pi)

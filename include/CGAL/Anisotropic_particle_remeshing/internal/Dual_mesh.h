@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -45,6 +46,10 @@ struct Dual_mesh
   // per triangle, a refined face at the junction it is dual to (where its regions meet),
   // or empty once the triangles no longer follow the junctions (post-pass)
   std::vector<int> junction_faces;
+  // per particle, the input faces under its cell, `cell_faces[cell_first[i]]` to
+  // `cell_faces[cell_first[i + 1]]` (or empty): the sheet of the input it stands on, as the
+  // input's connectivity gives it
+  std::vector<int> cell_first, cell_faces;
   // with features: the features, the patch of each vertex (-1 for a feature particle) and
   // the feature edges of the output (consecutive particles of a curve, keys (min, max))
   const Surface_features* features = nullptr;
@@ -144,6 +149,92 @@ inline bool spans_rim(const Dual_mesh& m, int a, int b, int c)
            && m.normals[c].dot(m.normals[a]) > crease_cosine);
 }
 
+/// Whether a surface traits class knows its self-intersections and its faces
+/// (`compute_self_intersections()`, `crosses_another_face()`, `face_points()`, as
+/// `Triangle_mesh_surface_traits` does).
+template <typename Traits, typename = void>
+struct Has_sheets : std::false_type {};
+template <typename Traits>
+struct Has_sheets<Traits, std::void_t<decltype(std::declval<const Traits&>().compute_self_intersections())> >
+  : std::true_type {};
+
+/// the squared distance from `p` to the triangle (a, b, c) (Ericson, Real-Time Collision
+/// Detection, 5.1.5: the closest point by its Voronoi region)
+inline double squared_distance_to_triangle(const Vector3& p, const Vector3& a, const Vector3& b, const Vector3& c)
+{
+  const Vector3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  auto at = [&](double u, double v) { return (a + u * ab + v * ac - p).squaredNorm(); };
+  if(d1 <= 0.0 && d2 <= 0.0) return at(0.0, 0.0);
+  const Vector3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if(d3 >= 0.0 && d4 <= d3) return at(1.0, 0.0);
+  const double vc = d1 * d4 - d3 * d2;
+  if(vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return at(d1 / (d1 - d3), 0.0);
+  const Vector3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if(d6 >= 0.0 && d5 <= d6) return at(0.0, 1.0);
+  const double vb = d5 * d2 - d1 * d6;
+  if(vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return at(0.0, d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if(va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+  {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return at(1.0 - w, w);
+  }
+  const double den = va + vb + vc;
+  return den > 0.0 ? at(vb / den, vc / den) : at(0.0, 0.0);
+}
+
+/// Near a self-intersection of the input, the closest point of the whole input to the
+/// centroid `g` of a triangle of `m` may be on the other sheet, the one that crosses the
+/// sheet of the triangle's vertices: there no output could agree with the input at the
+/// closest point.  When `surface` knows its self-intersections (`validate_dual()` computes
+/// them at the first flipped triangle) and that point, on face `closest_face`, is on a face
+/// that crosses another, the triangle is judged on its own sheet: the input faces under the
+/// cells of its three vertices (`Dual_mesh::cell_faces`, which the front propagation
+/// grew over the input's connectivity): it agrees if one of them that agrees is the closest
+/// to the centroid (a tie: an edge or corner) or within 5 % of its longest edge (`l2`: its
+/// square), as the walks are trusted in `input_agreement()` (man's hand: its sheet folds
+/// over itself there, faces facing both ways within 0.4 % of the edge).  Returns whether it
+/// disagrees with that sheet; `flipped` unchanged elsewhere.
+template <class SurfaceTraits>
+bool flipped_on_own_sheet(const Dual_mesh& m, const SurfaceTraits& surface, const std::array<int, 3>& vertices,
+                          const Vector3& g, const Vector3& n, double l2, std::size_t closest_face, bool flipped)
+{
+  if constexpr(Has_sheets<SurfaceTraits>::value)
+  {
+    if(!flipped || m.cell_first.empty() || !surface.self_intersections_computed()
+       || !surface.crosses_another_face(closest_face))
+      return flipped;
+    thread_local std::vector<std::pair<double, int> > near;
+    near.clear();
+    for(int v : vertices)
+      for(int i = m.cell_first[v]; i < m.cell_first[v + 1]; ++i)
+      {
+        const int f = m.cell_faces[i];
+        const auto c = surface.face_points(std::size_t(f));
+        near.emplace_back(squared_distance_to_triangle(g, SurfaceTraits::to_eigen(c[0]), SurfaceTraits::to_eigen(c[1]),
+                                                       SurfaceTraits::to_eigen(c[2])), f);
+      }
+    if(near.empty()) return flipped;
+    double best = std::numeric_limits<double>::infinity();
+    for(const auto& x : near) best = std::min(best, x.first);
+    const double reach = std::max(best * (1.0 + 1e-9), 0.0025 * l2);
+    flipped = true;
+    for(const auto& x : near)
+      if(x.first <= reach && n.dot(surface.face_normal(std::size_t(x.second))) > 0.0) flipped = false;
+#ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
+    if(flipped)
+      for(const auto& x : near)
+        if(x.first <= best * (1.0 + 1e-9))
+          std::fprintf(stderr, "own sheet: face %d at %g, cos %g (of %zu faces)\n", x.second, std::sqrt(x.first),
+                       n.normalized().dot(surface.face_normal(std::size_t(x.second))), near.size());
+#endif
+  }
+  return flipped;
+}
+
 /// How the triangle (a, b, c) of `m` agrees with the input: 0 it does, 1 it is degenerate,
 /// 2 its normal disagrees with the input normal at the closest point of its centroid.
 /// That point is first sought by walking from the locations of the three vertices
@@ -151,7 +242,8 @@ inline bool spans_rim(const Dual_mesh& m, int a, int b, int c)
 /// its longest edge from the centroid, the AABB tree gives the global closest point,
 /// which decides (a triangle straddling a sharp rim reaches both sides).  When they do
 /// and `other_sheets` (another sheet of the surface may be near: `near_facing_away()`),
-/// the global closest point decides too if it is strictly closer than theirs.
+/// the global closest point decides too if it is strictly closer than theirs.  Near a
+/// self-intersection the triangle's own sheet decides (`flipped_on_own_sheet()`).
 template <class SurfaceTraits>
 int input_agreement(const Dual_mesh& m, const SurfaceTraits& surface,
                     const std::vector<typename SurfaceTraits::Location>& locations, int ia, int ib, int ic,
@@ -175,8 +267,13 @@ int input_agreement(const Dual_mesh& m, const SurfaceTraits& surface,
     walked = std::min(walked, dl);
   }
   bool flipped = false;
+  std::size_t closest_face = 0;   // the face of the global closest point, when it decides
   if(!sure)
-    flipped = !(n.dot(surface.normal(surface.project(q).second)) > 0.0);
+  {
+    const auto pg = surface.project(q);
+    flipped = !(n.dot(surface.normal(pg.second)) > 0.0);
+    closest_face = surface.face_index(pg.second.first);
+  }
   else if(other_sheets)
   {
     // The walks find a closest point of the sheet the vertices are on; another sheet can
@@ -187,7 +284,9 @@ int input_agreement(const Dual_mesh& m, const SurfaceTraits& surface,
     const auto pg = surface.project(q);
     const double dg = (g - Vector3(pg.first.x(), pg.first.y(), pg.first.z())).squaredNorm();
     flipped = dg < (1.0 - 1e-9) * walked && !(n.dot(surface.normal(pg.second)) > 0.0);
+    closest_face = surface.face_index(pg.second.first);
   }
+  flipped = flipped_on_own_sheet(m, surface, {{ia, ib, ic}}, g, n, l2, closest_face, flipped);
   if(flipped)
   {
 #ifdef CGAL_ANISOTROPIC_PARTICLE_REMESHING_VERBOSE
@@ -419,10 +518,20 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
   {
     std::vector<char> bad(m.triangles.size(), 0);
     const std::vector<char> near = near_facing_away<ConcurrencyTag>(m);
-    parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), [&](std::size_t i) {
+    auto check = [&](std::size_t i) {
       const auto& t = m.triangles[i];
       bad[i] = char(input_agreement(m, *surface, *locations, t[0], t[1], t[2], near[t[0]] || near[t[1]] || near[t[2]]));
-    });
+    };
+    parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), check);
+    if constexpr(Has_sheets<SurfaceTraits>::value)
+      if(!surface->self_intersections_computed() && std::find(bad.begin(), bad.end(), char(2)) != bad.end())
+      {
+        // a flipped triangle: only now is it worth knowing whether the input self-intersects
+        // (a clean input that passes never pays for it), and the flipped ones are judged again
+        surface->compute_self_intersections();
+        for(std::size_t i = 0; i < bad.size(); ++i)
+          if(bad[i] == 2) check(i);
+      }
     for(std::size_t i = 0; i < bad.size(); ++i)
       if(bad[i])
       {
