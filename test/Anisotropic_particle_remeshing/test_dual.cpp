@@ -954,6 +954,53 @@ TEST(Dual, NoTriangleFacesAwayFromTheInputAtItsClosestPoint)
   expect_valid_dual(in, r.surface(), out, num_vertices(out));
 }
 
+// Cells follow the input's connectivity, not only 3D proximity: CGAL's bones.off, 26
+// bones of a foot, closed, that pass through each other (366 pairs of faces), with the
+// program's curvature metric without features, 4,000 vertices, 60 iterations, seed 0.
+// Near a crossing the closest point of the whole input to a dual triangle is on the other
+// bone; the validation took it and the topology control inserted particles there until it
+// gave up ("dual triangle flipped against the input normal" after 60 rounds).  Now a
+// triangle is judged on its own bone there, and the output has the input's topology: 26
+// closed components of genus 0 (it crosses itself where the input does).  Two tori whose
+// tubes cross at right angles and two spheres overlapping by 0.04 were valid before too.
+TEST(Dual, CrossingSheetsStayApart)
+{
+#if defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "4,000 particles on a real mesh: too slow under ThreadSanitizer, which the other tests cover";
+#endif
+  const char* env = std::getenv("APR_CGAL_DATA");
+  const std::string tarball = env != nullptr ? env : "/usr/share/doc/libcgal-dev/data.tar.gz";
+  const std::string dir = testing::TempDir() + "apr_crossing_sheets";
+  if(!std::ifstream(tarball).good()) GTEST_SKIP() << "CGAL's data set " << tarball << " is missing";
+  const std::string cmd = "mkdir -p '" + dir + "' && tar xzf '" + tarball + "' -C '" + dir
+                          + "' --strip-components=2 data/meshes/bones.off";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  Mesh in;
+  ASSERT_TRUE(CGAL::IO::read_OFF(dir + "/bones.off", in));
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index> > pairs;
+  PMP::self_intersections(in, std::back_inserter(pairs));
+  ASSERT_GT(pairs.size(), 0u);
+  const auto metric = APR::make_curvature_metric_field(in);
+  typedef std::remove_const_t<decltype(metric)> Metric;
+  CGAL::Anisotropic_particle_remesher<Mesh, Metric> r(in, metric);
+  r.initialize_particles(4000, APR::parameters::features(false, CGAL::parameters::random_seed(0)));
+  r.optimize(CGAL::parameters::number_of_iterations(60));
+  Mesh out;
+  const auto st = r.extract_mesh(out, CGAL::parameters::number_of_relaxation_steps(1));
+  report("bones, curvature, 4000 particles", st, num_vertices(out));
+  ASSERT_TRUE(st.valid) << st.failure;
+  ASSERT_TRUE(r.surface().self_intersections_computed());
+  EXPECT_EQ(r.surface().number_of_self_intersections(), pairs.size());
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(out));
+  std::vector<Mesh::Halfedge_index> nm;
+  PMP::non_manifold_vertices(out, std::back_inserter(nm));
+  EXPECT_TRUE(nm.empty());
+  const Topology ti = topology(in), to = topology(out);
+  EXPECT_EQ(ti.components, 26u);
+  EXPECT_EQ(to.components, ti.components);
+  EXPECT_EQ(to.per_component, ti.per_component);
+}
+
 } // namespace
 
 // ------------------------------------------------------------------ 6D mode (Sec. 4.4)
