@@ -926,7 +926,11 @@ std::size_t triangles_facing_away(const Mesh& in, const Mesh& out)
 // another copy of data.tar.gz), the program's curvature metric without features, 4,000
 // vertices, 60 iterations, seed 0: 3 triangles in the mouth (whose lips are 0.00064 apart)
 // were closer to the other lip and facing against it (the normals' dot product down to
-// -0.99) before; the repair inserts particles there now.
+// -0.99) before; the repair inserts particles there now.  Camel self-intersects a little
+// (20 pairs of faces at the corners of its mouth): the repair fixes it in 36 rounds with
+// flipped triangles, before the own-sheet rule of self-intersecting inputs would apply
+// (`Dual_mesh::own_sheet_after_rounds`, 45; from 10 on it kept 2 triangles facing away),
+// so the self-intersections are never computed.
 TEST(Dual, NoTriangleFacesAwayFromTheInputAtItsClosestPoint)
 {
 #if defined(__SANITIZE_THREAD__)
@@ -951,6 +955,7 @@ TEST(Dual, NoTriangleFacesAwayFromTheInputAtItsClosestPoint)
   report("camel, curvature, 4000 particles", st, num_vertices(out));
   ASSERT_TRUE(st.valid) << st.failure;
   EXPECT_EQ(triangles_facing_away(in, out), 0u);
+  EXPECT_FALSE(r.surface().self_intersections_computed());
   expect_valid_dual(in, r.surface(), out, num_vertices(out));
 }
 
@@ -959,9 +964,10 @@ TEST(Dual, NoTriangleFacesAwayFromTheInputAtItsClosestPoint)
 // program's curvature metric without features, 4,000 vertices, 60 iterations, seed 0.
 // Near a crossing the closest point of the whole input to a dual triangle is on the other
 // bone; the validation took it and the topology control inserted particles there until it
-// gave up ("dual triangle flipped against the input normal" after 60 rounds).  Now a
-// triangle is judged on its own bone there, and the output has the input's topology: 26
-// closed components of genus 0 (it crosses itself where the input does).  Two tori whose
+// gave up ("dual triangle flipped against the input normal" after 60 rounds).  Now, once
+// the repair has failed 45 rounds on flipped triangles, a triangle is judged on its own
+// bone there, and the output has the input's topology: 26 closed components of genus 0
+// (it crosses itself where the input does).  Two tori whose
 // tubes cross at right angles and two spheres overlapping by 0.04 were valid before too.
 TEST(Dual, CrossingSheetsStayApart)
 {

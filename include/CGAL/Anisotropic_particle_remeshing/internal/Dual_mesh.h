@@ -11,6 +11,8 @@
 #include <CGAL/Anisotropic_particle_remeshing/internal/tangent_tensor.h>
 
 #include <CGAL/Kd_tree.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/intersections.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Simple_cartesian.h>
@@ -50,6 +52,20 @@ struct Dual_mesh
   // `cell_faces[cell_first[i + 1]]` (or empty): the sheet of the input it stands on, as the
   // input's connectivity gives it
   std::vector<int> cell_first, cell_faces;
+  // the rounds of the topology control (the validations of a dual that follows the
+  // junctions) that found a triangle flipped against the input normal; from
+  // `own_sheet_after_rounds` on, a triangle near a self-intersection of the input is judged
+  // on its own sheet (`flipped_on_own_sheet()`).  Counted by `validate_dual()`, hence
+  // mutable; copied with the mesh, so the post-pass judges as the last round did.  Before,
+  // the insertions may fix it: CGAL's data set at 4,000 vertices (60 repair rounds at most)
+  // has inputs that self-intersect and are valid after many such rounds, diplodocus 43,
+  // camel without features 36 (`Dual.NoTriangleFacesAwayFromTheInputAtItsClosestPoint`),
+  // mannequin-devil 30; the rule earlier turns those into meshes with triangles facing
+  // away from the input at their closest point (camel, 10: 2).  bones and cow are valid
+  // with the 15 rounds left (and with 10)
+  mutable int rounds_with_flips = 0;
+  int own_sheet_after_rounds = 45;
+  bool judges_own_sheet() const { return rounds_with_flips >= own_sheet_after_rounds; }
   // with features: the features, the patch of each vertex (-1 for a feature particle) and
   // the feature edges of the output (consecutive particles of a curve, keys (min, max))
   const Surface_features* features = nullptr;
@@ -189,9 +205,11 @@ inline double squared_distance_to_triangle(const Vector3& p, const Vector3& a, c
 /// Near a self-intersection of the input, the closest point of the whole input to the
 /// centroid `g` of a triangle of `m` may be on the other sheet, the one that crosses the
 /// sheet of the triangle's vertices: there no output could agree with the input at the
-/// closest point.  When `surface` knows its self-intersections (`validate_dual()` computes
-/// them at the first flipped triangle) and that point, on face `closest_face`, is on a face
-/// that crosses another, the triangle is judged on its own sheet: the input faces under the
+/// closest point.  Once the topology control has failed `Dual_mesh::own_sheet_after_rounds`
+/// rounds on flipped triangles (`validate_dual()` then computes the self-intersections of
+/// `surface`), where that point, on face `closest_face`, is on a face that crosses another
+/// and the triangle intersects that face, the triangle is judged on its own sheet: the input
+/// faces under the
 /// cells of its three vertices (`Dual_mesh::cell_faces`, which the front propagation
 /// grew over the input's connectivity): it agrees if one of them that agrees is the closest
 /// to the centroid (a tie: an edge or corner) or within 5 % of its longest edge (`l2`: its
@@ -204,9 +222,23 @@ bool flipped_on_own_sheet(const Dual_mesh& m, const SurfaceTraits& surface, cons
 {
   if constexpr(Has_sheets<SurfaceTraits>::value)
   {
-    if(!flipped || m.cell_first.empty() || !surface.self_intersections_computed()
+    if(!flipped || !m.judges_own_sheet() || m.cell_first.empty() || !surface.self_intersections_computed()
        || !surface.crosses_another_face(closest_face))
       return flipped;
+    // the triangle must pass through that face of the other sheet: one beside it, whose
+    // centroid is only closer to the other sheet, becomes right when it shrinks, and the
+    // repair inserts there.  Not enough alone: camel's lips (20 pairs of faces crossing at
+    // the corners of its mouth) kept 2 triangles facing away with the rule from the first
+    // flipped round on (3 with the face's plane instead of the face), and requiring that
+    // the face cross one under the triangle's own cells kept them too: the insertions of
+    // the rounds before the rule fix them (`Dual_mesh::own_sheet_after_rounds`)
+    typedef typename SurfaceTraits::Point_3 P;
+    typedef typename CGAL::Kernel_traits<P>::Kernel::Triangle_3 Triangle;
+    auto point = [](const Vector3& x) { return P(x.x(), x.y(), x.z()); };
+    const auto fp = surface.face_points(closest_face);
+    const Triangle other(fp[0], fp[1], fp[2]);
+    const Triangle own(point(m.points[vertices[0]]), point(m.points[vertices[1]]), point(m.points[vertices[2]]));
+    if(other.is_degenerate() || own.is_degenerate() || !CGAL::do_intersect(own, other)) return flipped;
     thread_local std::vector<std::pair<double, int> > near;
     near.clear();
     for(int v : vertices)
@@ -524,13 +556,19 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
     };
     parallel_for_each_index<ConcurrencyTag>(m.triangles.size(), check);
     if constexpr(Has_sheets<SurfaceTraits>::value)
-      if(!surface->self_intersections_computed() && std::find(bad.begin(), bad.end(), char(2)) != bad.end())
+      if(!m.junction_faces.empty() && !m.judges_own_sheet() && std::find(bad.begin(), bad.end(), char(2)) != bad.end())
       {
-        // a flipped triangle: only now is it worth knowing whether the input self-intersects
-        // (a clean input that passes never pays for it), and the flipped ones are judged again
-        surface->compute_self_intersections();
-        for(std::size_t i = 0; i < bad.size(); ++i)
-          if(bad[i] == 2) check(i);
+        // a round of the topology control with a flipped triangle: the repair inserts
+        // there, which fixes a triangle that only reaches across a thin part or a fold
+        // (camel's lips).  Once it has failed `own_sheet_after_rounds` rounds, the input may
+        // self-intersect there: only then is it worth knowing (a clean input that passes
+        // never pays for it), and the flipped ones are judged again
+        if(++m.rounds_with_flips >= m.own_sheet_after_rounds)
+        {
+          surface->compute_self_intersections();
+          for(std::size_t i = 0; i < bad.size(); ++i)
+            if(bad[i] == 2) check(i);
+        }
       }
     for(std::size_t i = 0; i < bad.size(); ++i)
       if(bad[i])
