@@ -139,11 +139,9 @@ int remesh_once(const Mesh& input, const Metric& metric, const CLI::Options& opt
   report.timing["extraction_post_pass"] = stats.time_post;
   report.set_extraction(stats);
   // the pairs of input faces that cross each other, when the extraction had to know them
-  // (an output triangle met another sheet of the input); null: not checked
-  if(remesher.surface().self_intersections_computed())
-    report.extraction["input_self_intersections"] = remesher.surface().number_of_self_intersections();
-  else
-    report.extraction["input_self_intersections"] = nullptr;
+  // (the topology control failed rounds on flipped triangles); -1 (null): not computed
+  report.input_self_intersections = remesher.surface().self_intersections_computed()
+                                      ? std::int64_t(remesher.surface().number_of_self_intersections()) : -1;
   if(!stats.valid)
     throw APR::Meshing_failure("the restricted Voronoi dual is not a valid mesh of the input's topology: "
                                + stats.failure);

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <cstdint>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -156,6 +157,9 @@ struct Report
   explicit Report(const Options& o) : opt(o) {}
   const Options& opt;
   std::size_t input_vertices = 0, input_faces = 0, output_vertices = 0, output_faces = 0;
+  // the pairs of input faces that cross each other (other than along a shared edge or
+  // vertex), when the extraction computed them; -1: not computed (JSON null)
+  std::int64_t input_self_intersections = -1;
   double kernel_width = 0, embedded_area = 0, hausdorff = 0;
   std::map<std::string, double> timing;
   double remeshing_seconds() const
@@ -202,6 +206,8 @@ struct Report
     nlohmann::json j;
     j["input"] = {{"path", opt.input.empty() ? std::string("built-in: ellipsoid (10,1,1), level-6 icosphere") : opt.input},
                   {"vertices", input_vertices}, {"faces", input_faces}};
+    if(input_self_intersections >= 0) j["input"]["self_intersections"] = input_self_intersections;
+    else j["input"]["self_intersections"] = nullptr;
     const int threads = opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
     j["parameters"] = {{"target_vertices", opt.vertices}, {"metric", opt.metric.text},
                        {"max_iterations", opt.iterations}, {"seed", opt.seed}, {"threads", threads},
