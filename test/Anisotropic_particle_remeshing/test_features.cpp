@@ -148,6 +148,45 @@ Planar_square_run remesh_planar_square(std::size_t nx, std::size_t ny, double m0
   return run;
 }
 
+// the cube of make_cube(0.05) under the uniform metric diag(a, 1, 1), 1,500 vertices,
+// 60 iterations, its edges and corners as features
+APR::Mesh_quality remesh_stretched_cube(double a, unsigned int seed)
+{
+  const Mesh cube = make_cube(0.05);
+  APR::Uniform_metric_field::Tensor M = APR::Uniform_metric_field::Tensor::Identity();
+  M(0, 0) = a;
+  const APR::Uniform_metric_field field(M);
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(cube, field);
+  r.initialize_particles(1500, APR::parameters::sharp_angle(60.0, CGAL::parameters::random_seed(seed)));
+  r.optimize(CGAL::parameters::number_of_iterations(60));
+  Mesh out;
+  const auto st = r.extract_mesh(out);
+  EXPECT_TRUE(st.valid) << st.failure;
+  const APR::Feature_conformity c = APR::compute_feature_conformity(cube, out, 60.0);
+  EXPECT_EQ(c.corners, 8u);
+  EXPECT_LT(c.max_feature_distance, 1e-9);
+  EXPECT_LT(c.max_corner_distance, 1e-9);
+  return APR::compute_output_quality(out, r);
+}
+
+TEST(Features, PostPassRaisesTheAnglesTheQualityMeasureSees)
+{
+  // Under diag(4, 1, 1) a particle on an edge of the cube has the mean normal of its two
+  // faces, so its guarded metric (the metric's tangent part plus lambda_max along that
+  // normal) measures an edge into either face otherwise than the metric does.  The
+  // post-pass measures the angles of its stars in the metric field, as the quality
+  // measures of Sec. 4.5 do (triangle_min_angle(), Dual_mesh::field_metrics), its last
+  // flips keep those angles, and it relocates the surface particles that crowd an edge
+  // (relocate_crowded_vertices()).  Pinned runs: seed 1 theta_min 30.7, none below 30
+  // (28.7 and 0.03 % measured in the guarded metrics, as before); seed 2 28.0 (20.2).
+  const APR::Mesh_quality q1 = remesh_stretched_cube(4.0, 1);
+  EXPECT_GE(q1.theta_min_deg, 30.0);
+  EXPECT_EQ(q1.percent_min_angle_below_30, 0.0);
+  EXPECT_GT(q1.G_avg, 0.90);
+  const APR::Mesh_quality q2 = remesh_stretched_cube(4.0, 2);
+  EXPECT_GE(q2.theta_min_deg, 25.0);
+}
+
 TEST(Features, PlanarSquareBorderAndCornersAreKept)
 {
   // stretch 5 across x: short edges along x

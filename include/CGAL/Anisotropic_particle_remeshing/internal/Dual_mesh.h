@@ -43,6 +43,9 @@ struct Dual_mesh
   std::vector<Vector3> points;     // the particles
   std::vector<Vector3> normals;    // input normal at each particle
   std::vector<Matrix3> metrics;    // guarded metric at each particle
+  // the metric field at each particle, as the quality measures of Sec. 4.5 take it (the
+  // post-pass with features measures angles in it), or empty
+  std::vector<Matrix3> field_metrics;
   std::vector<Vector6> phi;        // its image by an explicit embedding (Sec. 4.4), or empty
   std::vector<std::array<int, 3> > triangles;
   // per triangle, a refined face at the junction it is dual to (where its regions meet),

@@ -14,7 +14,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -64,6 +66,73 @@ struct Surface_flip_guard
   }
 };
 
+/// whether the angle of a triangle at its vertex `o` is the input's: `o` is an anchor of
+/// the features and `p` and `q` are particles of two curves that end at it, so that the
+/// angle is the one between the curves there, whatever the places of `p` and `q` on them
+inline bool forced_corner_angle(const Dual_mesh& m, int o, int p, int q)
+{
+  if(m.feature_sites == nullptr || m.features == nullptr) return false;
+  const Feature_sites& fs = *m.feature_sites;
+  const std::size_t n = fs.size();
+  if(std::size_t(o) >= n || std::size_t(p) >= n || std::size_t(q) >= n) return false;
+  const int a = fs.anchor[std::size_t(o)];
+  if(fs.curve[std::size_t(o)] >= 0 || a < 0) return false;
+  auto ends_at_o = [&](int v) {
+    const int c = fs.curve[std::size_t(v)];
+    if(c < 0) return false;
+    const Feature_curve& fc = m.features->curves[std::size_t(c)];
+    return fc.first_anchor == a || fc.last_anchor == a; };
+  return fs.curve[std::size_t(p)] != fs.curve[std::size_t(q)] && ends_at_o(p) && ends_at_o(q);
+}
+
+/// whether one of the angles of triangle `t` is the input's (forced_corner_angle())
+inline bool has_forced_angle(const Dual_mesh& m, const std::array<int, 3>& t)
+{
+  for(int k = 0; k < 3; ++k)
+    if(forced_corner_angle(m, t[k], t[(k + 1) % 3], t[(k + 2) % 3])) return true;
+  return false;
+}
+
+/// the smallest angle (degrees) of the triangle (a, b, c) of `m` as the quality measures
+/// of Sec. 4.5 take it: in the mean of the metric field at its vertices
+/// (`Dual_mesh::field_metrics`; the guarded metrics when it is empty; in R^6 with an
+/// explicit embedding); with `free_only`, of the angles that are not the input's
+/// (forced_corner_angle(); infinity when none is left).  The normal part of the guarded
+/// metrics, lambda_max along each vertex normal, counts the component of an edge along the
+/// normals of its ends, large at a crease, where a curve particle's normal is not the
+/// patch's (couplingdown, curvature metric, 4,000 vertices: a triangle next to a curve of
+/// 13.2 degrees in the measure had more than 18.3 in the guarded metrics, and one of 37.4
+/// had 18.3, so the post-pass raised the wrong triangles).
+inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c, bool free_only = false)
+{
+  const int v[3] = {a, b, c};
+  double cmax = -1.0;   // the cosine of the smallest angle
+  bool any = false;
+  const std::vector<Matrix3>& metrics = m.field_metrics.empty() ? m.metrics : m.field_metrics;
+  const Matrix3 M = (metrics[a] + metrics[b] + metrics[c]) / 3.0;
+  for(int k = 0; k < 3; ++k)
+  {
+    const int o = v[k], p = v[(k + 1) % 3], q = v[(k + 2) % 3];
+    double dot, l1, l2;
+    if(!m.phi.empty())
+    {
+      const Vector6 e1 = m.phi[p] - m.phi[o], e2 = m.phi[q] - m.phi[o];
+      dot = e1.dot(e2); l1 = e1.squaredNorm(); l2 = e2.squaredNorm();
+    }
+    else
+    {
+      const Vector3 e1 = m.points[p] - m.points[o], e2 = m.points[q] - m.points[o];
+      dot = e1.dot(M * e2); l1 = e1.dot(M * e1); l2 = e2.dot(M * e2);
+    }
+    if(!(l1 > 0.0 && l2 > 0.0)) return 0.0;
+    if(free_only && forced_corner_angle(m, o, p, q)) continue;
+    any = true;
+    cmax = std::max(cmax, dot / std::sqrt(l1 * l2));
+  }
+  if(!any) return std::numeric_limits<double>::infinity();
+  return std::acos(std::clamp(cmax, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+}
+
 /// Flips an interior edge when the smaller metric quality G of its two triangles grows,
 /// both new triangles keep their orientation against the input normals and the new edge
 /// does not exist yet.  Each triangle is measured in the mean metric of its own vertices
@@ -77,9 +146,15 @@ struct Surface_flip_guard
 /// `guard.agrees(a, b, c)`, and an edge between vertices of opposite normals is created
 /// unless `guard.joins_sheets(c, d)` (on a rim, the normals of two particles can be
 /// opposite while the edge between them lies on the surface).  Returns the number of flips.
+///
+/// With `kept_angle` > 0, a flip must also keep the smallest angle of the two triangles
+/// (in the metric, degrees, the input's angles left out: `triangle_min_angle()`) at or
+/// above the smaller of its value before and `kept_angle`: after the moves of
+/// `improve_worst_stars()`, a flip for G alone undid their angles (couplingdown, 4,000
+/// vertices: a triangle of 13.2 degrees next to a curve, none below 16.5 before the flips).
 template <class SurfaceTraits>
 std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>& frozen,
-                       const Surface_flip_guard<SurfaceTraits>& guard)
+                       const Surface_flip_guard<SurfaceTraits>& guard, double kept_angle = 0.0)
 {
   auto is_frozen = [&](int v) { return !frozen.empty() && frozen[std::size_t(v)] != 0; };
   auto quality = [&](int a, int b, int c) { return guard.quality(a, b, c); };
@@ -132,6 +207,12 @@ std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>& frozen
         const double q2 = quality(d, b, c);
         if(!(q2 > 0.0 && q2 > old_q)) continue;
         if(tri_of.count(edge_key(c, d)) || tri_of.count(edge_key(d, c))) continue;
+        if(kept_angle > 0.0)
+        {
+          const double before = std::min(triangle_min_angle(m, a, b, c, true), triangle_min_angle(m, b, a, d, true));
+          const double after = std::min(triangle_min_angle(m, c, a, d, true), triangle_min_angle(m, d, b, c, true));
+          if(after < std::min(before, kept_angle)) continue;
+        }
         for(int j = 0; j < 3; ++j)
         {
           tri_of.erase(edge_key(m.triangles[t1][j], m.triangles[t1][(j + 1) % 3]));
@@ -339,64 +420,6 @@ double chord_deviation(const SurfaceTraits& surface, const Surface_features& fea
   return d;
 }
 
-/// whether the angle of a triangle at its vertex `o` is the input's: `o` is an anchor of
-/// the features and `p` and `q` are particles of two curves that end at it, so that the
-/// angle is the one between the curves there, whatever the places of `p` and `q` on them
-inline bool forced_corner_angle(const Dual_mesh& m, int o, int p, int q)
-{
-  if(m.feature_sites == nullptr || m.features == nullptr) return false;
-  const Feature_sites& fs = *m.feature_sites;
-  const std::size_t n = fs.size();
-  if(std::size_t(o) >= n || std::size_t(p) >= n || std::size_t(q) >= n) return false;
-  const int a = fs.anchor[std::size_t(o)];
-  if(fs.curve[std::size_t(o)] >= 0 || a < 0) return false;
-  auto ends_at_o = [&](int v) {
-    const int c = fs.curve[std::size_t(v)];
-    if(c < 0) return false;
-    const Feature_curve& fc = m.features->curves[std::size_t(c)];
-    return fc.first_anchor == a || fc.last_anchor == a; };
-  return fs.curve[std::size_t(p)] != fs.curve[std::size_t(q)] && ends_at_o(p) && ends_at_o(q);
-}
-
-/// whether one of the angles of triangle `t` is the input's (forced_corner_angle())
-inline bool has_forced_angle(const Dual_mesh& m, const std::array<int, 3>& t)
-{
-  for(int k = 0; k < 3; ++k)
-    if(forced_corner_angle(m, t[k], t[(k + 1) % 3], t[(k + 2) % 3])) return true;
-  return false;
-}
-
-/// the smallest angle (degrees) of the triangle (a, b, c) of `m` in the mean metric of its
-/// vertices (in R^6 with an explicit embedding); with `free_only`, of the angles that are
-/// not the input's (forced_corner_angle(); infinity when none is left)
-inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c, bool free_only = false)
-{
-  const int v[3] = {a, b, c};
-  double cmax = -1.0;   // the cosine of the smallest angle
-  bool any = false;
-  const Matrix3 M = (m.metrics[a] + m.metrics[b] + m.metrics[c]) / 3.0;
-  for(int k = 0; k < 3; ++k)
-  {
-    const int o = v[k], p = v[(k + 1) % 3], q = v[(k + 2) % 3];
-    double dot, l1, l2;
-    if(!m.phi.empty())
-    {
-      const Vector6 e1 = m.phi[p] - m.phi[o], e2 = m.phi[q] - m.phi[o];
-      dot = e1.dot(e2); l1 = e1.squaredNorm(); l2 = e2.squaredNorm();
-    }
-    else
-    {
-      const Vector3 e1 = m.points[p] - m.points[o], e2 = m.points[q] - m.points[o];
-      dot = e1.dot(M * e2); l1 = e1.dot(M * e1); l2 = e2.dot(M * e2);
-    }
-    if(!(l1 > 0.0 && l2 > 0.0)) return 0.0;
-    if(free_only && forced_corner_angle(m, o, p, q)) continue;
-    any = true;
-    cmax = std::max(cmax, dot / std::sqrt(l1 * l2));
-  }
-  if(!any) return std::numeric_limits<double>::infinity();
-  return std::acos(std::clamp(cmax, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
-}
 
 /// Raises the worst stars of a mesh with features: every free vertex whose incident
 /// triangles have a smallest angle (in the metric, degrees) below `threshold` moves to the
@@ -456,7 +479,9 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
     const Point_3 pt = surface.point(loc);
     m.points[v] = Vector3(CGAL::to_double(pt.x()), CGAL::to_double(pt.y()), CGAL::to_double(pt.z()));
     m.normals[v] = surface.normal(loc);
-    m.metrics[v] = guarded_metric(Matrix3(metric(loc, pt)), m.normals[v]);
+    const Matrix3 field(metric(loc, pt));
+    m.metrics[v] = guarded_metric(field, m.normals[v]);
+    if(!m.field_metrics.empty()) m.field_metrics[v] = field;
     if constexpr(Has_embedding<MetricField, Location, Point_3>::value)
       if(!m.phi.empty()) m.phi[v] = metric.embedding(loc, pt);
   };
@@ -494,7 +519,7 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
         for(int round = 0; round < 8 && step > 0.0; ++round)
         {
           const Vector3 p = m.points[v], n0 = m.normals[v];
-          const Matrix3 M = m.metrics[v];
+          const Matrix3 M = m.metrics[v], field = m.field_metrics.empty() ? M : m.field_metrics[v];
           const Vector6 phi = m.phi.empty() ? Vector6::Zero() : m.phi[v];
           Star best = q;
           double best_s = s[std::size_t(v)];
@@ -507,6 +532,7 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
             if(better(qc, best)) { best = qc; best_s = sc; }
           }
           m.points[v] = p; m.normals[v] = n0; m.metrics[v] = M;
+          if(!m.field_metrics.empty()) m.field_metrics[v] = field;
           if(!m.phi.empty()) m.phi[v] = phi;
           if(best_s != s[std::size_t(v)])
           {
@@ -541,7 +567,7 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
       Star best = q;
       bool moved = false;
       Vector3 best_p = p, best_n = nv0;
-      Matrix3 best_M = M;
+      Matrix3 best_M = M, best_field = m.field_metrics.empty() ? M : m.field_metrics[v];
       Vector6 best_phi = phi;
       Location best_loc = locations[v];
       for(int k = 0; k < 8; ++k)
@@ -553,25 +579,195 @@ std::size_t improve_worst_stars(Dual_mesh& m, const SurfaceTraits& surface, cons
           continue;   // across a feature
         m.points[v] = Vector3(CGAL::to_double(pl.first.x()), CGAL::to_double(pl.first.y()), CGAL::to_double(pl.first.z()));
         m.normals[v] = surface.normal(pl.second);
-        m.metrics[v] = guarded_metric(Matrix3(metric(pl.second, pl.first)), m.normals[v]);
+        const Matrix3 field(metric(pl.second, pl.first));
+        m.metrics[v] = guarded_metric(field, m.normals[v]);
+        if(!m.field_metrics.empty()) m.field_metrics[v] = field;
         if constexpr(Has_embedding<MetricField, Location, Point_3>::value)
           if(!m.phi.empty()) m.phi[v] = metric.embedding(pl.second, pl.first);
         const Star qc = star_quality(v);
         if(better(qc, best))
         {
           moved = true;
-          best = qc; best_p = m.points[v]; best_n = m.normals[v]; best_M = m.metrics[v];
+          best = qc; best_p = m.points[v]; best_n = m.normals[v]; best_M = m.metrics[v]; best_field = field;
           if(!m.phi.empty()) best_phi = m.phi[v];
           best_loc = pl.second;
         }
       }
       m.points[v] = best_p; m.normals[v] = best_n; m.metrics[v] = best_M;
+      if(!m.field_metrics.empty()) m.field_metrics[v] = best_field;
       if(!m.phi.empty()) m.phi[v] = best_phi;
       if(moved) { q = best; locations[v] = best_loc; ++moves; }
       else step *= 0.5;
     }
   }
   return moves;
+}
+
+/// A mask for the `frozen` argument of `flip_edges()`: every vertex but those within
+/// `rings` edges of one of `vertices`, and the vertices of `frozen`.
+inline std::vector<char> all_but_rings(const Dual_mesh& m, const std::vector<int>& vertices, int rings,
+                                       const std::vector<char>& frozen)
+{
+  std::vector<char> near(m.points.size(), 0);
+  for(int v : vertices) near[std::size_t(v)] = 1;
+  for(int k = 0; k < rings; ++k)
+  {
+    std::vector<char> grown = near;
+    for(const auto& t : m.triangles)
+      if(near[std::size_t(t[0])] || near[std::size_t(t[1])] || near[std::size_t(t[2])])
+        for(int x : t) grown[std::size_t(x)] = 1;
+    near.swap(grown);
+  }
+  std::vector<char> mask(m.points.size());
+  for(std::size_t x = 0; x < mask.size(); ++x)
+    mask[x] = char(!near[x] || (!frozen.empty() && frozen[x]));
+  return mask;
+}
+
+/// Moves the surface vertices that crowd a feature curve to where the mesh has room: a
+/// free vertex `v` whose star has a smallest angle below `threshold` (in the metric,
+/// degrees, the input's angles left out as in `improve_worst_stars()`) is removed by the
+/// half-edge collapse onto the neighbour `w` that gives the new triangles around `w` the
+/// largest smallest angle, when that angle is at least `gain` degrees above the star's,
+/// and the vertex is inserted again at the centroid (projected onto the surface, in its
+/// patch) of the triangle of largest metric area of the mesh that has free vertices only
+/// (a 1-to-3 split): the vertex count stays.  Next to a curve, two surface particles can
+/// share the room of one row, and no move of one of them alone raises its star (joint,
+/// couplingdown, spool, 4,000 vertices: a surface particle at 0.15 to 0.23 of a curve
+/// edge's length from it, 13 to 15 degrees).  A collapse keeps the link condition, the
+/// orientations against the input (the guard's quality), the patches, the feature edges
+/// and the thin parts (no new edge joins two sheets, as in `flip_edges()`).  Vertices in
+/// the order of their index (deterministic); at most `max_relocations`.  Updates
+/// `locations`; returns the relocations, and appends the relocated vertices to `inserted`.
+template <class SurfaceTraits, class MetricField>
+std::size_t relocate_crowded_vertices(Dual_mesh& m, const SurfaceTraits& surface, const MetricField& metric,
+                                      std::vector<typename SurfaceTraits::Location>& locations, double threshold,
+                                      double gain, std::size_t max_relocations, const std::vector<char>& frozen,
+                                      const Surface_flip_guard<SurfaceTraits>& guard, std::vector<int>& inserted)
+{
+  typedef typename SurfaceTraits::Point_3 Point_3;
+  const int nv = int(m.points.size());
+  auto is_frozen = [&](int v) { return !frozen.empty() && frozen[std::size_t(v)] != 0; };
+  std::vector<char> touched(std::size_t(nv), 0);   // in a changed star: not collapsed nor split again
+  std::size_t relocations = 0;
+  std::unique_ptr<Vertex_stars> stars_after;   // rebuilt after each relocation (a few per mesh)
+  for(int v = 0; v < nv && relocations < max_relocations; ++v)
+  {
+    if(stars_after == nullptr) stars_after.reset(new Vertex_stars(m));
+    const Vertex_stars& stars = *stars_after;
+    if(stars.fixed[std::size_t(v)] || is_frozen(v) || touched[std::size_t(v)]) continue;
+    const int b = stars.first[std::size_t(v)], e = stars.first[std::size_t(v) + 1];
+    if(b == e) continue;
+    double star_angle = std::numeric_limits<double>::infinity();
+    std::vector<int> ring;
+    for(int i = b; i < e; ++i)
+    {
+      const auto& t = m.triangles[std::size_t(stars.triangles[std::size_t(i)])];
+      star_angle = std::min(star_angle, triangle_min_angle(m, t[0], t[1], t[2], true));
+      for(int x : t) if(x != v) ring.push_back(x);
+    }
+    if(!(star_angle < threshold)) continue;
+    std::sort(ring.begin(), ring.end());
+    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+    if(ring.size() != std::size_t(e - b)) continue;   // not a closed fan
+    // the neighbours of a vertex, sorted
+    auto neighbours = [&](int x) {
+      std::vector<int> r;
+      for(int i = stars.first[std::size_t(x)]; i < stars.first[std::size_t(x) + 1]; ++i)
+        for(int y : m.triangles[std::size_t(stars.triangles[std::size_t(i)])]) if(y != x) r.push_back(y);
+      std::sort(r.begin(), r.end());
+      r.erase(std::unique(r.begin(), r.end()), r.end());
+      return r; };
+    int best_w = -1;
+    double best_angle = star_angle + gain;
+    for(int w : ring)
+    {
+      if(is_frozen(w)) continue;
+      // link condition: the common neighbours of v and w are the two vertices opposite their edge
+      const std::vector<int> nw = neighbours(w);
+      std::vector<int> common;
+      std::set_intersection(ring.begin(), ring.end(), nw.begin(), nw.end(), std::back_inserter(common));
+      if(common.size() != 2) continue;
+      double angle = std::numeric_limits<double>::infinity();
+      for(int i = b; i < e && angle > best_angle; ++i)
+      {
+        std::array<int, 3> t = m.triangles[std::size_t(stars.triangles[std::size_t(i)])];
+        if(t[0] == w || t[1] == w || t[2] == w) continue;
+        for(int& x : t) if(x == v) x = w;
+        if(!(guard.quality(t[0], t[1], t[2]) > 0.0)) { angle = -1.0; break; }
+        for(int x : t)
+          if(x != w && !std::binary_search(nw.begin(), nw.end(), x)
+             && !(m.normals[w].dot(m.normals[x]) > thin_part_cosine) && guard.joins_sheets(w, x))
+            angle = -1.0;
+        if(!m.patch.empty() && m.patch[std::size_t(w)] >= 0)
+          for(int x : t)
+            if(m.patch[std::size_t(x)] >= 0 && m.patch[std::size_t(x)] != m.patch[std::size_t(w)]) angle = -1.0;
+        angle = std::min(angle, triangle_min_angle(m, t[0], t[1], t[2], true));
+      }
+      if(angle > best_angle) { best_angle = angle; best_w = w; }
+    }
+    if(best_w < 0) continue;
+    // the triangle with the most room, away from v's star
+    int target = -1;
+    double target_area = 0.0;
+    for(std::size_t t = 0; t < m.triangles.size(); ++t)
+    {
+      const auto& tv = m.triangles[t];
+      bool free = true;
+      for(int x : tv) free = free && x != v && !stars.fixed[std::size_t(x)] && !is_frozen(x) && !touched[std::size_t(x)]
+                             && !std::binary_search(ring.begin(), ring.end(), x);
+      if(!free) continue;
+      const Matrix3 M = (m.metrics[tv[0]] + m.metrics[tv[1]] + m.metrics[tv[2]]) / 3.0;
+      const double area = metric_area(m.points[tv[0]], m.points[tv[1]], m.points[tv[2]], M);
+      if(area > target_area) { target_area = area; target = int(t); }
+    }
+    if(target < 0) continue;
+    const std::array<int, 3> split = m.triangles[std::size_t(target)];
+    const Vector3 c = (m.points[split[0]] + m.points[split[1]] + m.points[split[2]]) / 3.0;
+    const auto pl = surface.project(Point_3(c.x(), c.y(), c.z()), locations[std::size_t(split[0])]);
+    const int patch = m.patch.empty() ? -1 : m.patch[std::size_t(split[0])];
+    if(m.features != nullptr && m.features->patch_of_face(surface.face_index(pl.second.first)) != patch) continue;
+    // the collapse: the two triangles of edge (v, w) go, the others of v's star turn to w
+    const Dual_mesh before = m;
+    const auto location_before = locations[std::size_t(v)];
+    std::vector<int> freed;
+    for(int i = b; i < e; ++i)
+    {
+      const int t = stars.triangles[std::size_t(i)];
+      std::array<int, 3>& tv = m.triangles[std::size_t(t)];
+      if(tv[0] == best_w || tv[1] == best_w || tv[2] == best_w) { freed.push_back(t); continue; }
+      for(int& x : tv) if(x == v) x = best_w;
+    }
+    // the insertion of v at the centroid of `target`
+    m.points[std::size_t(v)] = Vector3(CGAL::to_double(pl.first.x()), CGAL::to_double(pl.first.y()), CGAL::to_double(pl.first.z()));
+    m.normals[std::size_t(v)] = surface.normal(pl.second);
+    const Matrix3 field(metric(pl.second, pl.first));
+    m.metrics[std::size_t(v)] = guarded_metric(field, m.normals[std::size_t(v)]);
+    if(!m.field_metrics.empty()) m.field_metrics[std::size_t(v)] = field;
+    if constexpr(Has_embedding<MetricField, typename SurfaceTraits::Location, Point_3>::value)
+      if(!m.phi.empty()) m.phi[std::size_t(v)] = metric.embedding(pl.second, pl.first);
+    if(!m.patch.empty()) m.patch[std::size_t(v)] = patch;
+    locations[std::size_t(v)] = pl.second;
+    const std::array<int, 3> parts[3] = {{{split[0], split[1], v}}, {{split[1], split[2], v}}, {{split[2], split[0], v}}};
+    bool oriented = freed.size() == 2;
+    for(const auto& t : parts) oriented = oriented && guard.quality(t[0], t[1], t[2]) > 0.0;
+    if(!oriented)
+    {
+      m = before;
+      locations[std::size_t(v)] = location_before;
+      continue;
+    }
+    m.triangles[std::size_t(target)] = parts[0];
+    m.triangles[std::size_t(freed[0])] = parts[1];
+    m.triangles[std::size_t(freed[1])] = parts[2];
+    touched[std::size_t(v)] = touched[std::size_t(best_w)] = 1;
+    for(int x : ring) touched[std::size_t(x)] = 1;
+    for(int x : split) touched[std::size_t(x)] = 1;
+    stars_after.reset();
+    inserted.push_back(v);
+    ++relocations;
+  }
+  return relocations;
 }
 
 } // namespace internal

@@ -75,6 +75,12 @@ struct Dual_options
   /// metric, degrees) is below this move where it rises (`improve_worst_stars()`); 0
   /// disables it
   double worst_star_angle = 30.0;
+  /// with features, a surface vertex whose star has a smallest angle below this (degrees)
+  /// is relocated when a collapse raises it by `relocation_gain` (`relocate_crowded_vertices()`);
+  /// 0 disables it
+  double relocation_angle = 20.0;
+  double relocation_gain = 5.0;
+  std::size_t max_relocations = 200;
   /// refinement is abandoned (failure) beyond this number of small faces
   std::size_t max_refined_faces = 40000000;
 };
@@ -411,6 +417,14 @@ void post_pass(const SurfaceTraits& surface, const MetricField& metric, const Su
     st.smoothing_moves = smooth_vertices<ConcurrencyTag>(dm, surface, metric, locations,
                                                          options.smoothing_iterations, options.smoothing_step,
                                                          options.smoothing_area_tolerance, frozen, guard);
+    // with features, the angles in the metric field, as the measures take them
+    // (triangle_min_angle())
+    if(dm.features != nullptr)
+    {
+      dm.field_metrics.resize(dm.points.size());
+      for(std::size_t v = 0; v < dm.points.size(); ++v)
+        dm.field_metrics[v] = Matrix3(metric(locations[v], surface.point(locations[v])));
+    }
     // the worst stars, in rounds: a move lets a neighbour's star rise in the next one (the
     // Fig. 6 square: 26.9 -> 30.3 degrees); the flips once, after all the moves (after each
     // round, they turned the edges of test_cli.sh's coarse cylinder off the direction of its
@@ -423,7 +437,29 @@ void post_pass(const SurfaceTraits& surface, const MetricField& metric, const Su
         st.smoothing_moves += moves;
         if(moves == 0) break;
       }
-    st.flips = first_flips + (st.smoothing_moves > 0 ? flip_edges(dm, options.flip_passes, frozen, guard) : 0);
+    // surface particles that crowd a curve go where the mesh has room; the edges around
+    // them flip (only there: flips everywhere after the moves turned test_cli.sh's coarse
+    // cylinder off its metric, above) and their new stars get one more round
+    std::size_t relocation_flips = 0;
+    if(dm.features != nullptr && options.relocation_angle > 0.0)
+    {
+      std::vector<int> inserted;
+      const std::size_t relocated = relocate_crowded_vertices(dm, surface, metric, locations, options.relocation_angle,
+                                                              options.relocation_gain, options.max_relocations, frozen,
+                                                              guard, inserted);
+      st.smoothing_moves += relocated;
+      if(relocated > 0)
+      {
+        const std::vector<char> away = all_but_rings(dm, inserted, 2, frozen);
+        relocation_flips = flip_edges(dm, options.flip_passes, away, guard);   // near them only
+        if(options.worst_star_angle > 0.0)
+          st.smoothing_moves += improve_worst_stars(dm, surface, metric, locations, options.worst_star_angle, frozen, guard);
+      }
+    }
+    // with features, the last flips keep the angles the moves raised (flip_edges())
+    const double kept_angle = dm.features != nullptr ? options.worst_star_angle : 0.0;
+    st.flips = first_flips + relocation_flips
+               + (st.smoothing_moves > 0 ? flip_edges(dm, options.flip_passes, frozen, guard, kept_angle) : 0);
     std::vector<Dual_issue> found = issues();
     if(found.empty()) return;
     if(st.smoothing_moves > 0)
