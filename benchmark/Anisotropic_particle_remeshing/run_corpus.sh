@@ -215,7 +215,7 @@ double-torus-example 4000 6d:0.39 0.88 27.2
 # as noise (knot2: 40 of 648 chains kept); borders as features on open meshes (blade's
 # root and tip, the holes of mech-holes-shark and blobby_3cc, horizons' two sheets) and a
 # planar square (plane: 4 corners)
-fandisk 1000 isotropic 0.808 12.9 sharp:60
+fandisk 1000 isotropic 0.810 16.2 sharp:60
 fandisk 4000 isotropic 0.885 15.5 sharp:60
 fandisk 4000 curvature 0.801 13.2 sharp:60
 fandisk 1000 6d:0.044 0.790 14.8 sharp:60
@@ -225,14 +225,15 @@ elephant 4000 isotropic 0.872 23.3 sharp:60
 blade 4000 isotropic 0.832 14.4 features
 mech-holes-shark 4000 curvature 0.865 10.2 features
 blobby_3cc 4000 curvature 0.886 12.5 features
-horizons 4000 curvature 0.832 11.1 features
+horizons 4000 curvature 0.831 13.6 features
 plane 2000 isotropic 0.924 24.2 features
 # repaired next to the features since session 10 (exit 4 before: regions of feature
 # particles pinched or sharing two arcs); their smallest angles are at the features
 # (pinion: theta_min 2.8 until curve particles were kept off their curve neighbours in
-# session 12, Particle_system::curve_gap_fraction; dino: 1.3 degrees in a sector of a
-# corner, 3.6 away from such sectors)
-pinion 4000 curvature 0.791 9.7 sharp:60
+# session 12, Particle_system::curve_gap_fraction; 15.8 since the post-pass measures
+# its angles in the metric field, session 15; dino: 1.3 degrees in a sector of a corner,
+# 3.6 away from such sectors)
+pinion 4000 curvature 0.793 12.6 sharp:60
 dino 4000 curvature 0.825 1.3 sharp:60
 CASES
 echo "$pass passed, $fail failed"
