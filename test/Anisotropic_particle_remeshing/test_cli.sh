@@ -328,6 +328,8 @@ ply_head() { printf 'ply\nformat %s 1.0\nelement vertex 3\nproperty float x\npro
 { ply_head binary_little_endian uint; head -c 36 /dev/zero; printf '\377\377\377\177\0\0\0\0\1\0\0\0\2\0\0\0'; } > binarylist.ply
 { ply_head binary_big_endian int; head -c 36 /dev/zero; printf '\377\377\377\375\0\0\0\0\0\0\0\1\0\0\0\2'; } > negativelist.ply
 { ply_head binary_little_endian uint; head -c 36 /dev/zero; printf '\3\0'; } > shortlist.ply
+# a header whose end_header line is broken (CGAL's reader reads its elements past the end)
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nelement face 1\nproperty list uint int vertex_indices\nend_he\0ader\n' > noend.ply
 fails 3 "negsize\.off:6: face 0: expected the number of its vertices followed by their indices, got '-1'" \
         negsize.off "${O[@]}"
 fails 3 "negindex\.off:8: face 1: vertex index '-1' is not between 0 and 3" negindex.off "${O[@]}"
@@ -362,6 +364,7 @@ fails 3 "binarylist\.ply: the list 'vertex_indices' of face 0 announces 21474836
         binarylist.ply "${O[@]}"
 fails 3 "negativelist\.ply: the list 'vertex_indices' of face 0 announces a negative number of values" negativelist.ply "${O[@]}"
 fails 3 "shortlist\.ply: the file ends inside face 0 of 1 \(truncated file\)" shortlist.ply "${O[@]}"
+fails 3 "noend\.ply:6: the PLY header does not end \(no 'end_header' line\)" noend.ply "${O[@]}"
 # colors outside [0, 256) in a COFF file (CGAL converts them with a static_cast, undefined
 # there: fuzz/ubsan_ignorelist.txt): read, the colors dropped
 printf 'COFF\n4 2 0\n0 0 0 1785 0 0\n1 0 0 0 -3 0\n0 1 0 0.5 0.5 0.5\n1 1 0 7.5 0 0\n3 0 1 2 1785 7.5 0\n3 1 3 2 -1000 0 0\n' > colors.off

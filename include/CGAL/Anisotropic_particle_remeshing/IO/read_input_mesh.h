@@ -593,7 +593,8 @@ inline bool ply_count_is_signed(const std::string& t)
 }
 
 // The PLY header as CGAL's reader reads it.  Returns false where that reader refuses
-// the file itself (or the file is no PLY file); throws on what it gets wrong: a property
+// the file itself (or the file is no PLY file); throws on what it gets wrong: a header
+// without its end, a property
 // before any element (it adds it past the end of an empty vector, a segmentation fault
 // found by fuzz/fuzz_mesh_reader on "ply", "format ascii 1.0", "property float x",
 // "end_header"), and an element announcing more items than the file has bytes.
@@ -661,7 +662,10 @@ inline bool read_ply_header(const std::string& path, std::istream& in, std::uint
     else if(keyword == "end_header")
       return true;
   }
-  return false;
+  // CGAL's reader takes a header without end_header as complete and reads its elements
+  // past the end of the file: lengths of lists it never initialized (an out-of-memory
+  // found by fuzz/fuzz_mesh_reader, an "end_header" line with NUL bytes in it)
+  throw Bad_input_error(path, lines - 1, "the PLY header does not end (no 'end_header' line)");
 }
 
 // "the list 'vertex_indices' of face 3 announces " + what
