@@ -1196,8 +1196,23 @@ void remove_degenerate_triangles(const std::string& path, TriangleMesh& tm,
     if(degenerate == static_cast<std::size_t>(num_faces(tm)))
       throw Bad_input_error(path + ": every face is degenerate (zero area): "
                             + count_of(degenerate, "face"));
+    // remove_degenerate_faces() asserts a valid mesh: a triangulation of polygons with
+    // coordinates far apart can leave none (found by fuzz/fuzz_mesh_reader, a COFF file
+    // with bytes 0xff in a coordinate), and a failed CGAL check is bad input here
+    if(!CGAL::is_valid_polygon_mesh(tm))
+      throw Bad_input_error(path + ": the faces do not make a valid mesh once triangulated ("
+                            + count_of(degenerate, "degenerate (zero area) face") + ")");
     const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
-    const bool ok = PMP::remove_degenerate_faces(tm);
+    bool ok = false;
+    try
+    {
+      ok = PMP::remove_degenerate_faces(tm);
+    }
+    catch(const CGAL::Failure_exception& e)
+    {
+      throw Bad_input_error(path + ": " + count_of(degenerate, "degenerate (zero area) face")
+                            + " that cannot be removed (" + e.message() + ")");
+    }
     const std::size_t left = count_degenerate_faces(tm);
     if(!ok || left > 0)
       throw Bad_input_error(path + ": " + count_of(degenerate, "degenerate (zero area) face")
