@@ -112,6 +112,13 @@ fuzz() {
   if [ "$status" -ne 0 ]; then
     echo "fuzz.sh: libFuzzer exited with $status: findings in $FUZZ_DIR/findings/$TARGET/ (log: $log)" >&2
     grep -E '^(==[0-9]+==ERROR|SUMMARY|fuzz: invariant|.*runtime error)' "$log" | head -n 5 >&2 || true
+    # what a CI log must carry to replay the finding elsewhere: the stack and the input
+    grep -E '^ +#[0-9]+ ' "$log" | head -n 25 >&2 || true
+    for f in "$FUZZ_DIR/findings/$TARGET"/{crash,timeout,leak,oom,slow-unit}-*; do
+      [ -f "$f" ] || continue
+      echo "fuzz.sh: finding $(basename "$f") ($(wc -c < "$f") bytes; replay: base64 -d > FILE, then fuzz_$TARGET FILE):" >&2
+      if [ "$(wc -c < "$f")" -le 16384 ]; then base64 -w 100 "$f" >&2; else echo "(larger than 16 KB: not printed)" >&2; fi
+    done
   fi
   return "$status"
 }
