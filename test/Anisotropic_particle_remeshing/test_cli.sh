@@ -288,7 +288,7 @@ fails 3 "inf\.off:5: vertex 2: value is not a finite number: 'inf'" inf.off "${O
 fails 3 "truncated\.off:6: the file ends after 0 of the 2 faces of its header" truncated.off "${O[@]}"
 fails 3 "badindex\.off:6: face 0: vertex index '7'"           badindex.off "${O[@]}"
 fails 3 "badindex\.obj:4: face vertex '4' does not refer to one of the 3 vertices" badindex.obj "${O[@]}"
-fails 3 "malformed\.ply: cannot read the file as PLY"         malformed.ply "${O[@]}"
+fails 3 "malformed\.ply: the file ends inside vertex 0 of 2 \(truncated file\)" malformed.ply "${O[@]}"
 fails 3 "degenerate\.off: every face is degenerate"           degenerate.off "${O[@]}"
 fails 3 "moebius\.off: the surface is not orientable"         moebius.off "${O[@]}"
 # what CGAL's readers got wrong (found by fuzz/fuzz_mesh_reader): a negative face size
@@ -330,6 +330,14 @@ ply_head() { printf 'ply\nformat %s 1.0\nelement vertex 3\nproperty float x\npro
 { ply_head binary_little_endian uint; head -c 36 /dev/zero; printf '\3\0'; } > shortlist.ply
 # a header whose end_header line is broken (CGAL's reader reads its elements past the end)
 printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nelement face 1\nproperty list uint int vertex_indices\nend_he\0ader\n' > noend.ply
+# a text list length CGAL's reader reads where a walk by tokens is not: it reads "0.5" as
+# an int 0, then ".5" as the next value (an out-of-memory found by fuzz/fuzz_mesh_reader);
+# a face without vertex indices (CGAL's reader refuses the file)
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement extra 1\nproperty int a\nproperty float b\nelement face 1\nproperty list int int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0.5 2000000000 0 1 2\n' > splitvalue.ply
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int corners\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > noindices.ply
+# a pentagon with a corner on its own edge (CGAL's triangulate_face() left a face loop
+# that never closes: an endless loop found by fuzz/fuzz_mesh_reader)
+printf 'OFF\n9 6 0\n0 0 0\n0.5 0 0\n1 0 0\n0 0.5 0\n0.5 0.5 0\n1 0.5 0\n0 1 0\n0.5 1 0\n1 1 0\n3 0 4 3\n3 1 2 5\n3 1 5 4\n3 3 4 7\n3 3 7 6\n5 4 5 8 0 1\n' > foldedpolygon.off
 fails 3 "negsize\.off:6: face 0: expected the number of its vertices followed by their indices, got '-1'" \
         negsize.off "${O[@]}"
 fails 3 "negindex\.off:8: face 1: vertex index '-1' is not between 0 and 3" negindex.off "${O[@]}"
@@ -365,6 +373,11 @@ fails 3 "binarylist\.ply: the list 'vertex_indices' of face 0 announces 21474836
 fails 3 "negativelist\.ply: the list 'vertex_indices' of face 0 announces a negative number of values" negativelist.ply "${O[@]}"
 fails 3 "shortlist\.ply: the file ends inside face 0 of 1 \(truncated file\)" shortlist.ply "${O[@]}"
 fails 3 "noend\.ply:6: the PLY header does not end \(no 'end_header' line\)" noend.ply "${O[@]}"
+fails 3 "noindices\.ply: cannot read the file as PLY"         noindices.ply "${O[@]}"
+fails 3 "splitvalue\.ply:16: the list 'vertex_indices' of face 0 announces 2000000000 values, more than the rest of the file can hold" \
+        splitvalue.ply "${O[@]}"
+fails 3 "foldedpolygon\.off: the polygon of file vertices 4 5 8 0 1 cannot be triangulated \(it touches or crosses itself\)" \
+        foldedpolygon.off "${O[@]}"
 # colors outside [0, 256) in a COFF file (CGAL converts them with a static_cast, undefined
 # there: fuzz/ubsan_ignorelist.txt): read, the colors dropped
 printf 'COFF\n4 2 0\n0 0 0 1785 0 0\n1 0 0 0 -3 0\n0 1 0 0.5 0.5 0.5\n1 1 0 7.5 0 0\n3 0 1 2 1785 7.5 0\n3 1 3 2 -1000 0 0\n' > colors.off

@@ -10,6 +10,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
 #include <CGAL/Anisotropic_particle_remeshing/errors.h>
 
+#include <CGAL/IO/io.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
@@ -553,16 +554,50 @@ inline void check_off_face_numbers(const std::string& path)
   }
 }
 
-// A property of a PLY element as CGAL's reader declares it (PLY_reader::init(), CGAL
-// 5.5.1): a scalar of one of its eight types, or a list with a count of one of its six
-// integer types; a property of another type is skipped there (no value is read for it),
-// so it is skipped here too.
+// The number types of PLY properties that CGAL's reader knows (PLY_reader::init(),
+// CGAL 5.5.1 and 6.1.1); a property of another type is skipped there (no value is read
+// for it), so it is skipped here too.
+enum class Ply_type { unknown, int8, uint8, int16, uint16, int32, uint32, float32, float64 };
+
+inline Ply_type ply_type(const std::string& t)
+{
+  if(t == "char" || t == "int8") return Ply_type::int8;
+  if(t == "uchar" || t == "uint8") return Ply_type::uint8;
+  if(t == "short" || t == "int16") return Ply_type::int16;
+  if(t == "ushort" || t == "uint16") return Ply_type::uint16;
+  if(t == "int" || t == "int32") return Ply_type::int32;
+  if(t == "uint" || t == "uint32") return Ply_type::uint32;
+  if(t == "float" || t == "float32") return Ply_type::float32;
+  if(t == "double" || t == "float64") return Ply_type::float64;
+  return Ply_type::unknown;
+}
+
+inline int ply_type_bytes(Ply_type t)
+{
+  switch(t)
+  {
+    case Ply_type::int8: case Ply_type::uint8: return 1;
+    case Ply_type::int16: case Ply_type::uint16: return 2;
+    case Ply_type::int32: case Ply_type::uint32: case Ply_type::float32: return 4;
+    case Ply_type::float64: return 8;
+    default: return 0;
+  }
+}
+
+inline bool ply_type_is_signed(Ply_type t)
+{
+  return t == Ply_type::int8 || t == Ply_type::int16 || t == Ply_type::int32;
+}
+
+// A property of a PLY element as CGAL's reader declares it: a scalar of one of its eight
+// types, or a list whose length has one of its six integer types
+// (TRY_TO_GENERATE_LIST_PROPERTY).
 struct Ply_property
 {
   std::string name;
-  int value_bytes = 0;   // 0: a type CGAL does not know
-  int count_bytes = 0;   // lists: the bytes of the count (1, 2 or 4); 0: a scalar
-  bool count_signed = false;
+  Ply_type value_type = Ply_type::unknown; // of the scalar, or of the list's values
+  Ply_type length_type = Ply_type::unknown; // of the list's length; unknown: a scalar
+  bool is_list() const { return length_type != Ply_type::unknown; }
 };
 
 struct Ply_element
@@ -571,26 +606,6 @@ struct Ply_element
   std::size_t count = 0;
   std::vector<Ply_property> properties;
 };
-
-inline int ply_value_bytes(const std::string& t)
-{
-  if(t == "char" || t == "int8" || t == "uchar" || t == "uint8") return 1;
-  if(t == "short" || t == "int16" || t == "ushort" || t == "uint16") return 2;
-  if(t == "int" || t == "int32" || t == "uint" || t == "uint32" || t == "float" || t == "float32") return 4;
-  if(t == "double" || t == "float64") return 8;
-  return 0;
-}
-
-// the count types of CGAL's lists (TRY_TO_GENERATE_LIST_PROPERTY): integers, not floats
-inline int ply_count_bytes(const std::string& t)
-{
-  return (t == "float" || t == "float32" || t == "double" || t == "float64") ? 0 : ply_value_bytes(t);
-}
-
-inline bool ply_count_is_signed(const std::string& t)
-{
-  return t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32";
-}
 
 // The PLY header as CGAL's reader reads it.  Returns false where that reader refuses
 // the file itself (or the file is no PLY file); throws on what it gets wrong: a header
@@ -636,16 +651,17 @@ inline bool read_ply_header(const std::string& path, std::istream& in, std::uint
         std::string value_type;
         if(!(words >> value_type >> p.name))
           return false;
-        p.count_bytes = ply_count_bytes(name);
-        p.count_signed = ply_count_is_signed(name);
-        p.value_bytes = p.count_bytes == 0 ? 0 : ply_value_bytes(value_type);
+        p.length_type = ply_type(name);
+        if(p.length_type == Ply_type::float32 || p.length_type == Ply_type::float64)
+          continue; // no list of CGAL's
+        p.value_type = ply_type(value_type);
       }
       else
       {
         p.name = name;
-        p.value_bytes = ply_value_bytes(type);
+        p.value_type = ply_type(type);
       }
-      if(p.value_bytes > 0)
+      if(p.value_type != Ply_type::unknown)
         elements.back().properties.push_back(p);
     }
     else if(keyword == "element")
@@ -675,79 +691,152 @@ inline std::string ply_list_problem(const Ply_element& e, std::size_t item, cons
   return "the list '" + p.name + "' of " + e.name + " " + std::to_string(item) + " announces " + what;
 }
 
+// One value of a text PLY body read as CGAL's reader reads it
+// (PLY_read_number::read_ascii(): a char through a short, a float through
+// CGAL::IO::iformat(), the others with operator>>), returned as that reader turns a list
+// length into a std::size_t; the stream fails where CGAL's fails.  Reading with the same
+// operations keeps this walk where CGAL's reader is: a token is not always one value
+// there ("0.5" read as an int is 0, then .5 for the next value; an out-of-memory found by
+// fuzz/fuzz_mesh_reader when a walk by tokens had lost step with it).
+template <typename T, typename Via = T>
+std::size_t read_ply_text_value(std::istream& in)
+{
+  Via v = 0;
+  if constexpr(std::is_floating_point<T>::value)
+    in >> CGAL::IO::iformat(v);
+  else
+    in >> v;
+  if(in.fail() && sizeof(T) == 1)
+    return 0; // CGAL sets a char it could not read to 0
+  if constexpr(std::is_floating_point<T>::value)
+    return 0; // no list length
+  else
+    return static_cast<std::size_t>(static_cast<T>(v));
+}
+
+inline std::size_t read_ply_text_value(std::istream& in, Ply_type t)
+{
+  switch(t)
+  {
+    case Ply_type::int8: return read_ply_text_value<std::int8_t, short>(in);
+    case Ply_type::uint8: return read_ply_text_value<std::uint8_t, unsigned short>(in);
+    case Ply_type::int16: return read_ply_text_value<std::int16_t>(in);
+    case Ply_type::uint16: return read_ply_text_value<std::uint16_t>(in);
+    case Ply_type::int32: return read_ply_text_value<std::int32_t>(in);
+    case Ply_type::uint32: return read_ply_text_value<std::uint32_t>(in);
+    case Ply_type::float32: return read_ply_text_value<float>(in);
+    default: return read_ply_text_value<double>(in);
+  }
+}
+
+// The walk of a text PLY body (check_ply_body()).
+class Ply_text_walk
+{
+  const std::string& path_;
+  const std::string& body_;
+  std::size_t header_lines_;
+  std::istringstream in_;
+
+  // not tellg(): it fails once the stream has reached the end of the body
+  std::size_t position() { return static_cast<std::size_t>(in_.rdbuf()->pubseekoff(0, std::ios::cur, std::ios::in)); }
+  std::size_t line_at(std::size_t position) const
+  {
+    return header_lines_ + 1 + static_cast<std::size_t>(std::count(body_.begin(), body_.begin() + position, '\n'));
+  }
+  // the characters CGAL's reader took for a value: [first, last) of the body
+  std::string text(std::size_t first, std::size_t last) const { return body_.substr(first, (std::min)(last - first, std::size_t(40))); }
+  std::string token_at(std::size_t first) const
+  {
+    std::size_t last = first;
+    while(last < body_.size() && !std::isspace(static_cast<unsigned char>(body_[last])))
+      ++last;
+    return text(first, last);
+  }
+
+public:
+  Ply_text_walk(const std::string& path, const std::string& body, std::size_t header_lines)
+    : path_(path), body_(body), header_lines_(header_lines), in_(body) {}
+
+  // Reads the value of p for item `item` of e, as CGAL's reader does; throws where that
+  // reader would fail, or would make room for more values than the rest of the file holds.
+  void read(const Ply_element& e, std::size_t item, const Ply_property& p)
+  {
+    in_ >> std::ws;
+    const std::size_t first = in_.eof() ? body_.size() : position();
+    if(first == body_.size()) // CGAL's reader fails there, or takes an uninitialized length
+      throw Bad_input_error(path_ + ": the file ends inside " + e.name + " " + std::to_string(item) + " of "
+                            + std::to_string(e.count) + " (truncated file)");
+    const std::size_t n = read_ply_text_value(in_, p.is_list() ? p.length_type : p.value_type);
+    const std::size_t last = in_.fail() ? first : position();
+    if(in_.fail() && !p.is_list())
+      throw Bad_input_error(path_, line_at(first), "the value '" + token_at(first) + "' of the property '"
+                            + p.name + "' of " + e.name + " " + std::to_string(item) + " is not a number of its type");
+    if(!p.is_list())
+      return;
+    const std::string length = in_.fail() ? token_at(first) : text(first, last);
+    const bool negative = !length.empty() && length[0] == '-';
+    const char* digits = length.data() + ((negative || (!length.empty() && length[0] == '+')) ? 1 : 0);
+    unsigned long long value = 0;
+    const std::from_chars_result r = std::from_chars(digits, length.data() + length.size(), value);
+    const int bits = 8 * ply_type_bytes(p.length_type) - (ply_type_is_signed(p.length_type) ? 1 : 0);
+    if(in_.fail() || (negative && value > 0) || r.ec != std::errc() || (value >> bits) != 0)
+      throw Bad_input_error(path_, line_at(first), ply_list_problem(e, item, p, length + " values, out of the range of its type"));
+    // a value takes a character and a separator at least
+    if(n > (body_.size() - last + 1) / 2)
+      throw Bad_input_error(path_, line_at(first), ply_list_problem(e, item, p, length + " values, more than the rest of the file can hold (truncated or corrupt file)"));
+    Ply_property value_property = p;
+    value_property.length_type = Ply_type::unknown;
+    for(std::size_t v = 0; v < n; ++v)
+      read(e, item, value_property);
+  }
+};
+
 // CGAL's PLY reader makes room for a list's values before reading them
 // (PLY_read_typed_list_with_typed_size::get()), with the length of the file: a corrupt
 // length (a text "4000000000", a binary 0xffffffff) asks for up to 32 GB (an
-// out-of-memory found by fuzz/fuzz_mesh_reader), and in a binary file that ends inside
-// a list's length it reads an uninitialized one.  This walks the body as that reader does
-// and refuses a list longer than the rest of the file can hold and a truncated binary
-// file, naming the element, its item and (text files) the line.
+// out-of-memory found by fuzz/fuzz_mesh_reader), and where its stream has failed or ends
+// it takes a length it never read.  This walks the body as that reader does and refuses
+// a list longer than the rest of the file can hold, a value that reader cannot read and
+// a truncated file, naming the element, its item and (text files) the line.
 inline void check_ply_body(const std::string& path, std::istream& in, int format,
                            const std::vector<Ply_element>& elements, std::size_t header_lines)
 {
   const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if(format == 0)
+  {
+    Ply_text_walk walk(path, body, header_lines);
+    for(const Ply_element& e : elements)
+      for(std::size_t item = 0; item < e.count; ++item)
+        for(const Ply_property& p : e.properties)
+          walk.read(e, item, p);
+    return;
+  }
   const char* const end = body.data() + body.size();
   const char* at = body.data();
-  std::size_t line = header_lines + 1;
-  // text: the next token, or false at the end of the file
-  auto token = [&](const char*& first, const char*& last) {
-    while(at != end && std::isspace(static_cast<unsigned char>(*at)))
-      line += (*at++ == '\n');
-    first = at;
-    while(at != end && !std::isspace(static_cast<unsigned char>(*at)))
-      ++at;
-    last = at;
-    return first != last;
-  };
   for(const Ply_element& e : elements)
     for(std::size_t item = 0; item < e.count; ++item)
       for(const Ply_property& p : e.properties)
       {
-        if(format == 0)
-        {
-          const char *first, *last;
-          if(!token(first, last))
-            return; // CGAL's reader finds the file truncated
-          if(p.count_bytes == 0)
-            continue;
-          const bool negative = *first == '-';
-          const char* digits = (negative || *first == '+') ? first + 1 : first;
-          unsigned long long n = 0;
-          const std::from_chars_result r = std::from_chars(digits, last, n);
-          if(r.ptr == digits)
-            return; // not a number: CGAL's reader refuses the file
-          const std::string text(first, r.ptr);
-          const unsigned long long type_max = p.count_signed ? (1ull << (8 * p.count_bytes - 1)) - 1
-                                                             : (1ull << (8 * p.count_bytes)) - 1;
-          if((negative && n > 0) || r.ec != std::errc() || n > type_max)
-            throw Bad_input_error(path, line, ply_list_problem(e, item, p, text + " values, out of the range of its type"));
-          // a value takes a character and a separator at least
-          if(n > (static_cast<std::size_t>(end - at) + 1) / 2)
-            throw Bad_input_error(path, line, ply_list_problem(e, item, p, text + " values, more than the rest of the file can hold (truncated or corrupt file)"));
-          for(unsigned long long v = 0; v < n; ++v)
-            if(!token(first, last))
-              return;
-          continue;
-        }
-        const int bytes = p.count_bytes > 0 ? p.count_bytes : p.value_bytes;
+        const int bytes = ply_type_bytes(p.is_list() ? p.length_type : p.value_type);
         if(end - at < bytes)
           throw Bad_input_error(path + ": the file ends inside " + e.name + " " + std::to_string(item) + " of "
                                 + std::to_string(e.count) + " (truncated file)");
-        if(p.count_bytes == 0)
+        if(!p.is_list())
         {
           at += bytes;
           continue;
         }
         unsigned long long n = 0;
-        for(int b = 0; b < bytes; ++b) // the count's bytes, most significant first
+        for(int b = 0; b < bytes; ++b) // the length's bytes, most significant first
           n = (n << 8) | static_cast<unsigned char>(at[format == 2 ? b : bytes - 1 - b]);
         at += bytes;
-        if(p.count_signed && (n >> (8 * bytes - 1)) != 0)
+        if(ply_type_is_signed(p.length_type) && (n >> (8 * bytes - 1)) != 0)
           throw Bad_input_error(path + ": " + ply_list_problem(e, item, p, "a negative number of values (corrupt file)"));
-        if(n * static_cast<unsigned long long>(p.value_bytes) > static_cast<unsigned long long>(end - at))
+        const unsigned long long value_bytes = static_cast<unsigned long long>(ply_type_bytes(p.value_type));
+        if(n * value_bytes > static_cast<unsigned long long>(end - at))
           throw Bad_input_error(path + ": " + ply_list_problem(e, item, p, std::to_string(n)
                                 + " values, more than the rest of the file can hold (truncated or corrupt file)"));
-        at += n * p.value_bytes;
+        at += n * value_bytes;
       }
 }
 
@@ -1150,6 +1239,47 @@ void orient_soup(const std::string& path, std::vector<Point>& points,
                           "surface, even after splitting non-manifold vertices");
 }
 
+// Whether a polygon, projected onto the plane of its Newell normal, touches or crosses
+// itself: two edges that are not consecutive meet, or two consecutive ones overlap.
+// CGAL's triangulate_face() can report success on such a polygon and leave a face loop
+// that never closes (an endless loop found by fuzz/fuzz_mesh_reader, a pentagon with a
+// vertex on its own edge).  Quadratic in the corners: polygons above 2,000 corners are
+// left to the validity check after the triangulation.
+template <typename Point>
+bool polygon_folds_onto_itself(const std::vector<Point>& corners)
+{
+  typedef typename CGAL::Kernel_traits<Point>::Kernel K;
+  const std::size_t k = corners.size();
+  if(k < 4 || k > 2000)
+    return false;
+  double normal[3] = {0, 0, 0};
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    const Point& a = corners[i];
+    const Point& b = corners[(i + 1) % k];
+    normal[0] += (CGAL::to_double(a.y()) - CGAL::to_double(b.y())) * (CGAL::to_double(a.z()) + CGAL::to_double(b.z()));
+    normal[1] += (CGAL::to_double(a.z()) - CGAL::to_double(b.z())) * (CGAL::to_double(a.x()) + CGAL::to_double(b.x()));
+    normal[2] += (CGAL::to_double(a.x()) - CGAL::to_double(b.x())) * (CGAL::to_double(a.y()) + CGAL::to_double(b.y()));
+  }
+  const int drop = std::fabs(normal[0]) >= std::fabs(normal[1]) && std::fabs(normal[0]) >= std::fabs(normal[2]) ? 0
+                 : std::fabs(normal[1]) >= std::fabs(normal[2]) ? 1 : 2;
+  std::vector<typename K::Point_2> q;
+  for(const Point& c : corners)
+    q.emplace_back(drop == 0 ? c.y() : c.x(), drop == 2 ? c.y() : c.z());
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    const typename K::Segment_2 e(q[i], q[(i + 1) % k]);
+    // consecutive edges overlap where the next corner goes back along this edge
+    const typename K::Point_2& next = q[(i + 2) % k];
+    if(CGAL::collinear(q[i], q[(i + 1) % k], next) && !CGAL::collinear_are_strictly_ordered_along_line(q[i], q[(i + 1) % k], next))
+      return true;
+    for(std::size_t j = i + 2; j < k; ++j)
+      if((j + 1) % k != i && CGAL::do_intersect(e, typename K::Segment_2(q[j], q[(j + 1) % k])))
+        return true;
+  }
+  return false;
+}
+
 template <typename TriangleMesh, typename Lookup>
 void triangulate_polygons(const std::string& path, TriangleMesh& tm, const Lookup& file_vertex,
                           std::vector<std::string>& warnings)
@@ -1163,12 +1293,24 @@ void triangulate_polygons(const std::string& path, TriangleMesh& tm, const Looku
   for(face_descriptor f : polygons)
   {
     std::string corners;
+    std::vector<typename boost::property_traits<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type> points;
     for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+    {
       corners += (corners.empty() ? "" : " ") + std::to_string(file_vertex(get(CGAL::vertex_point, tm, v)));
+      points.push_back(get(CGAL::vertex_point, tm, v));
+    }
+    if(polygon_folds_onto_itself(points))
+      throw Bad_input_error(path + ": the polygon of file vertices " + corners + " cannot be "
+                            "triangulated (it touches or crosses itself)");
     if(!CGAL::Polygon_mesh_processing::triangulate_face(f, tm))
       throw Bad_input_error(path + ": the polygon of file vertices " + corners + " cannot be "
                             "triangulated (its vertices are collinear or it folds onto itself)");
   }
+  // the net under polygon_folds_onto_itself(): a face loop that does not close, or a
+  // face left that is no triangle (is_valid_polygon_mesh() walks the loops with a bound)
+  if(!polygons.empty() && (!CGAL::is_valid_polygon_mesh(tm) || !CGAL::is_triangle_mesh(tm)))
+    throw Bad_input_error(path + ": the polygons cannot be triangulated into a valid mesh "
+                          "(one touches or crosses itself)");
   if(!polygons.empty())
     warnings.push_back(path + ": " + count_of(polygons.size(), "polygon") + " triangulated ("
                        + count_of(static_cast<std::size_t>(num_faces(tm)) - faces_before, "triangle")
