@@ -67,7 +67,7 @@ struct Dual_mesh
   // away from the input at their closest point (camel, 10: 2).  bones and cow are valid
   // with the 15 rounds left (and with 10)
   mutable int rounds_with_flips = 0;
-  int own_sheet_after_rounds = 45;
+  int own_sheet_after_rounds = 45; // restricted_voronoi_dual(): 45 of 60, 3/4 of fewer
   bool judges_own_sheet() const { return rounds_with_flips >= own_sheet_after_rounds; }
   // with features: the features, the patch of each vertex (-1 for a feature particle) and
   // the feature edges of the output (consecutive particles of a curve, keys (min, max))

@@ -553,6 +553,9 @@ Dual_statistics restricted_voronoi_dual(const SurfaceTraits& surface, const Metr
   lr.label_all();
   st.time_labelling = Builder::seconds_since(t0);
   Dual_mesh dm;
+  // the own-sheet rule after 45 of the default 60 rounds, and with fewer rounds (the
+  // named parameter topology_repairs) a quarter of them before the end, 15 at most
+  dm.own_sheet_after_rounds = (std::max)(options.max_topology_repairs - 15, options.max_topology_repairs * 3 / 4);
   Builder builder(lr, options, st);
   const bool ok = builder.run(dm);
   const std::size_t ns = lr.number_of_sites();
