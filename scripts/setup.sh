@@ -50,8 +50,11 @@
 # alone.  `scripts/fuzz.sh all` with clang-14 (the packages clang-14 and libclang-rt-14-dev
 # are then installed too): the three fuzz targets only, built side by side in
 # <BUILD_DIR>-fuzz, then each fuzzed APR_FUZZ_MINUTES (default 0.5: 30 s) from the seed
-# corpus of fuzz/seeds/; a crash, hang or leak fails the stage (findings in
-# <BUILD_DIR>-fuzz/findings/).
+# corpus of fuzz/seeds/ with libFuzzer's random seed APR_FUZZ_SEED (default 1: CI's 30 s
+# are the start of a sequence a longer run replays, `APR_FUZZ_MINUTES=2 bash
+# scripts/setup.sh fuzz` in a fresh clone; 0: a new seed each run); a crash, hang or leak
+# fails the stage (findings in <BUILD_DIR>-fuzz/findings/, the stack and the input in the
+# log).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -212,7 +215,8 @@ test_fuzz() {
   fi
   local started=$SECONDS
   # fuzz.sh takes clang++-14 when CXX is empty
-  CXX="" FUZZ_DIR="$BUILD_DIR-fuzz" JOBS="$JOBS" bash "$ROOT/scripts/fuzz.sh" all "${APR_FUZZ_MINUTES:-0.5}"
+  CXX="" FUZZ_DIR="$BUILD_DIR-fuzz" JOBS="$JOBS" FUZZ_ARGS="-seed=${APR_FUZZ_SEED:-1} ${FUZZ_ARGS:-}" \
+    bash "$ROOT/scripts/fuzz.sh" all "${APR_FUZZ_MINUTES:-0.5}"
   echo "setup.sh: fuzzing stage: $((SECONDS - started)) s" >&2
 }
 
