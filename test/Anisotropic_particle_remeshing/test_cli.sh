@@ -332,9 +332,16 @@ ply_head() { printf 'ply\nformat %s 1.0\nelement vertex 3\nproperty float x\npro
 printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nelement face 1\nproperty list uint int vertex_indices\nend_he\0ader\n' > noend.ply
 # a text list length CGAL's reader reads where a walk by tokens is not: it reads "0.5" as
 # an int 0, then ".5" as the next value (an out-of-memory found by fuzz/fuzz_mesh_reader);
+# a list whose length has a type CGAL's reader does not know (it skips the property);
 # a face without vertex indices (CGAL's reader refuses the file)
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement extra 1\nproperty int a\nproperty float b\nelement face 1\nproperty list int int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0.5 2000000000 0 1 2\n' > splitvalue.ply
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nproperty list count int junk\nelement face 1\nproperty list int int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n' > unknownlist.ply
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int corners\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > noindices.ply
+# a binary OFF face whose count is four spaces (0x20202020: CGAL's reader makes room for
+# 539 million indices first, an out-of-memory found by fuzz/fuzz_mesh_reader), and a
+# binary OFF file that ends inside a face's count (CGAL's reader takes one it never read)
+{ printf 'OFF BINARY\n\0\0\0\3\0\0\0\1\0\0\0\0'; head -c 36 /dev/zero; printf '    \0\0\0\0'; } > binaryface.off
+{ printf 'OFF BINARY\n\0\0\0\3\0\0\0\1\0\0\0\0'; head -c 36 /dev/zero; printf '\0\0'; } > binaryfaceend.off
 # a pentagon with a corner on its own edge (CGAL's triangulate_face() left a face loop
 # that never closes: an endless loop found by fuzz/fuzz_mesh_reader)
 printf 'OFF\n9 6 0\n0 0 0\n0.5 0 0\n1 0 0\n0 0.5 0\n0.5 0.5 0\n1 0.5 0\n0 1 0\n0.5 1 0\n1 1 0\n3 0 4 3\n3 1 2 5\n3 1 5 4\n3 3 4 7\n3 3 7 6\n5 4 5 8 0 1\n' > foldedpolygon.off
@@ -374,8 +381,13 @@ fails 3 "negativelist\.ply: the list 'vertex_indices' of face 0 announces a nega
 fails 3 "shortlist\.ply: the file ends inside face 0 of 1 \(truncated file\)" shortlist.ply "${O[@]}"
 fails 3 "noend\.ply:6: the PLY header does not end \(no 'end_header' line\)" noend.ply "${O[@]}"
 fails 3 "noindices\.ply: cannot read the file as PLY"         noindices.ply "${O[@]}"
+fails 3 "unknownlist\.ply:14: the list 'vertex_indices' of face 0 announces 2000000000 values, more than the rest of the file can hold" \
+        unknownlist.ply "${O[@]}"
 fails 3 "splitvalue\.ply:16: the list 'vertex_indices' of face 0 announces 2000000000 values, more than the rest of the file can hold" \
         splitvalue.ply "${O[@]}"
+fails 3 "binaryface\.off: face 0 of the binary OFF file announces 538976288 vertices, more than the rest of the file can hold" \
+        binaryface.off "${O[@]}"
+fails 3 "binaryfaceend\.off: the binary OFF file ends inside face 0 of 1 \(truncated file\)" binaryfaceend.off "${O[@]}"
 fails 3 "foldedpolygon\.off: the polygon of file vertices 4 5 8 0 1 cannot be triangulated \(it touches or crosses itself\)" \
         foldedpolygon.off "${O[@]}"
 # colors outside [0, 256) in a COFF file (CGAL converts them with a static_cast, undefined

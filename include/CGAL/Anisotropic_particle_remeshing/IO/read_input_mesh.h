@@ -273,6 +273,55 @@ inline void check_off_header_against_file_size(const std::string& path)
                           + " bytes can hold (truncated or corrupt file)");
 }
 
+// CGAL's binary OFF reader (IO::internal::read_OFF(), File_scanner_OFF, CGAL 5.5.1) makes
+// room for a face's vertices with the int32 count of the file before reading them: a
+// count of 0x20202020 (four spaces) asks for 4 GB (an out-of-memory found by
+// fuzz/fuzz_mesh_reader), a negative one for more, and where the file ends inside the
+// count it takes one it never read.  This walks the binary body as that reader does
+// (a vertex: x y z [w], with N a normal [w], with ST a texture point [w], all float32, no
+// color, which it does not read in binary files; a face: its count and its indices, no
+// color either), from `in` just after the counts of the header, and refuses a count
+// larger than the rest of the file can hold and a file that ends inside a face's count.
+inline void check_binary_off_faces(const std::string& path, std::istream& in, const std::string& keyword,
+                                   long long vertices, long long faces, std::uintmax_t size)
+{
+  std::size_t j = 0;
+  const bool textures = keyword.compare(0, 2, "ST") == 0;
+  if(textures) j += 2;
+  if(j < keyword.size() && keyword[j] == 'C') ++j;
+  const bool normals = j < keyword.size() && keyword[j] == 'N';
+  if(normals) ++j;
+  const int w = j < keyword.size() && keyword[j] == '4' ? 1 : 0;
+  const long long vertex_bytes = 4 * ((3 + w) + (normals ? 3 + w : 0) + (textures ? 2 + w : 0));
+  const std::streamoff start = in.tellg();
+  if(start < 0)
+    return;
+  std::uintmax_t at = static_cast<std::uintmax_t>(start) + static_cast<std::uintmax_t>(vertices * vertex_bytes);
+  if(at > size)
+    return; // CGAL's reader finds the vertices truncated and stops
+  for(long long f = 0; f < faces; ++f)
+  {
+    if(size - at < 4)
+      throw Bad_input_error(path + ": the binary OFF file ends inside face " + std::to_string(f) + " of "
+                            + std::to_string(faces) + " (truncated file)");
+    unsigned char b[4];
+    in.seekg(static_cast<std::streamoff>(at));
+    if(!in.read(reinterpret_cast<char*>(b), 4))
+      return;
+    at += 4;
+    const std::int32_t n = static_cast<std::int32_t>((std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16)
+                                                     | (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]));
+    if(n == -1)
+      return; // CGAL's reader refuses it
+    if(n < 0 || 4 * static_cast<std::uintmax_t>(n) > size - at)
+      throw Bad_input_error(path + ": face " + std::to_string(f) + " of the binary OFF file announces "
+                            + std::to_string(n) + " vertices, "
+                            + (n < 0 ? std::string("a negative number") : std::string("more than the rest of the file can hold"))
+                            + " (truncated or corrupt file)");
+    at += 4 * static_cast<std::uintmax_t>(n);
+  }
+}
+
 // CGAL's OFF header reader (operator>>(std::istream&, File_header_OFF&), CGAL 5.5.1)
 // doubles the number of edges of the header in an int, a signed overflow (undefined)
 // beyond 2^30 (found by fuzz/fuzz_mesh_reader on a binary header), and makes room for
@@ -338,6 +387,8 @@ inline void check_off_counts(const std::string& path)
   if(!ec && (binary ? 12.0 : 5.0) * double(counts[0]) + (binary ? 4.0 : 2.0) * double(counts[1]) > size)
     throw Bad_input_error(path + announced + ", more than a" + (binary ? " binary" : "") + " file of "
                           + std::to_string(static_cast<unsigned long long>(size)) + " bytes can hold");
+  if(binary && !ec)
+    check_binary_off_faces(path, in, keyword, counts[0], counts[1], static_cast<std::uintmax_t>(size));
 }
 
 // CGAL's text OFF scanner (File_scanner_OFF::scan_facet() and scan_facet_vertex_index(),
@@ -652,8 +703,10 @@ inline bool read_ply_header(const std::string& path, std::istream& in, std::uint
         if(!(words >> value_type >> p.name))
           return false;
         p.length_type = ply_type(name);
-        if(p.length_type == Ply_type::float32 || p.length_type == Ply_type::float64)
-          continue; // no list of CGAL's
+        if(p.length_type == Ply_type::unknown || p.length_type == Ply_type::float32
+           || p.length_type == Ply_type::float64)
+          continue; // no list of CGAL's (an unknown length type taken as a scalar: an
+                    // out-of-memory found by fuzz/fuzz_mesh_reader)
         p.value_type = ply_type(value_type);
       }
       else
