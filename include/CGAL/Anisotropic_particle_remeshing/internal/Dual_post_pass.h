@@ -85,6 +85,30 @@ inline bool forced_corner_angle(const Dual_mesh& m, int o, int p, int q)
   return fs.curve[std::size_t(p)] != fs.curve[std::size_t(q)] && ends_at_o(p) && ends_at_o(q);
 }
 
+/// whether the feature vertices `x` and `y` of `m` lie on one feature curve (two of its
+/// particles, one of them an anchor it ends at, or the two anchors it joins) without being
+/// consecutive on it: an edge between them is a chord that skips a part of the curve, and
+/// its triangle with a particle it skips has its three vertices on the curve (see
+/// `flip_edges()`)
+inline bool chord_of_one_curve(const Dual_mesh& m, int x, int y)
+{
+  if(m.feature_sites == nullptr || m.features == nullptr || x == y) return false;
+  const Feature_sites& fs = *m.feature_sites;
+  if(std::size_t(x) >= fs.size() || std::size_t(y) >= fs.size() || m.is_feature_edge(x, y)) return false;
+  const std::vector<Feature_curve>& curves = m.features->curves;
+  auto ends_at = [&](int c, int a) {
+    return a >= 0 && (curves[std::size_t(c)].first_anchor == a || curves[std::size_t(c)].last_anchor == a); };
+  const int cx = fs.curve[std::size_t(x)], cy = fs.curve[std::size_t(y)];
+  if(cx >= 0 && cy >= 0) return cx == cy;
+  if(cx >= 0) return ends_at(cx, fs.anchor[std::size_t(y)]);
+  if(cy >= 0) return ends_at(cy, fs.anchor[std::size_t(x)]);
+  const int ax = fs.anchor[std::size_t(x)], ay = fs.anchor[std::size_t(y)];
+  if(ax < 0 || ay < 0) return false;
+  for(std::size_t c = 0; c < curves.size(); ++c)
+    if(ends_at(int(c), ax) && ends_at(int(c), ay)) return true;
+  return false;
+}
+
 /// whether one of the angles of triangle `t` is the input's (forced_corner_angle())
 inline bool has_forced_angle(const Dual_mesh& m, const std::array<int, 3>& t)
 {
@@ -152,6 +176,17 @@ inline double triangle_min_angle(const Dual_mesh& m, int a, int b, int c, bool f
 /// above the smaller of its value before and `kept_angle`: after the moves of
 /// `improve_worst_stars()`, a flip for G alone undid their angles (couplingdown, 4,000
 /// vertices: a triangle of 13.2 degrees next to a curve, none below 16.5 before the flips).
+///
+/// A flip that makes a chord of a feature curve (`chord_of_one_curve()`) between two
+/// triangles of positive quality must also raise their smallest angle as
+/// `triangle_min_angle()` takes it, in every pass: the triangle of the chord and the
+/// particle it skips lies along the curve, and where the curve bends along the normals (a
+/// ridge) the normal part of the guarded metrics counts that bend as its height, so that G
+/// calls it fair.  lion-head (curvature metric, 4,000 vertices): the first flips made the
+/// chord 108-110 over particle 109 (G of the pair 0.182 -> 0.196, its smallest angle in the
+/// metric field 20.5 -> 5.9 degrees), then 108-15 to the corner at the end of the curve;
+/// the four vertices 108, 109, 110, 15 of the curve kept two triangles of 7.5 and 4.7
+/// degrees to the end (theta_min 4.7; 22.4 without those flips).
 template <class SurfaceTraits>
 std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>& frozen,
                        const Surface_flip_guard<SurfaceTraits>& guard, double kept_angle = 0.0)
@@ -207,6 +242,14 @@ std::size_t flip_edges(Dual_mesh& m, int passes, const std::vector<char>& frozen
         const double q2 = quality(d, b, c);
         if(!(q2 > 0.0 && q2 > old_q)) continue;
         if(tri_of.count(edge_key(c, d)) || tri_of.count(edge_key(d, c))) continue;
+        // a chord of a curve only where it raises the angles as the measures take them (or
+        // repairs an orientation; see above)
+        if(chord_of_one_curve(m, c, d) && q[t1] > 0.0 && q[t2] > 0.0)
+        {
+          const double before = std::min(triangle_min_angle(m, a, b, c, true), triangle_min_angle(m, b, a, d, true));
+          const double after = std::min(triangle_min_angle(m, c, a, d, true), triangle_min_angle(m, d, b, c, true));
+          if(!(after > before)) continue;
+        }
         if(kept_angle > 0.0)
         {
           const double before = std::min(triangle_min_angle(m, a, b, c, true), triangle_min_angle(m, b, a, d, true));

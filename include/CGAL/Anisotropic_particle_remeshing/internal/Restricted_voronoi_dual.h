@@ -412,19 +412,22 @@ void post_pass(const SurfaceTraits& surface, const MetricField& metric, const Su
     dm.junction_faces.clear();   // flips and moves break the triangle-junction link
     locations = raw_locations;
     const Surface_flip_guard<SurfaceTraits> guard{dm, surface, locations};
+    // with features, the angles in the metric field, as the measures take them
+    // (triangle_min_angle()): from the first flips on (a chord of a curve, flip_edges()),
+    // again after the smoothing, which moves the vertices in the guarded metrics only
+    auto measure_field = [&]() {
+      if(dm.features == nullptr) return;
+      dm.field_metrics.resize(dm.points.size());
+      for(std::size_t v = 0; v < dm.points.size(); ++v)
+        dm.field_metrics[v] = Matrix3(metric(locations[v], surface.point(locations[v])));
+    };
+    measure_field();
     const std::size_t first_flips = flip_edges(dm, options.flip_passes, frozen, guard);
     const Dual_mesh flipped = dm;
     st.smoothing_moves = smooth_vertices<ConcurrencyTag>(dm, surface, metric, locations,
                                                          options.smoothing_iterations, options.smoothing_step,
                                                          options.smoothing_area_tolerance, frozen, guard);
-    // with features, the angles in the metric field, as the measures take them
-    // (triangle_min_angle())
-    if(dm.features != nullptr)
-    {
-      dm.field_metrics.resize(dm.points.size());
-      for(std::size_t v = 0; v < dm.points.size(); ++v)
-        dm.field_metrics[v] = Matrix3(metric(locations[v], surface.point(locations[v])));
-    }
+    measure_field();
     // the worst stars, in rounds: a move lets a neighbour's star rise in the next one (the
     // Fig. 6 square: 26.9 -> 30.3 degrees); the flips once, after all the moves (after each
     // round, they turned the edges of test_cli.sh's coarse cylinder off the direction of its
