@@ -11,6 +11,7 @@
 
 #include <CGAL/Anisotropic_particle_remesher.h>
 #include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
+#include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Function_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Planar_domain_traits.h>
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
@@ -30,6 +31,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -185,6 +191,42 @@ TEST(Features, PostPassRaisesTheAnglesTheQualityMeasureSees)
   EXPECT_GT(q1.G_avg, 0.90);
   const APR::Mesh_quality q2 = remesh_stretched_cube(4.0, 2);
   EXPECT_GE(q2.theta_min_deg, 25.0);
+}
+
+// The post-pass makes no chord of a feature curve that lowers the angles: CGAL's
+// lion-head.off with the program's curvature metric and sharp angle 60, 4,000 vertices,
+// 60 iterations, seed 0 (the data-set sweep's run).  The first flips joined particles
+// 108 and 110 of a crease over 109 (G in the guarded metrics 0.182 -> 0.196, the smallest
+// angle in the metric field 20.5 -> 5.9), then 108 to the corner at the curve's end, and
+// the triangles of those four vertices kept 7.5 and 4.7 degrees to the end: theta_min 4.7
+// (17.0 before the post-pass measured its angles in the metric field); 22.4 now.
+TEST(Features, NoChordOfACurveLowersTheAngles)
+{
+#if defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "4,000 particles on a real mesh: too slow under ThreadSanitizer, which the other tests cover";
+#endif
+  const char* env = std::getenv("APR_CGAL_DATA");
+  const std::string tarball = env != nullptr ? env : "/usr/share/doc/libcgal-dev/data.tar.gz";
+  const std::string dir = testing::TempDir() + "apr_curve_chords";
+  if(!std::ifstream(tarball).good()) GTEST_SKIP() << "CGAL's data set " << tarball << " is missing";
+  const std::string cmd = "mkdir -p '" + dir + "' && tar xzf '" + tarball + "' -C '" + dir
+                          + "' --strip-components=2 data/meshes/lion-head.off";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  Mesh in;
+  ASSERT_TRUE(CGAL::IO::read_OFF(dir + "/lion-head.off", in));
+  const auto metric = APR::make_curvature_metric_field(in);
+  typedef std::remove_const_t<decltype(metric)> Metric;
+  CGAL::Anisotropic_particle_remesher<Mesh, Metric> r(in, metric);
+  r.initialize_particles(4000, APR::parameters::sharp_angle(60.0, CGAL::parameters::random_seed(0)));
+  ASSERT_GT(r.number_of_feature_curves(), 0u);
+  r.optimize(CGAL::parameters::number_of_iterations(60));
+  Mesh out;
+  const auto st = r.extract_mesh(out, CGAL::parameters::number_of_relaxation_steps(1));
+  ASSERT_TRUE(st.valid) << st.failure;
+  const APR::Mesh_quality q = APR::compute_output_quality(out, r);
+  std::printf("lion-head, curvature, 4000 particles: theta_min %.2f G_avg %.4f %.3f %% below 30\n",
+              q.theta_min_deg, q.G_avg, q.percent_min_angle_below_30);
+  EXPECT_GE(q.theta_min_deg, 15.0);
 }
 
 TEST(Features, PlanarSquareBorderAndCornersAreKept)
