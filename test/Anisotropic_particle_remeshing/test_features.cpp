@@ -28,6 +28,8 @@
 
 #include <gtest/gtest.h>
 
+#include "data_set_mesh.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -205,15 +207,9 @@ TEST(Features, NoChordOfACurveLowersTheAngles)
 #if defined(__SANITIZE_THREAD__)
   GTEST_SKIP() << "4,000 particles on a real mesh: too slow under ThreadSanitizer, which the other tests cover";
 #endif
-  const char* env = std::getenv("APR_CGAL_DATA");
-  const std::string tarball = env != nullptr ? env : "/usr/share/doc/libcgal-dev/data.tar.gz";
-  const std::string dir = testing::TempDir() + "apr_curve_chords";
-  if(!std::ifstream(tarball).good()) GTEST_SKIP() << "CGAL's data set " << tarball << " is missing";
-  const std::string cmd = "mkdir -p '" + dir + "' && tar xzf '" + tarball + "' -C '" + dir
-                          + "' --strip-components=2 data/meshes/lion-head.off";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  APR_EXTRACT_DATA_SET_MESH(path, "lion-head.off", testing::TempDir() + "apr_curve_chords");
   Mesh in;
-  ASSERT_TRUE(CGAL::IO::read_OFF(dir + "/lion-head.off", in));
+  ASSERT_TRUE(CGAL::IO::read_OFF(path, in));
   const auto metric = APR::make_curvature_metric_field(in);
   typedef std::remove_const_t<decltype(metric)> Metric;
   CGAL::Anisotropic_particle_remesher<Mesh, Metric> r(in, metric);
