@@ -475,7 +475,8 @@ TEST_F(Input, BinaryFilesWithNonFiniteCoordinates)
                                      "0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n");
   const std::string t = error_of([&] { APR::read_input_mesh(text_ply, tm, w); });
   EXPECT_CONTAINS(t, text_ply);
-  EXPECT_CONTAINS(t, "cannot read the file as PLY");
+  // CGAL's reader fails there: the walk of the body that makes its reads says where
+  EXPECT_CONTAINS(t, "nan.ply:11: the value 'nan' of the property 'x' of vertex 1 is not a number of its type");
 }
 
 TEST_F(Input, PolygonThatCannotBeTriangulated)
