@@ -1,0 +1,408 @@
+#!/usr/bin/env python3
+"""Writes OUT_DIR/report.md from the runs of reproduce_paper.sh (plain python3).
+
+    paper_report.py OUT_DIR [--check]
+
+Reads OUT_DIR/meta.json, runs.tsv (one line per run of the program: id, experiment,
+label, exit code, wall seconds, command), the program's JSON reports ID.json,
+paper_numbers.tsv (the paper's numbers, typed in reproduce_paper.sh), and when present
+peers.tsv, measures.tsv, peers_found.tsv, acvd_probe.txt and fig8.txt.  Every figure of
+the report but the paper's comes from these files.
+--check (the reduced run): exit 1 unless every experiment ran (exit 0, a valid mesh, all
+the Sec. 4.5 measures in its report), the report has its sections and the Fig. 4
+ordering holds (Eq. 21 gives the lowest G_area standard deviation of the three forces).
+"""
+import json
+import os
+import sys
+
+OUT = sys.argv[1]
+CHECK = "--check" in sys.argv[2:]
+
+EXPERIMENTS = [   # experiment key, title, run ids, what the paper asks (settings)
+    ("fig4", "Fig. 4: the three forces (Eq. 21, 24, 25)", ["fig4_eq21", "fig4_eq24", "fig4_eq25"],
+     "unit square (60 x 60 grid), M = diag(Stretch(x)^2, 1), Stretch(x) = 0.577 (9/0.577)^x in [0.577, 9], "
+     "340 particles, seed 1, 100 iterations"),
+    ("fig5", "Fig. 5: uniform diag(1000^2, 1)", ["fig5"], "unit square, M = diag(1000^2, 1), 2,000 particles"),
+    ("fig6", "Fig. 6: Stretch(x) in [1, 100]", ["fig6"],
+     "unit square, M = diag(Stretch(x)^2, 1), Stretch(x) = 1 + 99 x, 3,000 particles"),
+    ("fig7", "Fig. 7 / 8: planar domain with holes, combined field", ["fig7"],
+     "a plate [0, 2] x [0, 1] with five square holes (the paper's \"Mesh Font\" outline is not available): "
+     "isotropic density rho I, rho in [1, 100], on the left, the circular field (Stretch 1 to 10) on the right, "
+     "20,000 particles; Q' = sqrt(M) (the program takes a tensor field, not a designed root Q = S R)"),
+    ("fig2", "Fig. 2: ellipsoid (10, 1, 1), stretch [1, 10]", ["fig2_aniso", "fig2_iso"],
+     "ellipsoid (10, 1, 1) as a level-5 icosphere (10,242 vertices, Table 3), exact Eq. 30 metric, "
+     "1,000 vertices; and the isotropic metric"),
+    ("fig10", "Fig. 10: ellipsoid (100, 1, 1), stretch [1, 100]", ["fig10"],
+     "ellipsoid (100, 1, 1) as a level-6 icosphere (40,962 vertices, Table 1), exact Eq. 30 metric "
+     "(stretch sqrt(k_max / k_min) up to 100), 6,000 vertices, 100 iterations"),
+    ("table2", "Fig. 1 / Table 2: Dupin cyclide", ["cyclide"],
+     "Dupin cyclide 360 x 360 (129,600 vertices), exact Eq. 30 metric (stretch [1, 18]), 8,000 vertices, "
+     "50 iterations"),
+    ("fig9", "Fig. 9: isotropic density on a head", ["fig9"],
+     "CGAL's head.off (2,918 triangles; the paper's Human Head has 53,696), M = rho I with "
+     "rho = (|K_min| + |K_max|) / 2 from estimated curvatures (`--metric density`), 10,000 particles, 100 iterations"),
+    ("fig15", "Fig. 15: circular field on a unit square of 50,920 triangles", ["fig15", "fig15_300"],
+     "unit square as a 190 x 134 grid (50,920 triangles), circular field Eq. 31 (Stretch 1 to 10), "
+     "20,000 particles, 100 iterations (the program's default) and 300"),
+    ("table1", "Table 1 on one thread", ["cyclide_1t", "fig10_1t", "fig9_1t"],
+     "the runs of Table 1 again with `--threads 1` (the paper's surface times are single-core)"),
+    ("sec53", "Sec. 5.3: 6D mode on a subdivided CAD mesh", ["sec53"],
+     "CGAL's fandisk.off after 3 midpoint subdivisions (828,544 triangles; the paper's Mechanism has 714,508), "
+     "6D embedding [x, S n] with S = 3 % of the bounding-box diagonal, 50,000 particles, 100 iterations"),
+]
+QUALITY = [("G_min", "G_min"), ("G_avg", "G_avg"), ("theta_min_deg", "theta_min"), ("theta_avg_deg", "theta_avg"),
+           ("percent_min_angle_below_30", "% < 30"), ("G_area_min", "G_area min"), ("G_area_avg", "G_area avg"),
+           ("G_area_max", "G_area max"), ("G_area_std", "G_area std")]
+HIGHER_IS_BETTER = {"G_min": True, "G_avg": True, "theta_min": True, "theta_avg": True, "pct_below_30": False,
+                    "time_s": False, "hausdorff_pct": False}
+
+
+def read_tsv(name):
+    path = os.path.join(OUT, name)
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return [line.rstrip("\n").split("\t") for line in f if line.strip()]
+
+
+meta = json.load(open(os.path.join(OUT, "meta.json")))
+runs = {}
+order = []
+for r in read_tsv("runs.tsv"):
+    rid, exp, label, rc, wall, cmd = r[:6]
+    rep = None
+    jp = os.path.join(OUT, rid + ".json")
+    if rc == "0" and os.path.exists(jp):
+        rep = json.load(open(jp))
+    runs[rid] = {"id": rid, "exp": exp, "label": label, "rc": int(rc), "wall": float(wall), "cmd": cmd, "json": rep}
+    order.append(rid)
+paper = {}
+paper_source = {}
+for key, qty, value, source in read_tsv("paper_numbers.tsv"):
+    paper[(key, qty)] = float(value)
+    paper_source[(key, qty)] = source
+peers = read_tsv("peers.tsv")
+measures = {r[0]: r[1] for r in read_tsv("measures.tsv") if len(r) > 1}
+found = {r[0]: (r[1] == "1", r[2]) for r in read_tsv("peers_found.tsv")}
+
+
+def fmt(x, digits=4):
+    if x is None:
+        return "-"
+    if isinstance(x, str):
+        return x
+    if x != 0 and (abs(x) < 1e-3 or abs(x) >= 1e5):
+        return "%.3e" % x
+    return ("%%.%df" % digits) % x
+
+
+def ours(rid, qty):
+    """One of our figures by the paper's names, from the run's JSON report."""
+    j = runs.get(rid, {}).get("json")
+    if not j:
+        return None
+    q = j["quality"]
+    return {"G_min": q["G_min"], "G_avg": q["G_avg"], "theta_min": q["theta_min_deg"], "theta_avg": q["theta_avg_deg"],
+            "pct_below_30": q["percent_min_angle_below_30"], "time_s": j["timing"]["remeshing"],
+            "hausdorff_pct": j.get("hausdorff_percent_bbox_diagonal")}[qty]
+
+
+def verdict(qty, o, p):
+    if o is None or p is None:
+        return "-"
+    better = o >= p if HIGHER_IS_BETTER[qty] else o <= p
+    return "at least as good" if better else "**worse**"
+
+
+def parse_measure(line):
+    t = line.split()
+    return {t[i]: float(t[i + 1]) for i in range(0, len(t) - 1, 2)} if line else {}
+
+
+lines = []
+w = lines.append
+w("# Reproducing Zhong et al. 2013: report")
+w("")
+w("Written by `benchmark/Anisotropic_particle_remeshing/reproduce_paper.sh` (%s run). Every figure below "
+  "comes from the program's JSON reports of this run, but the paper's, which are typed in one table of the "
+  "script (`paper_numbers.tsv` here, with their sources)." % meta["mode"])
+w("")
+w("| | |")
+w("|---|---|")
+w("| command | `%s` |" % meta["command"])
+w("| source tree commit | %s |" % meta["commit"])
+w("| binaries | `%s` (tree at %s) |" % (meta["binaries"], meta["binaries_tree_commit"]))
+w("| date | %s |" % meta["date"])
+w("| machine | %s cores (`nproc`), %s; load average at the start %s |" % (meta["nproc"], meta["cpu"], meta["load"]))
+w("| threads | %s |" % ("all cores" if int(meta.get("threads", 0)) == 0 else meta["threads"]))
+w("| total wall time | %.1f s (inputs, all runs, peers, this report) |" % meta.get("total_wall_s", float("nan")))
+w("")
+w("Times: `remeshing` is the program's `timing.remeshing` (initialization, optimization and extraction, "
+  "as the paper's times count; not reading the input or the measures), `wall` the whole process. The "
+  "paper's times are one core of a Xeon X5160 at 3.0 GHz, but Sec. 5.3 (8 threads of an i7-3720QM).")
+w("")
+
+# ---- every run
+w("## All runs (Sec. 4.5 measures, in the metric)")
+w("")
+w("| run | experiment | case | vertices | " + " | ".join(n for _, n in QUALITY) +
+  " | Hausdorff % diag | remeshing s | wall s | valid |")
+w("|" + "---|" * (len(QUALITY) + 8))
+for rid in order:
+    r = runs[rid]
+    j = r["json"]
+    if not j:
+        w("| %s | %s | %s | failed (exit %d) |" % (rid, r["exp"], r["label"], r["rc"]) + " |" * (len(QUALITY) + 4))
+        continue
+    q = j["quality"]
+    w("| %s | %s | %s | %d | " % (rid, r["exp"], r["label"], j["output"]["vertices"]) +
+      " | ".join(fmt(q[k], 2 if k.startswith("theta") or k.startswith("percent") else 3) for k, _ in QUALITY) +
+      " | %s | %.2f | %.2f | %s |" % (fmt(j.get("hausdorff_percent_bbox_diagonal"), 4), j["timing"]["remeshing"],
+                                      r["wall"], "yes" if j["extraction"]["valid"] else "no"))
+w("")
+
+# ---- ours beside the paper
+w("## Ours beside the paper's numbers")
+w("")
+w("Ratio = ours / paper (for times: speed-up = paper / ours). The paper's 2D figures (4 to 8, 15) give their "
+  "measures only inside the pictures, which the text we have does not carry: those experiments are reported "
+  "above without a paper column.")
+w("")
+w("| experiment | quantity | paper | source | ours | ratio | verdict |")
+w("|---|---|---|---|---|---|---|")
+comparisons = [("cyclide", "table2", ["G_min", "G_avg", "theta_min", "theta_avg", "pct_below_30", "time_s"]),
+               ("cyclide", "zhong2014", ["G_min", "G_avg", "theta_min", "theta_avg", "pct_below_30", "time_s"]),
+               ("fig10", "table1_ellipsoid", ["time_s"]), ("cyclide", "table1_cyclide", ["time_s"]),
+               ("fig9", "fig9", ["time_s"]), ("sec53", "sec53", ["time_s"]),
+               ("cyclide", "table3_cyclide", ["hausdorff_pct"]), ("fig2_aniso", "table3_fig2", ["hausdorff_pct"]),
+               ("fig10", "table3_fig10", ["hausdorff_pct"]), ("sec53", "table3_mechanism", ["hausdorff_pct"])]
+worse = []
+for rid, key, qtys in comparisons:
+    for qty in qtys:
+        p = paper.get((key, qty))
+        o = ours(rid, qty)
+        if p is None:
+            continue
+        if qty == "time_s":
+            ratio = "speed-up %.1f" % (p / o) if o else "-"
+        else:
+            ratio = "%.3g" % (o / p) if (o is not None and p) else "-"
+        v = verdict(qty, o, p)
+        if v.startswith("**"):
+            worse.append((rid, key, qty, o, p))
+        w("| %s (%s) | %s | %s | %s | %s | %s | %s |" % (rid, runs.get(rid, {}).get("label", "not run"), qty, fmt(p),
+                                                     paper_source[(key, qty)], fmt(o), ratio, v))
+w("")
+if worse:
+    w("Where ours is worse than the paper's figure:")
+    w("")
+    for rid, key, qty, o, p in worse:
+        w("- %s, %s against %s: ours %s, paper %s." % (rid, qty, key, fmt(o), fmt(p)))
+    w("")
+
+# ---- Table 1
+w("## Table 1: times of the surface experiments")
+w("")
+w("| model | paper | input vertices (ours) | output vertices | iterations | paper time s | ours remeshing s (all cores) | speed-up | ours on one thread s | speed-up on one thread |")
+w("|---|---|---|---|---|---|---|---|---|---|")
+for rid, key, model in [("cyclide", "table1_cyclide", "Cyclide (Fig. 1)"), ("fig10", "table1_ellipsoid", "Ellipsoid (Fig. 10)"),
+                        ("fig9", "fig9", "Head (Fig. 9)"), ("sec53", "sec53", "Mechanism / fandisk (Sec. 5.3, 8 threads in the paper)"),
+                        ("fig2_aniso", None, "Ellipsoid (Fig. 2)")]:
+    j = runs.get(rid, {}).get("json")
+    if not j:
+        w("| %s | %s | not run | | | | | | | |" % (model, paper_source.get((key, "time_s"), "-")))
+        continue
+    p = paper.get((key, "time_s")) if key else None
+    o = j["timing"]["remeshing"]
+    j1 = runs.get(rid + "_1t", {}).get("json")
+    o1 = j1["timing"]["remeshing"] if j1 else None
+    w("| %s | %s | %d | %d | %d | %s | %.2f | %s | %s | %s |" % (
+        model, paper_source.get((key, "time_s"), "no time in the paper"), j["input"]["vertices"],
+        j["output"]["vertices"], j["parameters"]["max_iterations"], fmt(p, 2), o, "%.0f" % (p / o) if p else "-",
+        fmt(o1, 2), "%.0f" % (p / o1) if (p and o1) else "-"))
+w("")
+
+# ---- Table 3
+w("## Table 3: Hausdorff distances (% of the bounding-box diagonal)")
+w("")
+w("| model | input vertices | output vertices | paper | ours | ratio |")
+w("|---|---|---|---|---|---|")
+for rid, key, model in [("cyclide", "table3_cyclide", "Cyclide"), ("fig2_aniso", "table3_fig2", "Ellipsoid (Fig. 2)"),
+                        ("fig2_iso", None, "Ellipsoid (Fig. 2), isotropic"),
+                        ("fig10", "table3_fig10", "Ellipsoid (Fig. 10)"), ("sec53", "table3_mechanism", "Mechanism / fandisk 6D"),
+                        ("fig9", None, "Head (Fig. 9)")]:
+    j = runs.get(rid, {}).get("json")
+    if not j:
+        continue
+    p = paper.get((key, "hausdorff_pct")) if key else None
+    o = j.get("hausdorff_percent_bbox_diagonal")
+    w("| %s | %d | %d | %s | %s | %s |" % (model, j["input"]["vertices"], j["output"]["vertices"], fmt(p, 6), fmt(o, 6),
+                                         "%.3g" % (o / p) if (p and o is not None) else "-"))
+w("")
+w("The program's Hausdorff distance samples the finer mesh at the coarser one's density (a lower bound of "
+  "the true distance); the paper does not say how it measured its own.")
+w("")
+
+# ---- Fig. 4
+w("## Fig. 4: the ordering of the forces")
+w("")
+w("| force | G_min | G_avg | theta_min | % < 30 | G_area min | G_area max | G_area std |")
+w("|---|---|---|---|---|---|---|---|")
+stds = {}
+for f in ("eq21", "eq24", "eq25"):
+    j = runs.get("fig4_" + f, {}).get("json")
+    if not j:
+        w("| %s | failed | | | | | | |" % f)
+        continue
+    q = j["quality"]
+    stds[f] = q["G_area_std"]
+    w("| %s | %.3f | %.3f | %.2f | %.2f | %.3f | %.3f | %.3f |" % (f, q["G_min"], q["G_avg"], q["theta_min_deg"],
+                                                               q["percent_min_angle_below_30"], q["G_area_min"],
+                                                               q["G_area_max"], q["G_area_std"]))
+fig4_ok = len(stds) == 3 and stds["eq21"] < stds["eq24"] and stds["eq21"] < stds["eq25"]
+w("")
+w("Ordering (the paper: Eq. 21 gives the most uniform G_area, i.e. the lowest G_area std): **%s**." %
+  ("holds" if fig4_ok else "does not hold"))
+w("")
+
+# ---- Fig. 8
+w("## Fig. 8: Q = S R against Q' = sqrt(M)")
+w("")
+f8 = os.path.join(OUT, "fig8.txt")
+if os.path.exists(f8) and open(f8).read().strip():
+    w("The program takes a metric tensor field and uses Q' = sqrt(M); a designed root Q = S R is only "
+      "available through the API (`MetricField::root()`). The unit test "
+      "`Optimizer.DesignedRootAndSquareRootGiveCloseQuality` (test_apr_core of the build) compares both on "
+      "an annulus 0.3 <= r <= 1 with a circular field (S = diag(4, 12), 1,500 particles, 80 iterations), "
+      "not on Fig. 7's domain; its printout in this run:")
+    w("")
+    w("    " + open(f8).read().strip())
+else:
+    w("Not measured in this run: the program uses Q' = sqrt(M) only, and the unit test binary "
+      "(test_apr_core) that compares Q = S R with Q' was not found in the build.")
+w("")
+
+# ---- peers
+w("## Peers on the same inputs")
+w("")
+if peers:
+    w("Peers are measured by `benchmark_tools measure` in the metric named in the last column (our own output "
+      "too, on the same line, where the program's measure is not the same one).")
+    w("")
+    w("| run | experiment | program | exit | wall s | vertices | G_min | G_avg | theta_min | theta_avg | % < 30 | G_area std | measured in |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for p in peers:
+        pid, exp, name, rc, wall, m = p[:6]
+        d = parse_measure(m)
+        metric = "Euclidean (identity tensors)" if exp == "sec53" else "the input's metric"
+        w("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            pid, exp, name, rc, wall, fmt(d.get("vertices"), 0), fmt(d.get("G_min"), 3), fmt(d.get("G_avg"), 3),
+            fmt(d.get("theta_min"), 2), fmt(d.get("theta_avg"), 2), fmt(d.get("pct_below_30"), 3),
+            fmt(d.get("G_area_std"), 3), metric))
+        if exp == "sec53" and "sec53" in measures:
+            d = parse_measure(measures["sec53"])
+            w("| sec53 | sec53 | ours | 0 | %.2f | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                runs["sec53"]["wall"], fmt(d.get("vertices"), 0), fmt(d.get("G_min"), 3), fmt(d.get("G_avg"), 3),
+                fmt(d.get("theta_min"), 2), fmt(d.get("theta_avg"), 2), fmt(d.get("pct_below_30"), 3),
+                fmt(d.get("G_area_std"), 3), metric))
+    w("")
+for name, (ok, path) in sorted(found.items()):
+    if not ok:
+        why = "not found or does not start"
+        if name == "acvd" and os.path.exists(os.path.join(OUT, "acvd_probe.txt")):
+            probe = open(os.path.join(OUT, "acvd_probe.txt")).read().strip()
+            if probe:
+                why = probe
+        if meta["mode"] == "quick":
+            why = "the reduced run runs no peer"
+        w("- %s (`%s`): skipped, %s." % (name, path, why))
+w("")
+w("vorpalite has no user metric: its 6D mode lifts the normals by one global factor (`remesh:anisotropy=1.5`, "
+  "assumed to be S = 0.02 x 1.5 = 3 % of the diagonal as ours), so its output and ours are both measured "
+  "in the Euclidean metric there. ACVD (`AnisotropicRemeshingQ`) takes no metric either (its anisotropy comes "
+  "from the surface's curvature, none on a plane); beside Fig. 15 it shows what it makes of the same input, "
+  "measured in the circular field.")
+w("")
+
+# ---- pictures and commands
+w("## Experiments: settings, commands, pictures")
+w("")
+if meta["mode"] == "quick":
+    w("Reduced run (`--quick`): the particle counts and input sizes of the settings below are replaced by the "
+      "small ones of the commands; no peer runs.")
+    w("")
+for key, title, ids, settings in EXPERIMENTS:
+    w("### " + title)
+    w("")
+    w("Settings: " + settings + ". Program defaults otherwise (c_sigma = 0.3, borders and creases above 60 "
+      "degrees kept as features, post-pass on).")
+    w("")
+    for rid in ids:
+        r = runs.get(rid)
+        if not r:
+            w("- %s: not run in this run." % rid)
+            continue
+        w("- `%s` (%s): exit %d, %.2f s." % (rid, r["label"], r["rc"], r["wall"]))
+        w("")
+        w("      " + r["cmd"])
+        w("")
+    pics = [rid for rid in ids if rid in runs and os.path.exists(os.path.join(OUT, rid + ".svg"))
+            and not rid.endswith("_1t")]
+    if pics:
+        w(" ".join("![%s](%s.svg)" % (rid, rid) for rid in pics))
+        w("")
+w("`$OUT` is the output folder, `$BUILD` the build folder.")
+w("")
+
+w("## Not reproduced")
+w("")
+w("- Fig. 16 (Bossen-Heckbert 1996 and Shimada 1997 particle baselines): not implemented.")
+w("- Fig. 7's \"Mesh Font\" domain: a plate with five square holes instead; Fig. 8 only through the unit test above.")
+w("- Table 1's Hand, Club and Car, Sec. 5.3's F1 and Fig. 17's Fertility (Boissonnat et al.): their inputs "
+  "and metrics are not available.")
+w("- The paper's Human Head (53,696 triangles) and Mechanism (714,508): CGAL's head.off (2,918) and a "
+  "subdivided fandisk stand in.")
+w("")
+
+report = "\n".join(lines) + "\n"
+with open(os.path.join(OUT, "report.md"), "w") as f:
+    f.write(report)
+print("report: %s" % os.path.join(OUT, "report.md"))
+
+if CHECK:
+    problems = []
+    for key, title, ids, _ in EXPERIMENTS:
+        for rid in ids:
+            r = runs.get(rid)
+            if r is None:
+                if key in ("fig9", "sec53") and not os.path.exists(os.path.join(OUT, "inputs", "head.off")):
+                    continue   # no data set: skipped, said on stderr
+                problems.append("%s: not run" % rid)
+                continue
+            j = r["json"]
+            if r["rc"] != 0 or not j:
+                problems.append("%s: exit %d" % (rid, r["rc"]))
+                continue
+            if not j["extraction"]["valid"]:
+                problems.append("%s: no valid mesh" % rid)
+            for k, _ in QUALITY:
+                if not isinstance(j["quality"].get(k), (int, float)):
+                    problems.append("%s: quality.%s missing" % (rid, k))
+            if not isinstance(j["timing"].get("remeshing"), (int, float)):
+                problems.append("%s: timing.remeshing missing" % rid)
+    for section in ("## All runs", "## Ours beside the paper's numbers", "## Table 1", "## Table 3",
+                    "## Fig. 4: the ordering", "## Experiments"):
+        if section not in report:
+            problems.append("report: no section '%s'" % section)
+    if "| table2" not in report and "| cyclide (" not in report:
+        problems.append("report: no Table 2 comparison row")
+    if not fig4_ok:
+        problems.append("Fig. 4: Eq. 21 does not give the lowest G_area std (%s)" % stds)
+    if problems:
+        print("reproduce_paper.sh --quick: FAILED")
+        for p in problems:
+            print("  " + p)
+        sys.exit(1)
+    print("reproduce_paper.sh --quick: every experiment ran, report complete, Fig. 4 ordering holds "
+          "(G_area std eq21 %.4f < eq24 %.4f, eq25 %.4f)" % (stds["eq21"], stds["eq24"], stds["eq25"]))
