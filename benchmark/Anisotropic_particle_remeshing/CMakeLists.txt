@@ -5,3 +5,12 @@ target_link_libraries(optimizer_benchmark PRIVATE CGAL::Anisotropic_particle_rem
 # Inputs and measures of run_peers.sh, and the input-loading benchmark (benchmark_tools.cpp).
 add_executable(benchmark_tools benchmark_tools.cpp)
 target_link_libraries(benchmark_tools PRIVATE CGAL::Anisotropic_particle_remeshing)
+# The reduced run of reproduce_paper.sh (issue 15): every experiment of the paper at small
+# sizes, the report's format and the Fig. 4 ordering (about 10 s in Release here).  Not in a
+# sanitized build, whose stages build neither the program nor benchmark_tools.
+if(BUILD_TESTING AND TARGET anisotropic_remesh AND NOT APR_SANITIZE)
+  add_test(NAME reproduce_paper_quick
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_paper.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/reproduce_paper_quick --quick)
+  set_tests_properties(reproduce_paper_quick PROPERTIES TIMEOUT 300 LABELS paper)
+endif()

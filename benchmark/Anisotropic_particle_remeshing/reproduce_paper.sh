@@ -273,8 +273,14 @@ fi
 
 # ---- peers (full run only) -------------------------------------------------------------------------
 if [ $have_mmgs = 1 ]; then
+  # the metric scaled for about NC vertices, then once more with the count obtained (as run_peers.sh)
   if "$TOOLPY" "$PEERS/tools/meshconv.py" "$IN/cyclide.off" "$OUT/mmgs_cyclide_in.mesh" > /dev/null &&
-     "$TOOLPY" "$PEERS/tools/tensor_to_sol.py" "$IN/cyclide.off" "$IN/cyclide.tensor" "$OUT/mmgs_cyclide_in.sol" "$NC" > /dev/null; then
+     "$TOOLPY" "$PEERS/tools/tensor_to_sol.py" "$IN/cyclide.off" "$IN/cyclide.tensor" "$OUT/mmgs_cyclide_in.sol" "$NC" > /dev/null &&
+     nice "$MMGS" -in "$OUT/mmgs_cyclide_in.mesh" -sol "$OUT/mmgs_cyclide_in.sol" -out "$OUT/mmgs_cyclide.mesh" -hausd 1 > /dev/null 2>&1 &&
+     "$TOOLPY" "$PEERS/tools/meshconv.py" "$OUT/mmgs_cyclide.mesh" "$OUT/mmgs_cyclide.off" > /dev/null &&
+     got="$(awk 'NR == 2 { print $1; exit }' "$OUT/mmgs_cyclide.off")" &&
+     "$TOOLPY" "$PEERS/tools/tensor_to_sol.py" "$IN/cyclide.off" "$IN/cyclide.tensor" "$OUT/mmgs_cyclide_in.sol" "$NC" \
+       --corr "$(awk -v n="$NC" -v g="$got" 'BEGIN { print n / (g > 0 ? g : 1) }')" > /dev/null; then
   peer mmgs_cyclide table2 mmgs "$OUT/mmgs_cyclide.off" "$IN/cyclide.off" "$IN/cyclide.tensor" \
     bash -c "\"$MMGS\" -in \"$OUT/mmgs_cyclide_in.mesh\" -sol \"$OUT/mmgs_cyclide_in.sol\" -out \"$OUT/mmgs_cyclide.mesh\" -hausd 1 && \"$TOOLPY\" \"$PEERS/tools/meshconv.py\" \"$OUT/mmgs_cyclide.mesh\" \"$OUT/mmgs_cyclide.off\""
   else echo "# mmgs: its input conversion failed: skipped" >&2; fi
