@@ -115,6 +115,19 @@ def verdict(qty, o, p):
     return "at least as good" if better else "**worse**"
 
 
+def chord_bound(rid):
+    """A / ((3 sqrt(3) / 2) n_t) in % of the input's bounding-box diagonal (see the text of Table 3)."""
+    j = runs.get(rid, {}).get("json")
+    if not j:
+        return None
+    with open(j["input"]["path"]) as f:
+        tokens = f.read().split()
+    nv = int(tokens[1])
+    xyz = [float(t) for t in tokens[4:4 + 3 * nv]]
+    diag = sum((max(xyz[k::3]) - min(xyz[k::3])) ** 2 for k in range(3)) ** 0.5
+    return 100.0 * j["parameters"]["embedded_area"] / (1.5 * 3 ** 0.5 * j["output"]["faces"]) / diag
+
+
 def parse_measure(line):
     t = line.split()
     return {t[i]: float(t[i + 1]) for i in range(0, len(t) - 1, 2)} if line else {}
@@ -152,6 +165,8 @@ w("|" + "---|" * (len(QUALITY) + 8))
 for rid in order:
     r = runs[rid]
     j = r["json"]
+    if rid.endswith("_end"):
+        continue   # the same run again for a second picture
     if not j:
         w("| %s | %s | %s | failed (exit %d) |" % (rid, r["exp"], r["label"], r["rc"]) + " |" * (len(QUALITY) + 4))
         continue
@@ -226,8 +241,8 @@ w("")
 # ---- Table 3
 w("## Table 3: Hausdorff distances (% of the bounding-box diagonal)")
 w("")
-w("| model | input vertices | output vertices | paper | ours | ratio |")
-w("|---|---|---|---|---|---|")
+w("| model | input vertices | output vertices | paper | ours | ratio | ideal-mesh bound |")
+w("|---|---|---|---|---|---|---|")
 for rid, key, model in [("cyclide", "table3_cyclide", "Cyclide"), ("fig2_aniso", "table3_fig2", "Ellipsoid (Fig. 2)"),
                         ("fig2_iso", None, "Ellipsoid (Fig. 2), isotropic"),
                         ("fig10", "table3_fig10", "Ellipsoid (Fig. 10)"), ("sec53", "table3_mechanism", "Mechanism / fandisk 6D"),
@@ -237,11 +252,19 @@ for rid, key, model in [("cyclide", "table3_cyclide", "Cyclide"), ("fig2_aniso",
         continue
     p = paper.get((key, "hausdorff_pct")) if key else None
     o = j.get("hausdorff_percent_bbox_diagonal")
-    w("| %s | %d | %d | %s | %s | %s |" % (model, j["input"]["vertices"], j["output"]["vertices"], fmt(p, 6), fmt(o, 6),
-                                         "%.3g" % (o / p) if (p and o is not None) else "-"))
+    bound = chord_bound(rid) if rid in ("fig2_aniso", "fig10") else None
+    w("| %s | %d | %d | %s | %s | %s | %s |" % (model, j["input"]["vertices"], j["output"]["vertices"], fmt(p, 6),
+                                              fmt(o, 6), "%.3g" % (o / p) if (p and o is not None) else "-",
+                                              fmt(bound, 6)))
 w("")
-w("The program's Hausdorff distance samples the finer mesh at the coarser one's density (a lower bound of "
-  "the true distance); the paper does not say how it measured its own.")
+w("The program's Hausdorff distance is two-sided, the largest distance over points sampling both meshes (the "
+  "finer at the coarser one's density); the paper does not say how it measured its own. Ideal-mesh bound (the "
+  "ellipsoids only, where the metric of Eq. 30 is the second fundamental form II and the surface is convex): a "
+  "triangle with its vertices on the surface and a gap of at most e to it covers at most (3 sqrt(3) / 2) e of "
+  "metric area (the equilateral triangle of II inscribed in the circle II(r, r) = 2 e of the osculating "
+  "paraboloid), so n_t triangles covering the embedded area A have a gap of at least A / ((3 sqrt(3) / 2) n_t) "
+  "somewhere, to second order; here in % of the diagonal, with A (`parameters.embedded_area`) and n_t of the run. "
+  "A maximum distance below it is not reachable by a mesh with vertices on the surface.")
 w("")
 
 # ---- Fig. 4
@@ -347,7 +370,7 @@ for key, title, ids, settings in EXPERIMENTS:
         w("")
         w("      " + r["cmd"])
         w("")
-    pics = [rid for rid in ids if rid in runs and os.path.exists(os.path.join(OUT, rid + ".svg"))
+    pics = [rid for rid in ids + [i + "_end" for i in ids] if rid in runs and os.path.exists(os.path.join(OUT, rid + ".svg"))
             and not rid.endswith("_1t")]
     if pics:
         w(" ".join("![%s](%s.svg)" % (rid, rid) for rid in pics))

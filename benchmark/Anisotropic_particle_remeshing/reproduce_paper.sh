@@ -246,6 +246,11 @@ fi
 run fig2_aniso fig2 "(10,1,1), Eq. 30, stretch [1, 10]" "$IN/ellipsoid_fig2.off" --metric "file:$IN/ellipsoid_fig2.tensor" -n "$N2"
 run fig2_iso fig2 "(10,1,1), isotropic" "$IN/ellipsoid_fig2.off" --metric isotropic -n "$N2"
 run fig10 fig10 "(100,1,1), Eq. 30, stretch [1, 100]" "$IN/ellipsoid_fig10.off" --metric "file:$IN/ellipsoid_fig10.tensor" -n "$N10"
+# the "End Part" pictures of Figs. 2 and 10: the same runs seen along the long axis
+if [ $QUICK = 0 ]; then
+  run fig2_aniso_end fig2 "end part" "$IN/ellipsoid_fig2.off" --metric "file:$IN/ellipsoid_fig2.tensor" -n "$N2" --view 1,0,0
+  run fig10_end fig10 "end part" "$IN/ellipsoid_fig10.off" --metric "file:$IN/ellipsoid_fig10.tensor" -n "$N10" --view 1,0,0
+fi
 run cyclide table2 "Dupin cyclide ${CYC}x${CYC}, exact Eq. 30, stretch [1, 18], 50 iterations" "$IN/cyclide.off" \
   --metric "file:$IN/cyclide.tensor" -n "$NC" --iterations 50
 if [ -n "$DATA" ]; then
