@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """Writes OUT_DIR/report.md from the runs of reproduce_paper.sh (plain python3).
 
-    paper_report.py OUT_DIR [--check]
+    paper_report.py OUT_DIR [--check] [--doxygen FILE]
 
 Reads OUT_DIR/meta.json, runs.tsv (one line per run of the program: id, experiment,
 label, exit code, wall seconds, command), the program's JSON reports ID.json,
 paper_numbers.tsv (the paper's numbers, typed in reproduce_paper.sh), and when present
 peers.tsv, measures.tsv, peers_found.tsv, acvd_probe.txt and fig8.txt.  Every figure of
 the report but the paper's comes from these files.
+--doxygen FILE: also the report's tables, from "All runs" to "Fig. 4", as a Doxygen fragment
+(\\subsection headers; the manual's page Reproducing_the_paper.txt is made with it).
 --check (the reduced run): exit 1 unless every experiment ran (exit 0, a valid mesh, all
 the Sec. 4.5 measures in its report), the report has its sections and the Fig. 4
 ordering holds (Eq. 21 gives the lowest G_area standard deviation of the three forces).
@@ -41,7 +43,7 @@ EXPERIMENTS = [   # experiment key, title, run ids, what the paper asks (setting
      "50 iterations"),
     ("fig9", "Fig. 9: isotropic density on a head", ["fig9"],
      "CGAL's head.off (2,918 triangles; the paper's Human Head has 53,696), M = rho I with "
-     "rho = (|K_min| + |K_max|) / 2 from estimated curvatures (`--metric density`), 10,000 particles, 100 iterations"),
+     "rho = (abs(K_min) + abs(K_max)) / 2 from estimated curvatures (`--metric density`), 10,000 particles, 100 iterations"),
     ("fig15", "Fig. 15: circular field on a unit square of 50,920 triangles", ["fig15", "fig15_300"],
      "unit square as a 190 x 134 grid (50,920 triangles), circular field Eq. 31 (Stretch 1 to 10), "
      "20,000 particles, 100 iterations (the program's default) and 300"),
@@ -128,6 +130,38 @@ def chord_bound(rid):
     return 100.0 * j["parameters"]["embedded_area"] / (1.5 * 3 ** 0.5 * j["output"]["faces"]) / diag
 
 
+def ellipsoid_distances(rid, a):
+    """Distances of the output of run rid (the ellipsoid (a, 1, 1)) to the analytic ellipsoid at
+    the centroids and edge midpoints of its triangles, first order |F| / |grad F|, in % of the
+    diagonal: the largest of all, of those with |x| < 0.9 a and of those with |x| < 0.999 a."""
+    j = runs.get(rid, {}).get("json")
+    path = os.path.join(OUT, rid + ".off")
+    if not j or not os.path.exists(path):
+        return None
+    tokens = open(path).read().split()
+    nv, nf = int(tokens[1]), int(tokens[2])
+    xyz = [float(t) for t in tokens[4:4 + 3 * nv]]
+    k = 4 + 3 * nv
+    inv = (1.0 / (a * a), 1.0, 1.0)
+    diag = (4.0 * a * a + 8.0) ** 0.5
+    best = [0.0, 0.0, 0.0]
+    for _ in range(nf):
+        m = int(tokens[k])
+        v = [int(t) for t in tokens[k + 1:k + 1 + m]]
+        k += 1 + m
+        for wts in ((1 / 3.0, 1 / 3.0, 1 / 3.0), (0.5, 0.5, 0.0), (0.0, 0.5, 0.5), (0.5, 0.0, 0.5)):
+            c = [sum(wts[t] * xyz[3 * v[t] + d] for t in range(3)) for d in range(3)]
+            F = sum(c[d] * c[d] * inv[d] for d in range(3)) - 1.0
+            g = sum((2.0 * c[d] * inv[d]) ** 2 for d in range(3)) ** 0.5
+            dist = 100.0 * abs(F) / g / diag
+            best[0] = max(best[0], dist)
+            if abs(c[0]) < 0.9 * a:
+                best[1] = max(best[1], dist)
+            if abs(c[0]) < 0.999 * a:
+                best[2] = max(best[2], dist)
+    return best
+
+
 def parse_measure(line):
     t = line.split()
     return {t[i]: float(t[i + 1]) for i in range(0, len(t) - 1, 2)} if line else {}
@@ -206,8 +240,7 @@ for rid, key, qtys in comparisons:
         v = verdict(qty, o, p)
         if v.startswith("**"):
             worse.append((rid, key, qty, o, p))
-        w("| %s (%s) | %s | %s | %s | %s | %s | %s |" % (rid, runs.get(rid, {}).get("label", "not run"), qty, fmt(p),
-                                                     paper_source[(key, qty)], fmt(o), ratio, v))
+        w("| %s | %s | %s | %s | %s | %s | %s |" % (rid, qty, fmt(p), paper_source[(key, qty)], fmt(o), ratio, v))
 w("")
 if worse:
     w("Where ours is worse than the paper's figure:")
@@ -256,6 +289,13 @@ for rid, key, model in [("cyclide", "table3_cyclide", "Cyclide"), ("fig2_aniso",
     w("| %s | %d | %d | %s | %s | %s | %s |" % (model, j["input"]["vertices"], j["output"]["vertices"], fmt(p, 6),
                                               fmt(o, 6), "%.3g" % (o / p) if (p and o is not None) else "-",
                                               fmt(bound, 6)))
+w("")
+for rid, a, model in (("fig2_aniso", 10.0, "Fig. 2, (10, 1, 1)"), ("fig10", 100.0, "Fig. 10, (100, 1, 1)")):
+    e = ellipsoid_distances(rid, a)
+    if e:
+        w("- %s: distance of the output to the analytic ellipsoid (at its triangles' centroids and edge midpoints) "
+          "at most %s %% of the diagonal; %s %% where |x| < 0.9 a, %s %% where |x| < 0.999 a." %
+          (model, fmt(e[0], 6), fmt(e[1], 6), fmt(e[2], 6)))
 w("")
 w("The program's Hausdorff distance is two-sided, the largest distance over points sampling both meshes (the "
   "finer at the coarser one's density); the paper does not say how it measured its own. Ideal-mesh bound (the "
@@ -392,6 +432,24 @@ report = "\n".join(lines) + "\n"
 with open(os.path.join(OUT, "report.md"), "w") as f:
     f.write(report)
 print("report: %s" % os.path.join(OUT, "report.md"))
+
+if "--doxygen" in sys.argv[2:]:
+    target = sys.argv[sys.argv.index("--doxygen") + 1]
+    frag = []
+    inside = False
+    count = 0
+    for line in lines:
+        if line.startswith("## "):
+            inside = line.startswith("## All runs") or (inside and not line.startswith("## Fig. 8"))
+            if inside:
+                count += 1
+                frag.append("\\subsection aprPaperRun%d %s" % (count, line[3:]))
+            continue
+        if inside:
+            frag.append(line)
+    with open(target, "w") as f:
+        f.write("\n".join(frag).rstrip() + "\n")
+    print("doxygen fragment: %s" % target)
 
 if CHECK:
     problems = []

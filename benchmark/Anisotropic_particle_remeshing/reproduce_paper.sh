@@ -254,7 +254,7 @@ fi
 run cyclide table2 "Dupin cyclide ${CYC}x${CYC}, exact Eq. 30, stretch [1, 18], 50 iterations" "$IN/cyclide.off" \
   --metric "file:$IN/cyclide.tensor" -n "$NC" --iterations 50
 if [ -n "$DATA" ]; then
-  run fig9 fig9 "head.off, density (|K_min| + |K_max|) / 2" "$IN/head.off" --metric density -n "$N9" --iterations 100
+  run fig9 fig9 "head.off, density (abs(K_min) + abs(K_max)) / 2" "$IN/head.off" --metric density -n "$N9" --iterations 100
 fi
 run fig15 fig15 "unit square 190 x 134 (50,920 triangles), circular field Eq. 31" "$IN/square190x134.off" \
   --metric "file:$IN/square190x134_circular.tensor" -n "$N15"
