@@ -114,7 +114,8 @@ EOF
 
 # ---- CGAL's data set ------------------------------------------------------------------
 DATA=""
-for d in /usr/share/cgal/data/meshes /usr/share/doc/libcgal-demo/examples/data/meshes /tmp/data/data/meshes; do
+# (APR_DATA_DIRS: the folders searched, before the tarball of Debian's libcgal-dev is extracted)
+for d in ${APR_DATA_DIRS:-/usr/share/cgal/data/meshes /usr/share/doc/libcgal-demo/examples/data/meshes /tmp/data/data/meshes}; do
   [ -f "$d/head.off" ] && [ -f "$d/fandisk.off" ] && DATA="$d" && break
 done
 if [ -z "$DATA" ] && [ -f /usr/share/doc/libcgal-dev/data.tar.gz ]; then
