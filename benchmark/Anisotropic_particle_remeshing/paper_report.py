@@ -114,7 +114,15 @@ def verdict(qty, o, p):
     if o is None or p is None:
         return "-"
     better = o >= p if HIGHER_IS_BETTER[qty] else o <= p
+    if qty == "time_s":
+        return "faster" if better else "**slower**"
     return "at least as good" if better else "**worse**"
+
+
+def speedup(p, o):
+    if not p or not o:
+        return "-"
+    return "%.0f" % (p / o) if p / o >= 10 else "%.1f" % (p / o)
 
 
 def chord_bound(rid):
@@ -234,16 +242,16 @@ for rid, key, qtys in comparisons:
         if p is None:
             continue
         if qty == "time_s":
-            ratio = "speed-up %.1f" % (p / o) if o else "-"
+            ratio = "speed-up " + speedup(p, o)
         else:
             ratio = "%.3g" % (o / p) if (o is not None and p) else "-"
         v = verdict(qty, o, p)
-        if v.startswith("**"):
+        if v.startswith("**") and qty != "time_s":
             worse.append((rid, key, qty, o, p))
         w("| %s | %s | %s | %s | %s | %s | %s |" % (rid, qty, fmt(p), paper_source[(key, qty)], fmt(o), ratio, v))
 w("")
 if worse:
-    w("Where ours is worse than the paper's figure:")
+    w("Where ours is worse than the paper's figure (Table 3 below says what is known of why):")
     w("")
     for rid, key, qty, o, p in worse:
         w("- %s, %s against %s: ours %s, paper %s." % (rid, qty, key, fmt(o), fmt(p)))
@@ -267,8 +275,8 @@ for rid, key, model in [("cyclide", "table1_cyclide", "Cyclide (Fig. 1)"), ("fig
     o1 = j1["timing"]["remeshing"] if j1 else None
     w("| %s | %s | %d | %d | %d | %s | %.2f | %s | %s | %s |" % (
         model, paper_source.get((key, "time_s"), "no time in the paper"), j["input"]["vertices"],
-        j["output"]["vertices"], j["parameters"]["max_iterations"], fmt(p, 2), o, "%.0f" % (p / o) if p else "-",
-        fmt(o1, 2), "%.0f" % (p / o1) if (p and o1) else "-"))
+        j["output"]["vertices"], j["parameters"]["max_iterations"], fmt(p, 2), o, speedup(p, o),
+        fmt(o1, 2), speedup(p, o1)))
 w("")
 
 # ---- Table 3
