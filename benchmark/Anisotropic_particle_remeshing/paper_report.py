@@ -260,22 +260,23 @@ if worse:
 # ---- Table 1
 w("## Table 1: times of the surface experiments")
 w("")
-w("| model | paper | input vertices (ours) | output vertices | iterations | paper time s | ours remeshing s (all cores) | speed-up | ours on one thread s | speed-up on one thread |")
-w("|---|---|---|---|---|---|---|---|---|---|")
+w("| model | paper | input vertices (ours) | output vertices | iterations | paper time s | ours remeshing s (all cores) | of which optimization s | speed-up | ours on one thread s | speed-up on one thread |")
+w("|---|---|---|---|---|---|---|---|---|---|---|")
 for rid, key, model in [("cyclide", "table1_cyclide", "Cyclide (Fig. 1)"), ("fig10", "table1_ellipsoid", "Ellipsoid (Fig. 10)"),
                         ("fig9", "fig9", "Head (Fig. 9)"), ("sec53", "sec53", "Mechanism / fandisk (Sec. 5.3, 8 threads in the paper)"),
                         ("fig2_aniso", None, "Ellipsoid (Fig. 2)")]:
     j = runs.get(rid, {}).get("json")
     if not j:
-        w("| %s | %s | not run | | | | | | | |" % (model, paper_source.get((key, "time_s"), "-")))
+        w("| %s | %s | not run | | | | | | | | |" % (model, paper_source.get((key, "time_s"), "-")))
         continue
     p = paper.get((key, "time_s")) if key else None
     o = j["timing"]["remeshing"]
     j1 = runs.get(rid + "_1t", {}).get("json")
     o1 = j1["timing"]["remeshing"] if j1 else None
-    w("| %s | %s | %d | %d | %d | %s | %.2f | %s | %s | %s |" % (
+    w("| %s | %s | %d | %d | %d | %s | %.2f | %.2f | %s | %s | %s |" % (
         model, paper_source.get((key, "time_s"), "no time in the paper"), j["input"]["vertices"],
-        j["output"]["vertices"], j["parameters"]["max_iterations"], fmt(p, 2), o, speedup(p, o),
+        j["output"]["vertices"], j["parameters"]["max_iterations"], fmt(p, 2), o, j["timing"]["optimization"],
+        speedup(p, o),
         fmt(o1, 2), speedup(p, o1)))
 w("")
 
