@@ -5,6 +5,10 @@ target_link_libraries(optimizer_benchmark PRIVATE CGAL::Anisotropic_particle_rem
 # Inputs and measures of run_peers.sh, and the input-loading benchmark (benchmark_tools.cpp).
 add_executable(benchmark_tools benchmark_tools.cpp)
 target_link_libraries(benchmark_tools PRIVATE CGAL::Anisotropic_particle_remeshing)
+# Fig. 16 of the paper (reproduce_paper.sh): ours against Bossen-Heckbert 1996 and
+# Shimada et al. 1997, the two baselines implemented in particle_baselines.cpp only.
+add_executable(particle_baselines particle_baselines.cpp)
+target_link_libraries(particle_baselines PRIVATE CGAL::Anisotropic_particle_remeshing)
 # The reduced run of reproduce_paper.sh (issue 15): every experiment of the paper at small
 # sizes, the report's format and the Fig. 4 ordering (about 10 s in Release here).  Not in a
 # sanitized build, whose stages build neither the program nor benchmark_tools.
