@@ -8,7 +8,7 @@ label, exit code, wall seconds, command), the program's JSON reports ID.json,
 paper_numbers.tsv (the paper's numbers, typed in reproduce_paper.sh), and when present
 peers.tsv, measures.tsv, peers_found.tsv, acvd_probe.txt and fig8.txt.  Every figure of
 the report but the paper's comes from these files.
---doxygen FILE: also the report's tables, from "All runs" to "Fig. 4", as a Doxygen fragment
+--doxygen FILE: also the report's tables, from "All runs" to "Fig. 4", and "Fig. 16", as a Doxygen fragment
 (\\subsection headers; the manual's page Reproducing_the_paper.txt is made with it).
 --check (the reduced run): exit 1 unless every experiment ran (exit 0, a valid mesh, all
 the Sec. 4.5 measures in its report), the report has its sections and the Fig. 4
@@ -427,9 +427,240 @@ for key, title, ids, settings in EXPERIMENTS:
 w("`$OUT` is the output folder, `$BUILD` the build folder.")
 w("")
 
+# ---- Fig. 16
+FIG16_METHODS = [("ours", "ours (L-BFGS, Eq. 21)", "#1f77b4"), ("bossen", "Bossen-Heckbert 1996", "#d62728"),
+                 ("shimada", "Shimada et al. 1997", "#2ca02c")]
+
+
+def fig16_rows(fid):
+    """The summary lines key=value of particle_baselines in OUT/fid.txt: {method: {tau: line}}."""
+    path = os.path.join(OUT, fid + ".txt")
+    res = {}
+    if os.path.exists(path):
+        for line in open(path):
+            if line.startswith("method="):
+                d = dict(t.split("=", 1) for t in line.split())
+                res.setdefault(d["method"], {})[float(d["tau"])] = d
+    return res
+
+
+def fig16_reach(fid, method, level):
+    """The first sampled iteration (and its time) at which the curve's G_avg reached level."""
+    for r in fig16_curve(fid, method):
+        if r[4] is not None and r[4] >= level:
+            return r[0], r[1]
+    return None
+
+
+def fig16_curve(fid, method):
+    path = os.path.join(OUT, "%s_%s.tsv" % (fid, method))
+    rows = []
+    if os.path.exists(path):
+        for r in read_tsv(os.path.basename(path))[1:]:
+            rows.append((int(r[0]), float(r[1]), float(r[2]), int(r[3]), None if r[4] == "-" else float(r[4]),
+                         None if r[5] == "-" else float(r[5])))
+    return rows
+
+
+def fig16_svg(fid, title, tau):
+    """Two panels: the largest move per iteration (units of h, log-log) and G_avg at the
+    sampled iterations (log x), one line per method."""
+    import math
+    curves = {m: fig16_curve(fid, m) for m, _, _ in FIG16_METHODS}
+    if not any(curves.values()):
+        return None
+    W, H, L, R, T, B = 440, 300, 60, 15, 30, 45
+    it_max = max(max((r[0] for r in c), default=1) for c in curves.values())
+    lx = lambda it: L + (W - L - R) * math.log10(it) / max(1e-9, math.log10(max(10, it_max)))
+    moves = [r[2] for c in curves.values() for r in c if r[2] > 0]
+    ylo = math.floor(math.log10(max(1e-9, min(moves)))) if moves else -4
+    yhi = math.ceil(math.log10(max(moves))) if moves else 1
+    ly = lambda v: T + (H - T - B) * (yhi - math.log10(max(v, 10 ** ylo))) / max(1, yhi - ylo)
+    gs = [r[4] for c in curves.values() for r in c if r[4] is not None]
+    glo = math.floor(10 * min(gs)) / 10 if gs else 0.0
+    gy = lambda g: T + (H - T - B) * (1.0 - (g - glo) / max(1e-9, 1.0 - glo))
+    out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" font-size="11">' % (2 * W, H + 20)]
+    out.append('<text x="%d" y="15" text-anchor="middle" font-size="13">%s</text>' % (W, title))
+    for panel in (0, 1):
+        ox = panel * W
+        out.append('<g transform="translate(%d,0)">' % ox)
+        out.append('<rect x="%d" y="%d" width="%d" height="%d" fill="none" stroke="black"/>' % (L, T, W - L - R, H - T - B))
+        e = 0
+        while 10 ** e <= max(10, it_max):
+            x = lx(10 ** e)
+            out.append('<line x1="%.1f" y1="%d" x2="%.1f" y2="%d" stroke="#ddd"/><text x="%.1f" y="%d" text-anchor="middle">%d</text>'
+                       % (x, T, x, H - B, x, H - B + 14, 10 ** e))
+            e += 1
+        out.append('<text x="%d" y="%d" text-anchor="middle">iteration</text>' % ((L + W - R) // 2, H - B + 30))
+        if panel == 0:
+            for k in range(ylo, yhi + 1):
+                y = ly(10 ** k)
+                out.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="#ddd"/><text x="%d" y="%.1f" text-anchor="end">1e%d</text>'
+                           % (L, y, W - R, y, L - 4, y + 4, k))
+            y = ly(tau)
+            out.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="black" stroke-dasharray="4,3"/>'
+                       '<text x="%d" y="%.1f" text-anchor="end">tau</text>' % (L, y, W - R, y, W - R - 2, y - 3))
+            out.append('<text x="12" y="%d" transform="rotate(-90 12 %d)" text-anchor="middle">largest move / h</text>'
+                       % ((T + H - B) // 2, (T + H - B) // 2))
+        else:
+            g = glo
+            while g <= 1.0 + 1e-9:
+                y = gy(g)
+                out.append('<line x1="%d" y1="%.1f" x2="%d" y2="%.1f" stroke="#ddd"/><text x="%d" y="%.1f" text-anchor="end">%.1f</text>'
+                           % (L, y, W - R, y, L - 4, y + 4, g))
+                g += 0.1
+            out.append('<text x="12" y="%d" transform="rotate(-90 12 %d)" text-anchor="middle">G_avg (raw dual)</text>'
+                       % ((T + H - B) // 2, (T + H - B) // 2))
+        for k, (m, name, color) in enumerate(FIG16_METHODS):
+            c = curves[m]
+            pts = [(lx(r[0]), ly(r[2]) if panel == 0 else gy(r[4])) for r in c if (panel == 0 and r[2] > 0) or (panel == 1 and r[4] is not None)]
+            if len(pts) > 1:
+                step = max(1, len(pts) // 1500)
+                out.append('<polyline fill="none" stroke="%s" stroke-width="1.3" points="%s"/>'
+                           % (color, " ".join("%.1f,%.1f" % p for p in pts[::step] + [pts[-1]])))
+            if panel == 1:
+                out.append('<line x1="%d" y1="%d" x2="%d" y2="%d" stroke="%s" stroke-width="2"/><text x="%d" y="%d">%s</text>'
+                           % (W - R - 150, H - B - 12 - 14 * k, W - R - 132, H - B - 12 - 14 * k, color, W - R - 128,
+                              H - B - 8 - 14 * k, name))
+        out.append('</g>')
+    out.append('</svg>')
+    name = fid + ".svg"
+    with open(os.path.join(OUT, name), "w") as f:
+        f.write("\n".join(out) + "\n")
+    return name
+
+
+fig16_ok = None        # the ordering, at every tolerance of both cases
+fig16_ran = None       # the three methods ran and gave valid meshes (the reduced run's check)
+fig16_cases = read_tsv("fig16.tsv")
+w("## Fig. 16: ours against Bossen-Heckbert 1996 and Shimada et al. 1997")
+w("")
+if not fig16_cases:
+    w("Not run (the build has no `particle_baselines`).")
+    w("")
+else:
+    w("`particle_baselines` (benchmark/Anisotropic_particle_remeshing/particle_baselines.cpp; the two baselines "
+      "are implemented there only, not in the package): the unit square, M = diag(Stretch(x)^2, 1) with "
+      "Stretch(x) = A (B/A)^x (the paper gives only the ranges), the same random initialization of N particles "
+      "for the three methods (our sampling, density sqrt(det M), seed 1). Ours is the library's L-BFGS "
+      "optimization (Eq. 21, c_sigma = 0.3, no feature curves: the paper's method), stopped by a visitor. "
+      "Bossen-Heckbert: f(r) = (1 - r^4) exp(-r^4) along the edges of the Delaunay triangulation in the metric, "
+      "edge split above 1.5 h and collapse below 0.5 h. Shimada et al.: ellipsoidal bubbles of diameter h in "
+      "the metric, the bounded cubic force 5/4 w^3 - 19/8 w^2 + 9/8, a damped second-order system, bubbles "
+      "deleted above an overlapping ratio of 1 and added in gaps every 10 iterations. The constants the papers "
+      "cited leave open are ours (the comments of the source say which). h is the edge of the hexagonal "
+      "packing of N particles in the metric.")
+    w("")
+    w("Convergence, the same rule for the three: a method has converged at iteration K for a tolerance tau "
+      "when in each of the W = 10 iterations ending at K no particle moved more than tau h (in the metric) "
+      "and the population did not change; one run gives K for each tau (the methods do not depend on it) and "
+      "stops at the tightest. Time: the method's own single-threaded time to K (the quality measures are not "
+      "timed). Quality at K, the same for the three: the particles' restricted anisotropic Voronoi dual "
+      "(our `extract_mesh()` without its post-pass) measured in the metric; 'vertices' counts the particles "
+      "added by its topology control.")
+    w("")
+    w("| case | method | tau | converged | iterations | time s | particles at K (start N) | vertices | G_min | G_avg | theta_min | theta_avg | % < 30 | G_area std |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    fig16_ok, fig16_ran = True, True
+    orderings = []
+    all_res = {}
+    for c in fig16_cases:
+        fid, a, b, n, rc = c[:5]
+        res = fig16_rows(fid)
+        all_res[fid] = res
+        label = "[%s, %s], %s" % (a, b, n)
+        if rc != "0" or any(m not in res for m, _, _ in FIG16_METHODS):
+            w("| %s | failed (exit %s) | | | | | | | | | | | | |" % (label, rc))
+            fig16_ok = fig16_ran = False
+            continue
+        taus = sorted(res["ours"], reverse=True)
+        for m, name, _ in FIG16_METHODS:
+            for tau in taus:
+                d = res[m].get(tau)
+                if d is None:
+                    fig16_ran = False
+                    continue
+                if d["valid"] != "1":
+                    fig16_ran = False
+                w("| %s | %s | %g | %s | %s | %.3f | %s (%s) | %s | %.3f | %.3f | %.2f | %.2f | %.2f | %.3f |" % (
+                    label, name, tau, "yes" if d["converged"] == "1" else "**no** (cap)", d["iterations"],
+                    float(d["time_s"]), d["particles"], d["n_initial"], d["vertices"], float(d["G_min"]),
+                    float(d["G_avg"]), float(d["theta_min"]), float(d["theta_avg"]), float(d["pct_below_30"]),
+                    float(d["G_area_std"])))
+        for tau in taus:
+            its = {m: int(res[m][tau]["iterations"]) for m, _, _ in FIG16_METHODS if tau in res[m]}
+            if len(its) < 3:
+                continue
+            ok = res["ours"][tau]["converged"] == "1" and its["ours"] < its["bossen"] and its["ours"] < its["shimada"]
+            fig16_ok = fig16_ok and ok
+            orderings.append("- %s, tau = %g: ours %d, Bossen-Heckbert %d, Shimada %d iterations: %s." % (
+                label, tau, its["ours"], its["bossen"], its["shimada"], "holds" if ok else "**does not hold**"))
+    w("")
+    w("Ordering of Fig. 16 (ours converges in fewer iterations than both baselines), case by case:")
+    w("")
+    lines.extend(orderings)
+    w("")
+    # the iterations each method needs to reach the G_avg the weakest one ends with (from the curves)
+    reach_rows = []
+    for c in fig16_cases:
+        fid, a, b, n = c[:4]
+        res = all_res.get(fid, {})
+        if len(res) < 3 or not fig16_curve(fid, "ours"):
+            continue
+        tmin = min(res["ours"])
+        level = min(float(res[m][tmin]["G_avg"]) for m, _, _ in FIG16_METHODS if tmin in res[m])
+        cells = []
+        for m, name, _ in FIG16_METHODS:
+            r = fig16_reach(fid, m, level)
+            cells.append("%d (%.3f s)" % r if r else "never")
+        reach_rows.append("| [%s, %s], %s | %.3f | %s |" % (a, b, n, level, " | ".join(cells)))
+    if reach_rows:
+        w("Iterations (and time) to the G_avg that the weakest of the three ends with (at the tightest tau), "
+          "read from the curves, i.e. at iterations 1-5 and then every factor 1.2 (an upper bound within that "
+          "sampling):")
+        w("")
+        w("| case | G_avg level | " + " | ".join(name for _, name, _ in FIG16_METHODS) + " |")
+        w("|---|---|---|---|---|")
+        lines.extend(reach_rows)
+        w("")
+    w("The paper (Sec. 6.2), all three in Matlab, convergence criterion not stated; for [1, 3.95] with 340 "
+      "particles it gives no number (\"both their methods show slower convergence rate than ours\"):")
+    w("")
+    w("| Stretch in [2.53, 10], 1,000 particles | paper: iterations | paper: time s | this run: iterations at tau = %s | this run: time s |" %
+      " / ".join("%g" % t for t in sorted(all_res.get("fig16_high", {}).get("ours", {}), reverse=True)))
+    w("|---|---|---|---|---|")
+    for m, name, _ in FIG16_METHODS:
+        d = all_res.get("fig16_high", {}).get(m, {})
+        taus = sorted(d, reverse=True)
+        w("| %s | %s | %s | %s | %s |" % (
+            name, fmt(paper.get(("fig16_" + m, "iterations")), 0), fmt(paper.get(("fig16_" + m, "time_s")), 2),
+            " / ".join(d[t]["iterations"] for t in taus) or "-",
+            " / ".join("%.3f" % float(d[t]["time_s"]) for t in taus) or "-"))
+    w("")
+    pics = []
+    for c in fig16_cases:
+        fid, a, b, n = c[:4]
+        res = all_res.get(fid, {})
+        tau = min(res["ours"]) if "ours" in res else 0.001
+        name = fig16_svg(fid, "Stretch in [%s, %s], %s particles" % (a, b, n), tau)
+        if name:
+            pics.append("![%s](%s)" % (fid, name))
+    if pics:
+        w("Convergence curves (left: the largest move of each iteration over h, the dashed line the tightest tau; "
+          "right: G_avg of the raw dual at iterations 1-5 and then every factor 1.2):")
+        w("")
+        w(" ".join(pics))
+        w("")
+    w("Commands (`fig16.tsv`; each wrote `ID.txt`, `ID.log` and the curves `ID_METHOD.tsv`):")
+    w("")
+    for c in fig16_cases:
+        w("- `%s`: exit %s, %s s" % (c[0], c[4], c[5]))
+        w("")
+        w("      " + c[6])
+        w("")
+
 w("## Not reproduced")
 w("")
-w("- Fig. 16 (Bossen-Heckbert 1996 and Shimada 1997 particle baselines): not implemented.")
 w("- Fig. 7's \"Mesh Font\" domain: a plate with five square holes instead; Fig. 8 only through the unit test above.")
 w("- Table 1's Hand, Club and Car, Sec. 5.3's F1 and Fig. 17's Fertility (Boissonnat et al.): their inputs "
   "and metrics are not available.")
@@ -449,12 +680,13 @@ if "--doxygen" in sys.argv[2:]:
     count = 0
     for line in lines:
         if line.startswith("## "):
-            inside = line.startswith("## All runs") or (inside and not line.startswith("## Fig. 8"))
+            inside = (line.startswith("## All runs") or line.startswith("## Fig. 16")
+                      or (inside and not line.startswith("## Fig. 8") and not line.startswith("## Not reproduced")))
             if inside:
                 count += 1
                 frag.append("\\subsection aprPaperRun%d %s" % (count, line[3:]))
             continue
-        if inside:
+        if inside and not line.startswith("!["):   # the pictures stay in the report
             frag.append(line)
     with open(target, "w") as f:
         f.write("\n".join(frag).rstrip() + "\n")
@@ -489,6 +721,10 @@ if CHECK:
         problems.append("report: no Table 2 comparison row")
     if not fig4_ok:
         problems.append("Fig. 4: Eq. 21 does not give the lowest G_area std (%s)" % stds)
+    if fig16_ran is False:
+        problems.append("Fig. 16: particle_baselines failed or gave an invalid mesh (fig16.tsv)")
+    if fig16_ran and "## Fig. 16" not in report:
+        problems.append("report: no section '## Fig. 16'")
     if problems:
         print("reproduce_paper.sh --quick: FAILED")
         for p in problems:
@@ -496,3 +732,8 @@ if CHECK:
         sys.exit(1)
     print("reproduce_paper.sh --quick: every experiment ran, report complete, Fig. 4 ordering holds "
           "(G_area std eq21 %.4f < eq24 %.4f, eq25 %.4f)" % (stds["eq21"], stds["eq24"], stds["eq25"]))
+    if fig16_ran is None:
+        print("  Fig. 16 not run (no particle_baselines in the build)")
+    else:
+        print("  Fig. 16 ran; its ordering (ours in fewer iterations than both baselines, not asserted) %s" %
+              ("holds" if fig16_ok else "does not hold at every tolerance: see the report"))

@@ -6,14 +6,16 @@
 #   bash benchmark/Anisotropic_particle_remeshing/reproduce_paper.sh BUILD_DIR [OUT_DIR]
 #        [--quick] [--vorpalite PATH] [--mmgs PATH] [--acvd PATH] [--threads T]
 #
-# BUILD_DIR holds the Release build (examples/.../anisotropic_remesh and
-# benchmark/.../benchmark_tools); OUT_DIR (default: a new temporary folder) receives
+# BUILD_DIR holds the Release build (examples/.../anisotropic_remesh,
+# benchmark/.../benchmark_tools and particle_baselines); OUT_DIR (default: a new temporary folder) receives
 # report.md, the pictures (*.svg), the inputs, outputs and JSON reports.  The peers
 # (vorpalite, mmgs, ACVD's AnisotropicRemeshingQ) default to ../shared/peers/bin/ beside
 # the source tree and are skipped when absent or when they do not start.
 # --quick: the reduced run (small sizes, no peers) that checks the report's format, that
 # every experiment ran, and the ordering of Fig. 4 (Eq. 21 gives the lowest G_area
-# standard deviation); exit 1 when one of these fails.
+# standard deviation); exit 1 when one of these fails.  (Fig. 16 needs the build's
+# benchmark/.../particle_baselines; the reduced run checks that it ran, not its ordering,
+# which does not hold here: see the report.)
 # Plain python3 (no numpy).  Experiments run one after the other (each uses all cores, or
 # --threads T).  What each experiment is: doc/Anisotropic_particle_remeshing/Reproducing_the_paper.txt.
 set -euo pipefail
@@ -31,13 +33,13 @@ while [ $# -gt 0 ]; do
     --mmgs) MMGS="$2"; shift 2 ;;
     --acvd) ACVD="$2"; shift 2 ;;
     --threads) THREADS="$2"; shift 2 ;;
-    -h|--help) sed -n 2,18p "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h|--help) sed -n 2,20p "${BASH_SOURCE[0]}"; exit 0 ;;
     -*) echo "reproduce_paper.sh: unknown option $1" >&2; exit 2 ;;
     *) if [ -z "$BUILD" ]; then BUILD="$1"; elif [ -z "$OUT" ]; then OUT="$1";
        else echo "reproduce_paper.sh: too many arguments" >&2; exit 2; fi; shift ;;
   esac
 done
-[ -n "$BUILD" ] || { sed -n 2,18p "${BASH_SOURCE[0]}" >&2; exit 2; }
+[ -n "$BUILD" ] || { sed -n 2,20p "${BASH_SOURCE[0]}" >&2; exit 2; }
 BUILD="$(realpath "$BUILD")"
 PROGRAM="$BUILD/examples/Anisotropic_particle_remeshing/anisotropic_remesh"
 TOOLS="$BUILD/benchmark/Anisotropic_particle_remeshing/benchmark_tools"
@@ -95,6 +97,12 @@ fig15_valette	theta_min	0.0017	Sec. 6.1 (509,184 triangles)
 fig15_valette	theta_avg	38.6006	Sec. 6.1 (509,184 triangles)
 fig15_valette	pct_below_30	21.75	Sec. 6.1 (509,184 triangles)
 fig15_valette	time_s	13195.80	Sec. 6.1 (509,184 triangles)
+fig16_ours	iterations	500	Sec. 6.2, Fig. 16: ours on Stretch in [2.53, 10], 1,000 particles, "converged in 500 iterations" (Matlab)
+fig16_ours	time_s	674.17	Sec. 6.2: ours, the same run
+fig16_bossen	iterations	10000	Sec. 6.2: Bossen and Heckbert's method, the same field, "needs 10,000 iterations"
+fig16_bossen	time_s	8702.26	Sec. 6.2: Bossen and Heckbert's method
+fig16_shimada	iterations	5460	Sec. 6.2: Shimada et al.'s method, the same field, "needs 5,460 iterations"
+fig16_shimada	time_s	12702.26	Sec. 6.2: Shimada et al.'s method
 EOF
 
 # ---- machine, commit, date -------------------------------------------------------------
@@ -275,6 +283,31 @@ if [ -n "$DATA" ]; then
   S6="$(py diagonal "$IN/fandisk_sub.off" 0.03)"
   run sec53 sec53 "fandisk, $SUB midpoint subdivisions, 6D S = $S6 (3 % of the diagonal), 100 iterations" \
     "$IN/fandisk_sub.off" --metric "6d:$S6" -n "$N53" --iterations 100
+fi
+
+# ---- Fig. 16: ours against Bossen-Heckbert 1996 and Shimada et al. 1997 (particle_baselines) -----
+# fig16 ID A B N [options...]: particle_baselines on Stretch in [A, B] with N particles;
+# OUT/ID.txt its summary lines, OUT/ID_METHOD.tsv its curves; one line of fig16.tsv: id,
+# A, B, N, exit code, wall seconds, the exact command
+BASELINES="$BUILD/benchmark/Anisotropic_particle_remeshing/particle_baselines"
+rm -f "$OUT/fig16.tsv"
+fig16() {
+  local id="$1" a="$2" b="$3" n="$4"; shift 4
+  local cmd=("$BASELINES" --stretch "$a" "$b" --vertices "$n" --seed 1 --out "$OUT/$id" "$@")
+  local t0 t1 rc=0
+  t0=$(date +%s.%N)
+  nice "${cmd[@]}" > "$OUT/$id.txt" 2> "$OUT/$id.log" || rc=$?
+  t1=$(date +%s.%N)
+  local printed; printed="$(printf '%q ' "${cmd[@]}" | sed "s|$OUT/|\$OUT/|g; s|$BUILD/|\$BUILD/|g")"
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$id" "$a" "$b" "$n" "$rc" "$(elapsed "$t0" "$t1")" "$printed" >> "$OUT/fig16.tsv"
+  echo "$id: exit $rc, $(elapsed "$t0" "$t1") s" >&2
+}
+if [ -x "$BASELINES" ]; then
+  fig16 fig16_low 1 3.95 340
+  if [ $QUICK = 1 ]; then fig16 fig16_high 2.53 10 1000 --no-curves   # no quality curves: 1.6 s instead of 5
+  else fig16 fig16_high 2.53 10 1000; fi
+else
+  echo "reproduce_paper.sh: $BASELINES not found: Fig. 16 skipped" >&2
 fi
 
 # ---- peers (full run only) -------------------------------------------------------------------------
