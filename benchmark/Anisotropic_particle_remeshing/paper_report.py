@@ -623,6 +623,30 @@ else:
         w("|---|---|---|---|---|")
         lines.extend(reach_rows)
         w("")
+    variants = read_tsv("fig16_variants.tsv")
+    if variants:
+        w("The same rule on variants (no curves): other seeds of the common initialization, and the baselines "
+          "with other step constants (at most 10,000 iterations). Iterations to convergence at tau = "
+          "0.01 / 0.003 / 0.001 (a cap marked *), the particles at the end and G_avg at the tightest tau:")
+        w("")
+        w("| case | variant | " + " | ".join(name for _, name, _ in FIG16_METHODS) + " |")
+        w("|---|---|---|---|---|")
+        for v in variants:
+            vid, vlabel, a, b, n, rc = v[:6]
+            res = fig16_rows(vid)
+            cells = []
+            for m, _, _ in FIG16_METHODS:
+                d = res.get(m)
+                if not d:
+                    cells.append("-" if rc == "0" else "failed (exit %s)" % rc)
+                    continue
+                taus = sorted(d, reverse=True)
+                last = d[taus[-1]]
+                cells.append("%s; %s particles, G_avg %.3f" % (
+                    " / ".join(d[t]["iterations"] + ("" if d[t]["converged"] == "1" else "*") for t in taus),
+                    last["particles"], float(last["G_avg"])))
+            w("| [%s, %s], %s | %s | %s |" % (a, b, n, vlabel, " | ".join(cells)))
+        w("")
     w("The paper (Sec. 6.2), all three in Matlab, convergence criterion not stated; for [1, 3.95] with 340 "
       "particles it gives no number (\"both their methods show slower convergence rate than ours\"):")
     w("")

@@ -250,16 +250,24 @@ static bool delaunay_edges(const Field& f, std::vector<Vec2>& x, std::vector<Edg
 }
 
 // a split of edge e puts a particle at its midpoint; both baselines refuse it when the
-// midpoint is closer than min_h h (in the metric) to a vertex opposite the edge: near the
-// border the Delaunay triangulation has flat triangles whose long edge has its third
-// vertex next to its midpoint, and splitting it would only make a pair to collapse (a
-// cycle of split and collapse at every pass)
+// midpoint is closer than min_h h (in the metric) to another particle: near the border
+// the triangulation has flat triangles whose long edge has a particle next to its
+// midpoint (not always a neighbour of its ends), and splitting it would only make a pair
+// to collapse (a cycle of split and collapse, which we saw when checking the neighbours
+// only).  A scan of all particles: splits are few.
 static bool split_is_useful(const Field& f, double h, const std::vector<Vec2>& x, const Edge& e, double min_h)
 {
   const Vec2 m{{0.5 * (x[e.first][0] + x[e.second][0]), 0.5 * (x[e.first][1] + x[e.second][1])}};
-  for(int k : {e.k1, e.k2})
-    if(k >= 0 && f.length(m[0], m[0] - x[k][0], m[1] - x[k][1]) < min_h * h) return false;
+  for(std::size_t k = 0; k < x.size(); ++k)
+    if(k != e.first && k != e.second && f.length(m[0], m[0] - x[k][0], m[1] - x[k][1]) < min_h * h) return false;
   return true;
+}
+
+static std::vector<std::vector<unsigned>> neighbours(std::size_t n, const std::vector<Edge>& edges)
+{
+  std::vector<std::vector<unsigned>> nb(n);
+  for(const Edge& e : edges) { nb[e.first].push_back(e.second); nb[e.second].push_back(e.first); }
+  return nb;
 }
 
 static void clamp(Vec2& p, Vec2* v = nullptr)
@@ -277,14 +285,14 @@ static void clamp(Vec2& p, Vec2* v = nullptr)
 // and r the edge length in the metric (taken at the edge's midpoint) divided by h; the
 // force is cut off at r = 1.5 as in their paper.  Population control after every
 // retriangulation, by edge: an edge longer than 1.5 h is split at its midpoint (unless
-// the midpoint is within 0.5 h of a vertex opposite the edge, split_is_useful()), an
+// the midpoint is within 0.6 h of another particle, split_is_useful()), an
 // edge shorter than 0.5 h collapsed to its midpoint, a vertex taking part in one
 // operation per pass (these thresholds and omega = 0.2 are our choice of the published form: the
 // Zhong et al. paper gives only f).
 struct Bossen_heckbert
 {
   const Problem& P;
-  double omega = 0.2, split = 1.5, collapse = 0.5, cutoff = 1.5;
+  double omega = 0.2, split = 1.5, collapse = 0.5, cutoff = 1.5, split_room = 0.6;
   std::vector<Vec2> x;
   std::vector<Edge> edges;
 
@@ -304,7 +312,7 @@ struct Bossen_heckbert
       const unsigned i = e.first, j = e.second;
       if(touched[i] || touched[j]) continue;
       const double r = edge_r(i, j);
-      if((r > split && split_is_useful(P.field, P.h, x, e, collapse)) || r < collapse)
+      if((r > split && split_is_useful(P.field, P.h, x, e, split_room)) || r < collapse)
       {
         added.push_back({{0.5 * (x[i][0] + x[j][0]), 0.5 * (x[i][1] + x[j][1])}});
         touched[i] = touched[j] = 1;
@@ -357,14 +365,14 @@ struct Bossen_heckbert
 // the overlapping ratio of bubble i is sum_j max(0, 1 - w_ij) over its neighbours; the
 // bubbles above 1 are deleted, the most overlapping first, none next to a deleted one;
 // a bubble is added at rest at the midpoint of every edge with w > 1.6 (a gap that
-// would hold a bubble; not within 0.5 h of a vertex opposite the edge, split_is_useful()), each bubble taking part in one such operation per check
+// would hold a bubble; not within 0.6 h of another particle, split_is_useful()), each bubble taking part in one such operation per check
 // (thresholds our choice).
 struct Shimada
 {
   const Problem& P;
   double k0 = 1.0, mass = 1.0, damping = 2.0 * std::sqrt(3.0), dt = 0.3;
   int check_every = 10;
-  double delete_overlap = 1.0, add_gap = 1.6;
+  double delete_overlap = 1.0, add_gap = 1.6, split_room = 0.6;
   std::vector<Vec2> x, v;
   std::vector<Edge> edges;
   int it = 0;
@@ -389,8 +397,7 @@ struct Shimada
       overlap[e.first] += o;
       overlap[e.second] += o;
     }
-    std::vector<std::vector<unsigned>> nb(x.size());
-    for(const auto& e : edges) { nb[e.first].push_back(e.second); nb[e.second].push_back(e.first); }
+    const auto nb = neighbours(x.size(), edges);
     std::vector<unsigned> order(x.size());
     std::iota(order.begin(), order.end(), 0u);
     std::sort(order.begin(), order.end(), [&](unsigned a, unsigned b) { return overlap[a] > overlap[b]; });
@@ -409,7 +416,7 @@ struct Shimada
     {
       if(touched[e.first] || touched[e.second]) continue;
       double l0, ux, uy;
-      if(w(e.first, e.second, &l0, &ux, &uy) > add_gap && split_is_useful(P.field, P.h, x, e, 0.5))
+      if(w(e.first, e.second, &l0, &ux, &uy) > add_gap && split_is_useful(P.field, P.h, x, e, split_room))
       {
         added.push_back({{0.5 * (x[e.first][0] + x[e.second][0]), 0.5 * (x[e.first][1] + x[e.second][1])}});
         touched[e.first] = touched[e.second] = 1;

@@ -302,10 +302,40 @@ fig16() {
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$id" "$a" "$b" "$n" "$rc" "$(elapsed "$t0" "$t1")" "$printed" >> "$OUT/fig16.tsv"
   echo "$id: exit $rc, $(elapsed "$t0" "$t1") s" >&2
 }
+# fig16_variant ID LABEL A B N [options...]: the same with other seeds or other constants
+# of the baselines (no curves); one line of fig16_variants.tsv: id, label, A, B, N, exit
+# code, wall seconds, command
+rm -f "$OUT/fig16_variants.tsv"
+fig16_variant() {
+  local id="$1" label="$2" a="$3" b="$4" n="$5"; shift 5
+  local cmd=("$BASELINES" --stretch "$a" "$b" --vertices "$n" --no-curves "$@")
+  local t0 t1 rc=0
+  t0=$(date +%s.%N)
+  nice "${cmd[@]}" > "$OUT/$id.txt" 2> "$OUT/$id.log" || rc=$?
+  t1=$(date +%s.%N)
+  local printed; printed="$(printf '%q ' "${cmd[@]}" | sed "s|$OUT/|\$OUT/|g; s|$BUILD/|\$BUILD/|g")"
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$id" "$label" "$a" "$b" "$n" "$rc" "$(elapsed "$t0" "$t1")" "$printed" >> "$OUT/fig16_variants.tsv"
+  echo "$id: exit $rc, $(elapsed "$t0" "$t1") s" >&2
+}
 if [ -x "$BASELINES" ]; then
   fig16 fig16_low 1 3.95 340
   if [ $QUICK = 1 ]; then fig16 fig16_high 2.53 10 1000 --no-curves   # no quality curves: 1.6 s instead of 5
-  else fig16 fig16_high 2.53 10 1000; fi
+  else
+    fig16 fig16_high 2.53 10 1000
+    # how much the iteration counts depend on the initialization and on the baselines' constants
+    for c in "low 1 3.95 340" "high 2.53 10 1000"; do
+      set -- $c
+      for seed in 2 3; do fig16_variant "fig16_${1}_seed$seed" "seed $seed" "$2" "$3" "$4" --seed "$seed"; done
+      for o in 0.1 0.3; do
+        fig16_variant "fig16_${1}_omega$o" "Bossen-Heckbert omega = $o (default 0.2)" "$2" "$3" "$4" --seed 1 \
+          --methods bossen --bh-omega "$o" --max-iterations 10000
+      done
+      for d in 0.2 0.4; do
+        fig16_variant "fig16_${1}_dt$d" "Shimada dt = $d (default 0.3)" "$2" "$3" "$4" --seed 1 \
+          --methods shimada --sh-dt "$d" --max-iterations 10000
+      done
+    done
+  fi
 else
   echo "reproduce_paper.sh: $BASELINES not found: Fig. 16 skipped" >&2
 fi
