@@ -530,6 +530,61 @@ def fig16_svg(fid, title, tau):
     return name
 
 
+def fig16_meshes_svg(fid, title, a, b):
+    """The three measured meshes where the runs stopped (fid_METHOD.off), side by side in
+    the unit square, each triangle filled by its smallest angle in the metric: the metric
+    diag(Stretch(x)^2, 1) is flat, (x, y) -> (U(x), y) with U' = Stretch an isometry, and
+    the angles are those of the mapped triangle (its vertices mapped)."""
+    import colorsys
+    import math
+    a, b = float(a), float(b)
+    lnq = math.log(b / a)
+    U = (lambda x: a * (math.exp(lnq * x) - 1.0) / lnq) if lnq != 0 else (lambda x: a * x)
+    size, pad = 260, 20
+    panels = []
+    for m, name, _ in FIG16_METHODS:
+        path = os.path.join(OUT, "%s_%s.off" % (fid, m))
+        if not os.path.exists(path):
+            return None
+        tok = open(path).read().split()
+        nv, nf = int(tok[1]), int(tok[2])
+        xy = [(float(tok[4 + 3 * i]), float(tok[5 + 3 * i])) for i in range(nv)]
+        k = 4 + 3 * nv
+        tris = []
+        for _ in range(nf):
+            c = int(tok[k])
+            tris.append([int(t) for t in tok[k + 1:k + 1 + c]])
+            k += 1 + c
+        panels.append((name, xy, tris))
+    W = len(panels) * (size + pad) + pad
+    out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" font-size="11">'
+           % (W, size + 60)]
+    out.append('<text x="%d" y="15" text-anchor="middle" font-size="13">%s</text>' % (W // 2, title))
+    for p_, (name, xy, tris) in enumerate(panels):
+        ox, oy = pad + p_ * (size + pad), 40
+        out.append('<text x="%d" y="33" text-anchor="middle">%s: %d vertices</text>' % (ox + size // 2, name, len(xy)))
+        for t in tris:
+            q = [(U(xy[i][0]), xy[i][1]) for i in t]
+            angles = []
+            for j in range(3):
+                u = (q[(j + 1) % 3][0] - q[j][0], q[(j + 1) % 3][1] - q[j][1])
+                v = (q[(j + 2) % 3][0] - q[j][0], q[(j + 2) % 3][1] - q[j][1])
+                nu, nv_ = math.hypot(*u), math.hypot(*v)
+                angles.append(math.degrees(math.acos(max(-1.0, min(1.0, (u[0] * v[0] + u[1] * v[1]) / (nu * nv_))))) if nu * nv_ > 0 else 0.0)
+            hue = max(0.0, min(1.0, (min(angles) - 20.0) / 40.0)) / 3.0   # red at 20 degrees or less, green at 60
+            r, g, bl = colorsys.hls_to_rgb(hue, 0.6, 0.8)
+            pts = " ".join("%.1f,%.1f" % (ox + size * xy[i][0], oy + size * (1.0 - xy[i][1])) for i in t)
+            out.append('<polygon points="%s" fill="#%02x%02x%02x" stroke="black" stroke-width="0.3"/>'
+                       % (pts, int(255 * r), int(255 * g), int(255 * bl)))
+    out.append('<text x="%d" y="%d" text-anchor="middle">fill: the smallest angle of the triangle in the metric, '
+               'red 20 degrees or less to green 60</text>' % (W // 2, size + 55))
+    out.append('</svg>')
+    name = fid + "_meshes.svg"
+    with open(os.path.join(OUT, name), "w") as f:
+        f.write("\n".join(out) + "\n")
+    return name
+
+
 fig16_ok = None        # the ordering, at every tolerance of both cases
 fig16_ran = None       # the three methods ran and gave valid meshes (the reduced run's check)
 fig16_cases = read_tsv("fig16.tsv")
@@ -549,7 +604,8 @@ else:
       "the metric, the bounded cubic force 5/4 w^3 - 19/8 w^2 + 9/8, a damped second-order system, bubbles "
       "deleted above an overlapping ratio of 1 and added in gaps every 10 iterations. The constants the papers "
       "cited leave open are ours (the comments of the source say which). h is the edge of the hexagonal "
-      "packing of N particles in the metric.")
+      "packing of N particles in the metric. Neither baseline samples the border first, as the originals do: "
+      "like ours without feature curves, their particles are only kept in the square.")
     w("")
     w("Convergence, the same rule for the three: a method has converged at iteration K for a tolerance tau "
       "when in each of the W = 10 iterations ending at K no particle moved more than tau h (in the metric) "
@@ -674,6 +730,17 @@ else:
           "right: G_avg of the raw dual at iterations 1-5 and then every factor 1.2):")
         w("")
         w(" ".join(pics))
+        w("")
+    meshes = []
+    for c in fig16_cases:
+        fid, a, b, n = c[:4]
+        name = fig16_meshes_svg(fid, "Fig. 16, Stretch in [%s, %s], %s particles: the meshes where the runs stopped" % (a, b, n), a, b)
+        if name:
+            meshes.append("![%s meshes](%s)" % (fid, name))
+    if meshes:
+        w("The measured meshes where each run stopped (the raw dual at the tightest tau), as Fig. 16 shows them:")
+        w("")
+        w(" ".join(meshes))
         w("")
     w("Commands (`fig16.tsv`; each wrote `ID.txt`, `ID.log` and the curves `ID_METHOD.tsv`):")
     w("")

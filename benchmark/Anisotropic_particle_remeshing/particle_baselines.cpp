@@ -18,6 +18,10 @@
 // sqrt(det M), Sec. 4.2, seed S) start all three methods.  The target spacing of the
 // baselines is the edge h of the equilateral triangle of area |Omega-bar| / (2 N) in the
 // metric (the hexagonal packing of N particles): (sqrt(3) / 2) h^2 = |Omega-bar| / N.
+// The border: Bossen and Heckbert and Shimada et al. mesh the border first (vertices, then
+// edges, then the interior); here, as for ours without feature curves (the paper's
+// method), the particles of the baselines are only kept in the square (clamped to it), the
+// border is not sampled first.
 //
 // One convergence rule for the three (the paper states none): a method has converged at
 // iteration K for the tolerance T when, in each of the W iterations ending at K (default
@@ -41,7 +45,8 @@
 // stop), valid, vertices (of the measured mesh), G_min, G_avg, theta_min, theta_avg,
 // pct_below_30, G_area_std), and, unless --no-curves, PREFIX_METHOD.tsv: one row per
 // iteration (iteration, time_s, max_move (in units of h), particles, and at the
-// sampled iterations G_avg, theta_min, pct_below_30, G_area_std; '-' elsewhere).
+// sampled iterations G_avg, theta_min, pct_below_30, G_area_std; '-' elsewhere) and
+// PREFIX_METHOD.off, the measured mesh where the run stopped.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -480,6 +485,7 @@ struct Run
   std::string method;
   std::vector<Row> rows;
   std::vector<Stop> stops;   // one per tolerance, the loosest first
+  std::vector<Vec2> final_x; // the particles where the run stopped
 };
 
 // The rule for every tolerance of --tau on the same run (a method does not depend on the
@@ -517,6 +523,7 @@ struct Recorder
     }
     const bool last = all || iteration >= P->set.max_iterations;
     if(!measured && (last || (P->set.curves && sampled(iteration)))) { w.q = P->measure(x); w.has_q = true; }
+    if(last) run->final_x = x;
     if(last)
       for(Stop& s : run->stops)
         if(!s.converged) { s.iteration = iteration; s.time_s = time_s; s.particles = x.size(); s.q = w.q; }
@@ -549,6 +556,25 @@ static void report(const Problem& P, const Run& r)
       std::fprintf(f, "%d\t%.5f\t%.6g\t%zu\t-\t-\t-\t-\n", w.iteration, w.time_s, w.max_move, w.particles);
   }
   std::fclose(f);
+  // the measured mesh where the run stopped, for the pictures of the report
+  Mesh mesh;
+  if(P.measure(r.final_x, &mesh).valid)
+  {
+    const std::string off = P.set.out + "_" + r.method + ".off";
+    if(FILE* g = std::fopen(off.c_str(), "w"))
+    {
+      std::fprintf(g, "OFF\n%zu %zu 0\n", std::size_t(num_vertices(mesh)), std::size_t(num_faces(mesh)));
+      for(Mesh::Vertex_index v : vertices(mesh))
+        std::fprintf(g, "%.9g %.9g 0\n", CGAL::to_double(mesh.point(v).x()), CGAL::to_double(mesh.point(v).y()));
+      for(Mesh::Face_index fc : faces(mesh))
+      {
+        std::fprintf(g, "3");
+        for(Mesh::Vertex_index v : vertices_around_face(halfedge(fc, mesh), mesh)) std::fprintf(g, " %u", unsigned(v));
+        std::fprintf(g, "\n");
+      }
+      std::fclose(g);
+    }
+  }
 }
 
 template <typename Method>
@@ -610,6 +636,7 @@ Run run_ours(const Problem& P, Remesher& remesher, const std::vector<Vec2>& x0)
     std::fprintf(stderr, "particle_baselines: ours stopped by the library (%s) at iteration %d\n",
                  res.stop_reason.c_str(), rec.iteration);
     const Quality q = P.measure(vis.prev);
+    r.final_x = vis.prev;
     for(Stop& s : r.stops)
       if(!s.converged)
       {
