@@ -11,8 +11,8 @@ add_executable(particle_baselines particle_baselines.cpp)
 target_link_libraries(particle_baselines PRIVATE CGAL::Anisotropic_particle_remeshing)
 # The reduced run of reproduce_paper.sh (issue 15): every experiment of the paper at small
 # sizes, the report's format, the Fig. 4 ordering and that Fig. 16 ran when
-# particle_baselines is built (17.7 s in Release here at a load average of 3, Fig. 16
-# 3.3 s of it).  Not in a sanitized build, whose stages build neither the program nor
+# particle_baselines is built (17-21 s in Release here at a load average of 4, Fig. 16
+# 1.7-2.5 s of it; 31 s once under a heavier load).  Not in a sanitized build, whose stages build neither the program nor
 # benchmark_tools.
 if(BUILD_TESTING AND TARGET anisotropic_remesh AND NOT APR_SANITIZE)
   add_test(NAME reproduce_paper_quick

@@ -318,9 +318,11 @@ fig16_variant() {
   echo "$id: exit $rc, $(elapsed "$t0" "$t1") s" >&2
 }
 if [ -x "$BASELINES" ]; then
-  fig16 fig16_low 1 3.95 340
-  if [ $QUICK = 1 ]; then fig16 fig16_high 2.53 10 1000 --no-curves   # no quality curves: 1.6 s instead of 5
+  if [ $QUICK = 1 ]; then   # the loosest tolerance only, no curves for [2.53, 10]: 2.2 s instead of 6.5
+    fig16 fig16_low 1 3.95 340 --tau 0.01
+    fig16 fig16_high 2.53 10 1000 --no-curves --tau 0.01
   else
+    fig16 fig16_low 1 3.95 340
     fig16 fig16_high 2.53 10 1000
     # how much the iteration counts depend on the initialization and on the baselines' constants
     for c in "low 1 3.95 340" "high 2.53 10 1000"; do
