@@ -203,8 +203,8 @@ struct Problem
 
 // ---- the Delaunay neighbours of both baselines ---------------------------------------------
 // Both baselines take their neighbours from a triangulation of the current points (Bossen
-// and Heckbert: the edges of the anisotropic Delaunay mesh; Shimada et al.: the Delaunay
-// adjacency of the bubbles).  For this metric the map (x, y) -> (U(x), y) is an isometry,
+// and Heckbert: the edges of their anisotropic Delaunay mesh; Shimada et al.: the bubbles
+// within reach of the force, here the Delaunay adjacency).  For this metric the map (x, y) -> (U(x), y) is an isometry,
 // so the Euclidean Delaunay triangulation of the mapped points is the exact Delaunay
 // triangulation in the metric.  Points that coincide after a clamp to the border are
 // merged (the second one is dropped), which counts as a population change.
@@ -288,11 +288,11 @@ static void clamp(Vec2& p, Vec2* v = nullptr)
 // Smoothing: each vertex moves by omega sum_j f(r_ij) (x_i - x_j) over its mesh edges, with
 // the paper's f(r) = (1 - r^4) exp(-r^4) (repulsive below r = 1, weakly attractive above)
 // and r the edge length in the metric (taken at the edge's midpoint) divided by h; the
-// force is cut off at r = 1.5 as in their paper.  Population control after every
+// force is cut off at r = 1.5 (where f = -0.026).  Population control after every
 // retriangulation, by edge: an edge longer than 1.5 h is split at its midpoint (unless
 // the midpoint is within 0.6 h of another particle, split_is_useful()), an
 // edge shorter than 0.5 h collapsed to its midpoint, a vertex taking part in one
-// operation per pass (these thresholds and omega = 0.2 are our choice of the published form: the
+// operation per pass (the cut-off, these thresholds and omega = 0.2 are our choice: the
 // Zhong et al. paper gives only f).
 struct Bossen_heckbert
 {
@@ -360,7 +360,7 @@ struct Bossen_heckbert
 // Delaunay-adjacent bubbles at distance l, with l0 = r_i(u) + r_j(u) and w = l / l0, the
 // bounded cubic inter-bubble force of Shimada and Gossard 1995 / Shimada et al. 1997:
 //   f(w) = k0 l0 (5/4 w^3 - 19/8 w^2 + 9/8)  for 0 <= w <= 1.5, 0 beyond
-// (f(1) = 0 the stable distance, f'(1) = -k0 l0 in l, f'(0) = 0, f(1.5) = 0; repulsive
+// (f(1) = 0 the stable distance, df/dl = -k0 there, f'(0) = 0, f(1.5) = 0; repulsive
 // below 1, attractive between 1 and 1.5).  The bubbles move by the second-order system
 // m x'' + c x' = sum f u, m = 1, k0 = 1, c = 2 sqrt(3 m k0) (the critical damping of a
 // bubble among six neighbours, whose stiffness along one direction is about 3 k0), here
@@ -370,8 +370,8 @@ struct Bossen_heckbert
 // the overlapping ratio of bubble i is sum_j max(0, 1 - w_ij) over its neighbours; the
 // bubbles above 1 are deleted, the most overlapping first, none next to a deleted one;
 // a bubble is added at rest at the midpoint of every edge with w > 1.6 (a gap that
-// would hold a bubble; not within 0.6 h of another particle, split_is_useful()), each bubble taking part in one such operation per check
-// (thresholds our choice).
+// would hold a bubble; not within 0.6 h of another particle, split_is_useful()), each
+// bubble taking part in one such operation per check (thresholds our choice).
 struct Shimada
 {
   const Problem& P;
