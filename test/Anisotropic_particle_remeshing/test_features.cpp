@@ -225,6 +225,43 @@ TEST(Features, NoChordOfACurveLowersTheAngles)
   EXPECT_GE(q.theta_min_deg, 15.0);
 }
 
+// fandisk of CGAL's data set, isotropic, sharp angle 60, 4,000 vertices, 60 iterations (the
+// corpus's run).  Its fillets fade: continued by hysteresis (extend_fading_creases()), the
+// creases they leave below 60 degrees are features too, and the Hausdorff distance, at
+// those creases before, went from 0.497 % of the diagonal to 0.195 %.  The curve particles
+// of its fillets slid apart with the surface particles next to them (intervals 1.22 and
+// 2.59 % of the diagonal after 1.56 % at rest) and their chords strayed 0.033 % from the
+// crease; their chords now stay within the chord tolerance, 0.015 %, or within their
+// error at rest (Particle_system::within_chord_tolerance()): 0.0236 %.
+TEST(Features, FandiskKeepsItsFadingCreasesAndItsChords)
+{
+#if defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "4,000 particles on a real mesh: too slow under ThreadSanitizer, which the other tests cover";
+#endif
+  APR_EXTRACT_DATA_SET_MESH(path, "fandisk.off", testing::TempDir() + "apr_fandisk_chords");
+  Mesh in;
+  ASSERT_TRUE(CGAL::IO::read_OFF(path, in));
+  const APR::Uniform_metric_field metric;
+  CGAL::Anisotropic_particle_remesher<Mesh, APR::Uniform_metric_field> r(in, metric);
+  r.initialize_particles(4000, APR::parameters::sharp_angle(60.0, CGAL::parameters::random_seed(0)));
+  EXPECT_EQ(r.number_of_feature_curves(), 35u);
+  EXPECT_EQ(r.number_of_corners(), 25u);
+  r.optimize(CGAL::parameters::number_of_iterations(60));
+  Mesh out;
+  const auto st = r.extract_mesh(out, CGAL::parameters::number_of_relaxation_steps(1));
+  ASSERT_TRUE(st.valid) << st.failure;
+  const APR::Feature_conformity c = APR::compute_feature_conformity(in, out, 60.0);
+  const double hausdorff = APR::hausdorff_percent_bbox_diagonal(out, in);
+  const APR::Mesh_quality q = APR::compute_output_quality(out, r);
+  std::printf("fandisk, isotropic, 4000 particles: feature max %.4f %% corners %.2g %% Hausdorff %.3f %% "
+              "theta_min %.2f G_avg %.4f\n", c.max_feature_distance, c.max_corner_distance, hausdorff,
+              q.theta_min_deg, q.G_avg);
+  EXPECT_EQ(c.max_corner_distance, 0.0);
+  EXPECT_LT(c.max_feature_distance, 0.025);
+  EXPECT_LT(hausdorff, 0.25);
+  EXPECT_GE(q.G_avg, 0.89);
+}
+
 TEST(Features, PlanarSquareBorderAndCornersAreKept)
 {
   // stretch 5 across x: short edges along x
@@ -716,4 +753,74 @@ TEST(Features, SmallIslandsOfSharpEdgesArePruned)
   EXPECT_FALSE(APR::internal::prune_small_sharp_islands(sphere, eimap, kept, L_above, length,
                                                         [&](Mesh::Face_index) { return 1.0; }, s));
   EXPECT_EQ(s, sharp);
+}
+
+// a sheet z = tan(delta(u) / 2) |v| over [0, 1] x [-0.5, 0.5] (40 x 20 quads, each split
+// into two triangles): a crease along v = 0 whose dihedral angle delta falls linearly from
+// `delta0` at u = 0 to `delta1` at u = 1 (degrees), a fading fillet's crease
+Mesh make_fading_crease(double delta0, double delta1)
+{
+  Mesh m;
+  const int nu = 40, nv = 20;
+  std::vector<Mesh::Vertex_index> v((nu + 1) * (nv + 1));
+  for(int i = 0; i <= nu; ++i)
+    for(int j = 0; j <= nv; ++j)
+    {
+      const double u = double(i) / nu, w = double(j) / nv - 0.5;
+      const double delta = (delta0 + (delta1 - delta0) * u) * 3.14159265358979323846 / 180.0;
+      v[i * (nv + 1) + j] = m.add_vertex(Point(u, w, std::tan(0.5 * delta) * std::abs(w)));
+    }
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j)
+    {
+      const auto a = v[i * (nv + 1) + j], b = v[(i + 1) * (nv + 1) + j], c = v[(i + 1) * (nv + 1) + j + 1],
+                 d = v[i * (nv + 1) + j + 1];
+      m.add_face(a, b, c);
+      m.add_face(a, c, d);
+    }
+  return m;
+}
+
+TEST(Features, FadingCreasesAreContinuedByHysteresis)
+{
+  // fandisk's fillets fade: their creases fall below the sharp angle along their length, and
+  // the output cut across them from there (5,000 vertices: Hausdorff distance 0.34 % of the
+  // diagonal at creases of 33 to 51 degrees).  A crease from 90 down to 35 degrees: at 60
+  // its edges with u < 6/11 are sharp; continued down to half the sharp angle (30), all 40
+  // edges of v = 0 are, and no other edge
+  namespace APRi = APR::internal;
+  auto run = [](double delta0, double delta1, std::size_t& sharp_before) {
+    const Mesh m = make_fading_crease(delta0, delta1);
+    const auto eimap = get(boost::edge_index, m);
+    std::vector<char> sharp(num_edges(m), 0), kept(num_edges(m), 0);
+    PMP::detect_sharp_edges(m, 60.0, boost::make_iterator_property_map(sharp.begin(), eimap));
+    for(auto e : edges(m)) kept[get(eimap, e)] = char(is_border(e, m));
+    for(auto e : edges(m)) if(is_border(e, m)) sharp[get(eimap, e)] = 0;   // detect_sharp_edges() marks them too
+    sharp_before = std::size_t(std::count(sharp.begin(), sharp.end(), 1));
+    const APRi::Feature_settings s;   // the defaults: 1/2, 4/3 of the sharp angle, 30 and 5 degrees
+    APRi::extend_fading_creases(m, eimap, get(boost::vertex_index, m), get(CGAL::vertex_point, m), kept,
+                                s.fading_angle_ratio * 60.0, s.fading_peak_ratio * 60.0, s.fading_max_turn,
+                                s.fading_max_rise, sharp);
+    std::size_t on_crease = 0, elsewhere = 0;
+    for(auto e : edges(m))
+      if(sharp[get(eimap, e)])
+        (m.point(source(halfedge(e, m), m)).y() == 0.0 && m.point(target(halfedge(e, m), m)).y() == 0.0 ? on_crease
+                                                                                                        : elsewhere)++;
+    return std::make_pair(on_crease, elsewhere);
+  };
+  std::size_t before = 0;
+  const auto fading = run(90.0, 35.0, before);
+  EXPECT_EQ(before, 22u);   // delta > 60 at the middle of the edge for u < 30 / 55: 21.8 of the 40 edges
+  EXPECT_EQ(fading.first, 40u);
+  EXPECT_EQ(fading.second, 0u);
+  // ending at 25 degrees (below 30 for u > 60 / 65: the last 3.1 edges): continued to there
+  const auto below = run(90.0, 25.0, before);
+  EXPECT_EQ(below.first, 37u);
+  EXPECT_EQ(below.second, 0u);
+  // a crease never sharper than 75 degrees (below 4/3 of 60) is not continued: the sharp
+  // edges of organic meshes barely above the threshold, continued, followed the
+  // tessellation (knot2, lion)
+  const auto weak = run(75.0, 35.0, before);
+  EXPECT_EQ(weak.first, before);
+  EXPECT_EQ(weak.second, 0u);
 }

@@ -437,33 +437,6 @@ std::size_t smooth_vertices(Dual_mesh& m, const SurfaceTraits& surface, const Me
   return moves;
 }
 
-/// The chord error of curve `c` of `features` between arc lengths s0 < s1: the largest
-/// distance of the vertices of its input polyline strictly between them from the chord
-/// joining its points at s0 and s1 (Euclidean).
-template <class SurfaceTraits>
-double chord_deviation(const SurfaceTraits& surface, const Surface_features& features, int c, double s0, double s1)
-{
-  const Feature_curve& fc = features.curves[std::size_t(c)];
-  auto point = [&](const typename SurfaceTraits::Location& loc) {
-    const auto q = surface.point(loc);
-    return Vector3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())); };
-  const Vector3 a = point(curve_location(surface, features, c, s0)), b = point(curve_location(surface, features, c, s1));
-  const Vector3 ab = b - a;
-  const double l2 = ab.squaredNorm();
-  const std::size_t m = fc.vertices.size();
-  double d = 0.0;
-  for(std::size_t i = std::size_t(std::upper_bound(fc.u.begin(), fc.u.end(), s0) - fc.u.begin()); i < m && fc.u[i] < s1; ++i)
-  {
-    const std::size_t seg = std::min(i, m - 2);
-    const auto q = surface.face_points(std::size_t(fc.segment_face[seg]))[fc.segment_corners[seg][i == m - 1 ? 1 : 0]];
-    const Vector3 x(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
-    const double t = l2 > 0.0 ? std::clamp((x - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-    d = std::max(d, (x - a - t * ab).norm());
-  }
-  return d;
-}
-
-
 /// Raises the worst stars of a mesh with features: every free vertex whose incident
 /// triangles have a smallest angle (in the metric, degrees) below `threshold` moves to the
 /// best of 8 points around it in its tangent plane (a compass search: the step starts at a

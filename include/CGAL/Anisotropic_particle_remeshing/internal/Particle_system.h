@@ -272,11 +272,37 @@ public:
     const double gap = curve_gap_fraction * (s_next - s_prev);
     const double lo = std::min(s0, std::max(0.5 * (s0 + s_prev), s_prev + gap));
     const double hi = std::max(s0, std::min(0.5 * (s0 + s_next), s_next - gap));
-    const double s = std::clamp(s0 + dx.dot(t) * ratio, lo, hi);
+    double s = std::clamp(s0 + dx.dot(t) * ratio, lo, hi);
+    s = within_chord_tolerance(c, s_prev, s0, s, s_next);
     out.curve_s[i] = s;
     out.location[i] = curve_location(m_surface, *m_features, c, s);
     out.x[i] = to_vector(m_surface.point(out.location[i]));
     update_metric(out, i);
+  }
+
+  // A curve particle slides with the surface particles around it, but its chords to its
+  // neighbours on the curve stay within the chord tolerance of the curves' sampling
+  // (Surface_features::chord_tolerance, adapt_curves()), or within their error before the
+  // step where the sampling's density bound left them above it: the step from s0 to s is
+  // shortened (bisection) until they do.  Unbounded, the surface particles pushed the
+  // curve particles of fandisk's fillets (5,000 vertices) from even intervals of 1.56 %
+  // of the diagonal to 1.22 and 2.59 %: chords 0.033 % away from the crease, where the
+  // particles at rest were 0.020 % away; bounded, 0.0203 %.
+  double within_chord_tolerance(int c, double s_prev, double s0, double s, double s_next) const
+  {
+    const double eps = m_features->chord_tolerance;
+    if(!(eps > 0.0) || s == s0) return s;
+    auto error = [&](double x) {
+      return std::max(chord_deviation(m_surface, *m_features, c, s_prev, x), chord_deviation(m_surface, *m_features, c, x, s_next)); };
+    if(error(s) <= eps) return s;
+    const double bound = std::max(eps, error(s0));
+    double ok = 0.0, bad = 1.0;
+    for(int k = 0; k < 6; ++k)
+    {
+      const double t = 0.5 * (ok + bad);
+      (error(s0 + t * (s - s0)) <= bound ? ok : bad) = t;
+    }
+    return s0 + ok * (s - s0);
   }
 
   // the arc length of the neighbour j of a curve particle, `end` if j is a corner (curve -1)

@@ -65,6 +65,15 @@ struct Feature_settings
   // feature: on organic meshes such chains are noise of the tessellation, and the particles
   // could not resolve them anyway (prune_short_sharp_chains()); 0: keep every sharp edge
   double min_sharp_length = 0.0;
+  // a sharp chain (one that pruning kept) whose sharpest edge is above
+  // `fading_peak_ratio` times `sharp_angle` goes on, by hysteresis, along the edges of its
+  // crease above `fading_angle_ratio` times `sharp_angle` that turn by less than
+  // `fading_max_turn` degrees and whose dihedral angle rises by at most `fading_max_rise`
+  // degrees from one edge to the next (extend_fading_creases()); a ratio 0: no hysteresis
+  double fading_angle_ratio = 0.5;
+  double fading_peak_ratio = 4.0 / 3.0;
+  double fading_max_turn = 30.0;
+  double fading_max_rise = 5.0;
 };
 
 class Surface_features
@@ -111,6 +120,105 @@ struct Feature_sites
   std::vector<double> s;      // its arc length on its curve
   std::size_t size() const { return curve.size(); }
 };
+
+/// Continues the sharp chains where their crease fades, by hysteresis (as Canny's edge
+/// detector does): a crease whose dihedral angle falls below the sharp angle along its
+/// length (the fillets of fandisk, from 90 down to 26 degrees) would end where it crosses
+/// the threshold, and the output would cut across it from there (fandisk, 5,000 vertices,
+/// isotropic: Hausdorff distance 0.34 % of the diagonal, at creases of 33 to 51 degrees
+/// that `sharp_angle` 60 left out).  From each end of a sharp chain (a vertex with one
+/// feature edge, a sharp one) whose sharpest edge is above `peak_angle`, the chain goes on
+/// along the straightest edge whose dihedral angle (between the normals of its faces, as
+/// `detect_sharp_edges()` measures it) is above `low_angle`, that turns by less than
+/// `max_turn` degrees from the chain and whose dihedral angle exceeds the previous edge's
+/// by at most `max_rise` degrees, until it meets another feature edge or no edge
+/// qualifies.  A fading crease gets flatter along its length; the sharp edges of an organic
+/// mesh's tessellation go up and down, and those chains, continued, followed the
+/// tessellation (knot2, 4,000 vertices, without the rise and peak tests: G_avg 0.882 ->
+/// 0.830; lion's regions next to the curves then shared arcs and its features were dropped).
+/// Run after the pruning of short chains (prune_short_sharp_chains()), so that only the
+/// chains kept as features are continued.  Borders and constrained edges are not continued.
+template <class Mesh, class EdgeIndexMap, class VertexIndexMap, class VertexPointMap>
+void extend_fading_creases(const Mesh& tm, EdgeIndexMap eimap, VertexIndexMap vimap, VertexPointMap vpm,
+                           const std::vector<char>& kept, double low_angle, double peak_angle, double max_turn,
+                           double max_rise, std::vector<char>& sharp)
+{
+  typedef boost::graph_traits<Mesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  constexpr double degrees = 180.0 / 3.14159265358979323846;
+  auto position = [&](typename GT::vertex_descriptor v) {
+    const auto& q = get(vpm, v);
+    return Vector3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+  };
+  auto normal = [&](halfedge_descriptor h) {
+    const Vector3 a = position(source(h, tm)), b = position(target(h, tm)), c = position(target(next(h, tm), tm));
+    return Vector3((b - a).cross(c - a).normalized());
+  };
+  auto dihedral = [&](halfedge_descriptor h) {   // degrees; 0 on a border
+    if(CGAL::is_border_edge(h, tm)) return 0.0;
+    return std::acos(std::clamp(normal(h).dot(normal(opposite(h, tm))), -1.0, 1.0)) * degrees;
+  };
+  const double turn_cos = std::cos(max_turn / degrees);
+  auto is_feature = [&](halfedge_descriptor h) {
+    const std::size_t e = get(eimap, edge(h, tm));
+    return sharp[e] || kept[e];
+  };
+  std::vector<std::size_t> degree(num_vertices(tm), 0);
+  for(auto e : edges(tm))
+    if(sharp[get(eimap, e)] || kept[get(eimap, e)])
+    {
+      ++degree[get(vimap, source(halfedge(e, tm), tm))];
+      ++degree[get(vimap, target(halfedge(e, tm), tm))];
+    }
+  // the largest dihedral angle of the chain that ends with halfedge `in` (back to a vertex
+  // of another feature degree than 2)
+  auto chain_peak = [&](halfedge_descriptor in) {
+    double peak = 0.0;
+    halfedge_descriptor h = in;
+    for(std::size_t steps = 0; steps < num_edges(tm); ++steps)
+    {
+      peak = std::max(peak, dihedral(h));
+      const auto u = source(h, tm);
+      if(degree[get(vimap, u)] != 2) break;
+      halfedge_descriptor back = GT::null_halfedge();
+      for(halfedge_descriptor g : CGAL::halfedges_around_target(u, tm))
+        if(is_feature(g) && edge(g, tm) != edge(h, tm)) back = g;
+      if(back == GT::null_halfedge() || back == in) break;
+      h = back;
+    }
+    return peak;
+  };
+  for(auto v0 : vertices(tm))
+  {
+    if(degree[get(vimap, v0)] != 1) continue;
+    halfedge_descriptor in = GT::null_halfedge();   // the chain's edge into v0
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v0, tm))
+      if(is_feature(h)) in = h;
+    if(in == GT::null_halfedge() || kept[get(eimap, edge(in, tm))] || chain_peak(in) < peak_angle) continue;
+    double previous = dihedral(in);
+    for(auto v = v0; degree[get(vimap, v)] == 1;)
+    {
+      const Vector3 d = (position(v) - position(source(in, tm))).normalized();
+      halfedge_descriptor best = GT::null_halfedge();
+      double best_cos = turn_cos, best_angle = 0.0;
+      for(halfedge_descriptor h : CGAL::halfedges_around_source(v, tm))
+      {
+        if(is_feature(h) || CGAL::is_border_edge(h, tm)) continue;
+        const double angle = dihedral(h);
+        if(!(angle > low_angle) || angle > previous + max_rise) continue;
+        const double c = d.dot((position(target(h, tm)) - position(v)).normalized());
+        if(c > best_cos) { best = h; best_cos = c; best_angle = angle; }
+      }
+      if(best == GT::null_halfedge()) break;
+      sharp[get(eimap, edge(best, tm))] = 1;
+      ++degree[get(vimap, v)];
+      ++degree[get(vimap, target(best, tm))];
+      previous = best_angle;
+      in = best;
+      v = target(best, tm);
+    }
+  }
+}
 
 /// Removes from `sharp` the chains of sharp edges that are shorter than `min_length` and
 /// either end nowhere (a vertex of feature degree 1, not constrained: a crease that fades
@@ -318,6 +426,18 @@ void detect_features(const SurfaceTraits& surface, const Feature_settings& setti
     prune_short_sharp_chains(tm, eimap, vimap, kept, constrained_vertex, settings.min_sharp_length, halfedge_length,
                              sharp);
   while(prune_small_sharp_islands(tm, eimap, kept, settings.min_sharp_length, halfedge_length, face_area, sharp));
+  if(settings.sharp_angle < 180.0 && settings.fading_angle_ratio > 0.0)
+  {
+    extend_fading_creases(tm, eimap, vimap, surface.vertex_point_map(), kept,
+                          settings.fading_angle_ratio * settings.sharp_angle,
+                          settings.fading_peak_ratio * settings.sharp_angle, settings.fading_max_turn,
+                          settings.fading_max_rise, sharp);
+    // a continued chain that closed on itself or joined another can leave a short spur
+    do
+      prune_short_sharp_chains(tm, eimap, vimap, kept, constrained_vertex, settings.min_sharp_length, halfedge_length,
+                               sharp);
+    while(prune_small_sharp_islands(tm, eimap, kept, settings.min_sharp_length, halfedge_length, face_area, sharp));
+  }
   std::vector<char> is_feature(ne, 0);
   for(edge_descriptor e : edges(tm))
   {
@@ -718,6 +838,32 @@ curve_location(const SurfaceTraits& surface, const Surface_features& features, i
     if(ratio != nullptr) *ratio = l > 0.0 ? (fc.u[pt.first + 1] - fc.u[pt.first]) / l : 0.0;
   }
   return loc;
+}
+
+/// The chord error of curve `c` of `features` between arc lengths s0 < s1: the largest
+/// distance of the vertices of its input polyline strictly between them from the chord
+/// joining its points at s0 and s1 (Euclidean).
+template <class SurfaceTraits>
+double chord_deviation(const SurfaceTraits& surface, const Surface_features& features, int c, double s0, double s1)
+{
+  const Feature_curve& fc = features.curves[std::size_t(c)];
+  auto point = [&](const typename SurfaceTraits::Location& loc) {
+    const auto q = surface.point(loc);
+    return Vector3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())); };
+  const Vector3 a = point(curve_location(surface, features, c, s0)), b = point(curve_location(surface, features, c, s1));
+  const Vector3 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  const std::size_t m = fc.vertices.size();
+  double d = 0.0;
+  for(std::size_t i = std::size_t(std::upper_bound(fc.u.begin(), fc.u.end(), s0) - fc.u.begin()); i < m && fc.u[i] < s1; ++i)
+  {
+    const std::size_t seg = std::min(i, m - 2);
+    const auto q = surface.face_points(std::size_t(fc.segment_face[seg]))[fc.segment_corners[seg][i == m - 1 ? 1 : 0]];
+    const Vector3 x(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    const double t = l2 > 0.0 ? std::clamp((x - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+    d = std::max(d, (x - a - t * ab).norm());
+  }
+  return d;
 }
 
 /// Closest point of q in the triangle (a, b, c) as barycentric coordinates (Ericson,
