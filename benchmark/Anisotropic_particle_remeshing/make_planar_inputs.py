@@ -17,20 +17,21 @@ import os
 import sys
 
 
-def grid(n, keep):
-    """Vertices of the (n+1)^2 grid of [0,1]^2 and the triangles of the cells kept by keep(i, j)."""
+def rect_grid(nx, ny, width, height, keep):
+    """Vertices of the (nx+1) x (ny+1) grid of [0,width] x [0,height] and the triangles of
+    the cells kept by keep(i, j)."""
     idx = {}
     verts = []
     tris = []
-    for j in range(n):
-        for i in range(n):
+    for j in range(ny):
+        for i in range(nx):
             if not keep(i, j):
                 continue
             corners = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
             for c in corners:
                 if c not in idx:
                     idx[c] = len(verts)
-                    verts.append((c[0] / n, c[1] / n))
+                    verts.append((width * c[0] / nx, height * c[1] / ny))
             a, b, c, d = (idx[x] for x in corners)
             # alternate diagonals so that the grid has no preferred direction
             if (i + j) % 2 == 0:
@@ -38,6 +39,11 @@ def grid(n, keep):
             else:
                 tris += [(a, b, d), (b, c, d)]
     return verts, tris
+
+
+def grid(n, keep):
+    """Vertices of the (n+1)^2 grid of [0,1]^2 and the triangles of the cells kept by keep(i, j)."""
+    return rect_grid(n, n, 1.0, 1.0, keep)
 
 
 def write_off(path, verts, tris):

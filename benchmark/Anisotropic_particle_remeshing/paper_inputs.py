@@ -37,30 +37,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from make_planar_inputs import circular, grid, write_off, write_tensors  # noqa: E402
-
-
-def rect_grid(nx, ny, width, height, keep):
-    """Vertices of the (nx+1) x (ny+1) grid of [0,width] x [0,height] and the triangles of
-    the cells kept by keep(i, j), diagonals alternating as make_planar_inputs.grid()."""
-    idx = {}
-    verts = []
-    tris = []
-    for j in range(ny):
-        for i in range(nx):
-            if not keep(i, j):
-                continue
-            corners = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
-            for c in corners:
-                if c not in idx:
-                    idx[c] = len(verts)
-                    verts.append((width * c[0] / nx, height * c[1] / ny))
-            a, b, c, d = (idx[x] for x in corners)
-            if (i + j) % 2 == 0:
-                tris += [(a, b, c), (a, c, d)]
-            else:
-                tris += [(a, b, d), (b, c, d)]
-    return verts, tris
+from make_planar_inputs import circular, grid, rect_grid, write_off, write_tensors  # noqa: E402
 
 
 def fig4(out):
