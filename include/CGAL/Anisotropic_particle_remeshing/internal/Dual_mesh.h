@@ -69,6 +69,11 @@ struct Dual_mesh
   mutable int rounds_with_flips = 0;
   int own_sheet_after_rounds = 45; // restricted_voronoi_dual(): 45 of 60, 3/4 of fewer
   bool judges_own_sheet() const { return rounds_with_flips >= own_sheet_after_rounds; }
+  // the number of degenerate and flipped triangles that the last `validate_dual()` found
+  // (all of them, not only the issues it returns), 0 when it did not get to the geometry:
+  // the topology control goes on past its budget while this still falls
+  // (`Dual_options::stall_rounds`)
+  mutable std::size_t bad_triangles = 0;
   // with features: the features, the patch of each vertex (-1 for a feature particle) and
   // the feature edges of the output (consecutive particles of a curve, keys (min, max))
   const Surface_features* features = nullptr;
@@ -487,6 +492,7 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
   auto add = [&](std::string r, std::vector<int> b) {
     if(issues.size() < max_issues) issues.push_back(Dual_issue{std::move(r), std::move(b)}); };
   const int nv = int(m.points.size());
+  m.bad_triangles = 0;
   if(m.triangles.empty()) { add("the dual has no triangle", {}); return issues; }
   // repeated vertices, directed edges, duplicates
   std::vector<std::uint64_t> directed;
@@ -573,6 +579,7 @@ std::vector<Dual_issue> validate_dual(const Dual_mesh& m, const Surface_topology
             if(bad[i] == 2) check(i);
         }
       }
+    m.bad_triangles = std::size_t(bad.size() - std::size_t(std::count(bad.begin(), bad.end(), char(0))));
     for(std::size_t i = 0; i < bad.size(); ++i)
       if(bad[i])
       {

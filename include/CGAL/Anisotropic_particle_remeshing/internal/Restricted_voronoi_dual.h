@@ -22,6 +22,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -37,8 +38,17 @@ namespace internal {
 /// Options of `restricted_voronoi_dual()`.
 struct Dual_options
 {
-  /// rounds of particle insertion for topology control (closed-ball conditions)
+  /// rounds of particle insertion for topology control (closed-ball conditions); past
+  /// them, as many again at most while the repair of flipped and degenerate triangles
+  /// still makes progress: while the fewest of them that a round found (all of them, not
+  /// only the issues it returns) was found in one of the last `stall_rounds` rounds.  A
+  /// run that ends within the budget is the same; one that would fail there gets the
+  /// rounds its insertions still use (CGAL's cheese, 4,000 vertices: its flipped triangles
+  /// at the rims of its holes, 92 -> 17 from round 18 to 60 at 16 insertions a round, none
+  /// after round 68; b9_mesh, whose input folds over at edges of 140 degrees and more, fails
+  /// after 120 instead of 60)
   int max_topology_repairs = 60;
+  int stall_rounds = 10;
   /// an insertion is put off to the next round when it is closer than this fraction of
   /// its distance to its own site to one made before it in the same round (corpus, 18
   /// runs with insertions: theta_min 3.5 -> 12.7 on camel 1,000 isotropic, 3.8 -> 12.7 on
@@ -132,6 +142,11 @@ public:
           make_dual(dm);
           const std::vector<Location> locations = site_locations();
           issues = validate_dual<ConcurrencyTag>(dm, m_lr.input_topology(), site_components(), &m_lr.surface(), &locations);
+          if(!issues.empty() && issues.front().geometric && dm.bad_triangles < m_fewest_bad)
+          {
+            m_fewest_bad = dm.bad_triangles;
+            m_fewest_bad_round = repairs;
+          }
         }
         m_st.time_dual += seconds_since(t0);
         if(issues.empty())
@@ -146,7 +161,7 @@ public:
 #endif
         for(const Dual_issue& issue : issues) choose_repair(issue, insert_at, split, confine, relax);
       }
-      if(repairs >= m_options.max_topology_repairs)
+      if(repairs >= m_options.max_topology_repairs && !still_repairing_flips(repairs))
       {
         m_st.failure = issues.front().reason + locate_failure(issues.front()) + " (after "
                        + std::to_string(repairs) + " rounds of topology repair)";
@@ -167,6 +182,14 @@ public:
       }
       if(!repair(insert_at, split)) return false;
     }
+  }
+
+  // past the budget of rounds: whether the repair of flipped and degenerate triangles still
+  // makes progress (`Dual_options::max_topology_repairs`), within twice the budget
+  bool still_repairing_flips(int repairs) const
+  {
+    return m_fewest_bad_round >= 0 && repairs < 2 * m_options.max_topology_repairs
+           && repairs - m_fewest_bad_round < m_options.stall_rounds;
   }
 
   // records where `issue` is (the mean of the particles it blames) and returns " near
@@ -386,6 +409,9 @@ private:
   Region_complex m_rc;
   std::vector<int> m_blamed;   // per site: how many issues blamed it (feature particles)
   std::vector<int> m_relaxed;  // per site: how many times it moved to its cell's centroid
+  // the fewest flipped and degenerate triangles a round found, and that round (-1: none yet)
+  std::size_t m_fewest_bad = std::numeric_limits<std::size_t>::max();
+  int m_fewest_bad_round = -1;
 };
 
 /// the post-pass of RVD_DUAL_NOTES.md, section 4, on a valid dual `dm`; `dm` stays valid.
