@@ -922,6 +922,73 @@ std::size_t triangles_facing_away(const Mesh& in, const Mesh& out)
   return away;
 }
 
+// Past its budget of rounds the topology control goes on, as many rounds again at most,
+// while the repair of flipped triangles still makes progress (the fewest found in one of
+// the last `Dual_options::stall_rounds` rounds): a run that would have given up goes the
+// same way as with a larger budget and ends with the same mesh, and `stall_rounds = 0`
+// makes the budget strict again (the rule before).  CGAL's cheese at 4,000 vertices (its
+// flipped triangles at the rims of its holes: 92 -> 17 from round 18 to 60, none after
+// 68) is valid so; here a flat ellipsoid thinner than the spacing with random sites, whose
+// rim gets flipped triangles.
+TEST(Dual, FlipRepairGoesOnPastTheBudgetWhileItProgresses)
+{
+  const APR::Uniform_metric_field metric;
+  const Mesh in = make_icosphere(5);
+  Mesh flat = in;
+  for(auto v : vertices(flat)) flat.point(v) = Point(in.point(v).x(), in.point(v).y(), 0.06 * in.point(v).z());
+  const Traits traits(flat);
+  // 150 distinct vertices in a random order (Fisher-Yates on mt19937's specified output)
+  std::mt19937 rng(3);
+  const std::vector<Point> all(flat.points().begin(), flat.points().end());
+  std::vector<std::size_t> order(all.size());
+  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  for(std::size_t i = order.size() - 1; i > 0; --i) std::swap(order[i], order[std::size_t(rng() % (i + 1))]);
+  std::vector<Point> pts;
+  for(std::size_t k = 0; k < 150; ++k) pts.push_back(all[order[k]]);
+  const Sites initial = project_sites(traits, pts);
+  Sites s = initial;
+  Mesh full;
+  const auto st = run_dual(traits, metric, s, full);
+  report("flat ellipsoid, 150 random sites", st, s.points.size());
+  ASSERT_TRUE(st.valid) << st.failure;
+  EXPECT_EQ(st.topology_repair_rounds, 13u);
+  EXPECT_EQ(st.inserted_particles, 14u);
+  expect_valid_dual(flat, traits, full, s.points.size());
+  // a budget of 12 rounds: the flipped triangles still fall, so it goes on to the same mesh
+  APR::internal::Dual_options opt;
+  opt.max_topology_repairs = 12;
+  Sites s2 = initial;
+  Mesh out2;
+  const auto st2 = run_dual(traits, metric, s2, out2, opt);
+  ASSERT_TRUE(st2.valid) << st2.failure;
+  EXPECT_EQ(st2.topology_repair_rounds, 13u);
+  EXPECT_EQ(st2.inserted_particles, 14u);
+  ASSERT_EQ(num_vertices(out2), num_vertices(full));
+  ASSERT_EQ(num_faces(out2), num_faces(full));
+  std::size_t moved = 0, other_faces = 0;
+  for(auto v : vertices(full)) if(full.point(v) != out2.point(v)) ++moved;
+  auto f2 = faces(out2).begin();
+  for(auto f : faces(full))
+  {
+    std::vector<std::size_t> a, b;
+    for(auto v : vertices_around_face(halfedge(f, full), full)) a.push_back(std::size_t(v));
+    for(auto v : vertices_around_face(halfedge(*f2, out2), out2)) b.push_back(std::size_t(v));
+    if(a != b) ++other_faces;
+    ++f2;
+  }
+  EXPECT_EQ(moved, 0u);
+  EXPECT_EQ(other_faces, 0u);
+  // a strict budget (the rule before): it gives up there, on a flipped triangle
+  opt.stall_rounds = 0;
+  Sites s3 = initial;
+  Mesh out3;
+  const auto st3 = run_dual(traits, metric, s3, out3, opt);
+  EXPECT_FALSE(st3.valid);
+  EXPECT_NE(st3.failure.find("flipped"), std::string::npos) << st3.failure;
+  EXPECT_NE(st3.failure.find("after 12 rounds"), std::string::npos) << st3.failure;
+  EXPECT_EQ(num_faces(out3), 0u);
+}
+
 // An independent check finds no output triangle facing away from the input: the validation
 // takes the global closest point of each triangle's centroid, not only the local one its
 // vertices' sheet gives.  CGAL's camel.off (Debian's libcgal-demo; APR_CGAL_DATA names
