@@ -330,7 +330,7 @@ unspecified_type post_pass(const T& value, const NamedParameters& np);
 
 /*!
 \ingroup PkgAnisotropicParticleRemeshingNamedParameters
-starts a sequence of named parameters with `topology_repairs`: the maximal number of rounds of particle insertion of the topology control; default 60.
+starts a sequence of named parameters with `topology_repairs`: the number of rounds of particle insertion of the topology control, past which it goes on, as many rounds again at most, only while the repair of flipped triangles still makes progress (the fewest found in one of the last 10 rounds); default 60.
 
 Read by `CGAL::Anisotropic_particle_remesher::extract_mesh()`.
 
