@@ -505,10 +505,12 @@ public:
   ///     \cgalParamType{bool} \cgalParamDefault{true}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{topology_repairs}
-  ///     \cgalParamDescription{the maximal number of rounds of particle insertion of the
-  ///       topology control; the extraction fails when the cells still violate a condition
-  ///       after them (a flipped dual triangle gets a particle at its junction, a region
-  ///       that is not a disk one at its face farthest from its particle)}
+  ///     \cgalParamDescription{the number of rounds of particle insertion of the topology
+  ///       control (a flipped dual triangle gets a particle at its junction, a region that
+  ///       is not a disk one at its face farthest from its particle); past them it goes on,
+  ///       as many rounds again at most, only while the repair of flipped triangles still
+  ///       makes progress (the fewest found in one of the last 10 rounds); the extraction
+  ///       fails when the cells still violate a condition after that}
   ///     \cgalParamType{int} \cgalParamDefault{60}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_relaxation_steps}
