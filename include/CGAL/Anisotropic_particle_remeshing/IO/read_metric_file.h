@@ -223,12 +223,13 @@ inline void open_input_file(const std::string& path, const std::string& kind, st
 }
 
 inline void throw_count_mismatch(const std::string& file, std::size_t line,
-                                 std::size_t found, std::size_t expected, bool extra)
+                                 std::size_t found, std::size_t expected, bool extra,
+                                 const std::string& noun = "tensor")
 {
-  std::string what = "the file has " + std::to_string(found) + " tensor line"
+  std::string what = "the file has " + std::to_string(found) + " " + noun + " line"
                      + (found == 1 ? "" : "s") + " but the mesh has "
-                     + std::to_string(expected) + " vertices (one tensor line per vertex is expected)";
-  what += extra ? "; this is the first extra tensor line" : "; the file ends here";
+                     + std::to_string(expected) + " vertices (one " + noun + " line per vertex is expected)";
+  what += extra ? "; this is the first extra " + noun + " line" : std::string("; the file ends here");
   if(line == 0)
     throw Bad_input_error(file + ": " + what);
   throw Bad_input_error(file, line, what);
@@ -331,6 +332,125 @@ inline bool is_blank_or_comment(const char* first, const char* last)
   return first == last || *first == '#';
 }
 
+// ---- per-vertex root files (read_metric_root_file()) ----
+
+inline std::string root_value_names(bool planar)
+{
+  return planar ? "q00 q01 q10 q11" : "q00 q01 q02 q10 q11 q12 q20 q21 q22";
+}
+
+// q00 q01 q10 q11 (planar, lifted null along z) or the 9 values of Q row by row
+inline Eigen::Matrix3d root_from_values(const double* v, bool planar)
+{
+  Eigen::Matrix3d Q = Eigen::Matrix3d::Zero();
+  if(planar)
+  {
+    Q(0,0) = v[0]; Q(0,1) = v[1]; Q(1,0) = v[2]; Q(1,1) = v[3];
+  }
+  else
+    for(int r = 0; r < 3; ++r)
+      for(int c = 0; c < 3; ++c)
+        Q(r, c) = v[3 * r + c];
+  return Q;
+}
+
+// The root of the values of a line; a planar one must be invertible in the plane: its
+// metric Q^T Q positive definite, as a tensor line of read_metric_file() must be.
+inline Eigen::Matrix3d checked_root(const double* values, bool planar,
+                                    const std::string& file, std::size_t line)
+{
+  const Eigen::Matrix3d Q = root_from_values(values, planar);
+  if(planar)
+  {
+    const Eigen::Matrix3d M = Q.transpose() * Q;
+    const std::pair<double, double> l = symmetric_2x2_eigenvalues(M(0,0), M(0,1), M(1,1));
+    if(!is_positive_definite_2(l, M.norm()))
+      throw Bad_input_error(file, line, "root is singular in the plane (eigenvalues of its metric "
+                            "Q^T Q: " + format_eigenvalues(l) + "; the smaller must exceed 1e-12 times "
+                            "the larger)");
+  }
+  return Q;
+}
+
+// Parses the values of one root line; throws with `file` and `line` on a bad line.
+inline Eigen::Matrix3d parse_root_line(const std::vector<std::string>& tokens, bool planar,
+                                       const std::string& file, std::size_t line)
+{
+  const std::size_t expected = planar ? 4 : 9;
+  if(tokens.size() != expected)
+    throw Bad_input_error(file, line, "the line has " + std::to_string(tokens.size())
+                          + " values, expected " + std::to_string(expected) + " ("
+                          + root_value_names(planar) + ", the root row by row"
+                          + (planar ? ", planar domain)" : ", surface)"));
+  double values[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  for(std::size_t i = 0; i < expected; ++i)
+    if(!parse_finite_number(tokens[i], values[i]))
+      throw Bad_input_error(file, line, "value is not a finite number: '" + tokens[i]
+                            + "' (value " + std::to_string(i + 1) + " of "
+                            + std::to_string(expected) + ")");
+  return checked_root(values, planar, file, line);
+}
+
+// The loop of read_metric_file() and read_metric_root_file(): one matrix a line of
+// `expected` values (at most 9), `checked` for a plainly written line, `parse` (which
+// has the messages) for any other; `kind` names the file and `noun` its lines in the
+// messages.
+template <typename Checked, typename Parse>
+Metric_tensor_vector read_per_vertex_matrices(const std::string& path, std::size_t number_of_vertices,
+                                              std::size_t expected, const std::string& kind,
+                                              const std::string& noun, const Checked& checked,
+                                              const Parse& parse, std::vector<std::size_t>* line_numbers)
+{
+  std::ifstream in;
+  open_input_file(path, kind, in);
+
+  // Lines are cut in place and parsed with std::from_chars; a line that is not plainly
+  // written (parse_plain_tensor_line()) goes through `parse`, which has the messages,
+  // so that values and messages are those of a line-by-line reading.
+  Metric_tensor_vector tensors;
+  std::vector<std::size_t> lines;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if(!ec) // one matrix takes at least 2 bytes a value
+    tensors.reserve(static_cast<std::size_t>((std::min)(std::uintmax_t(number_of_vertices),
+                                                         size / (2 * expected) + 1)));
+  if(line_numbers != nullptr)
+    lines.reserve(tensors.capacity());
+  Line_reader reader(in);
+  const char* first = nullptr;
+  const char* last = nullptr;
+  double values[9];
+  std::size_t line = 0;
+  while(reader.next(first, last))
+  {
+    ++line;
+    if(line == 1 && last - first >= 3 && std::memcmp(first, "\xEF\xBB\xBF", 3) == 0) // UTF-8 byte order mark
+      first += 3;
+    if(is_blank_or_comment(first, last))
+      continue;
+    if(tensors.size() == number_of_vertices)
+    {
+      std::size_t remaining = 0;
+      while(reader.next(first, last))
+        if(!is_blank_or_comment(first, last))
+          ++remaining;
+      throw_count_mismatch(path, line, tensors.size() + 1 + remaining, number_of_vertices, true, noun);
+    }
+    if(parse_plain_tensor_line(first, last, expected, values))
+      tensors.push_back(checked(values, line));
+    else
+      tensors.push_back(parse(split_tokens(std::string(first, last)), line));
+    if(line_numbers != nullptr)
+      lines.push_back(line);
+  }
+  if(reader.bad())
+    throw Bad_input_error(path, line, "read error in the " + kind);
+  if(tensors.size() != number_of_vertices)
+    throw_count_mismatch(path, line, tensors.size(), number_of_vertices, false, noun);
+  if(line_numbers != nullptr)
+    *line_numbers = std::move(lines);
+  return tensors;
+}
 
 } // namespace internal
 
@@ -360,56 +480,58 @@ inline Metric_tensor_vector read_metric_file(const std::string& path,
                                              bool planar,
                                              std::vector<std::size_t>* line_numbers = nullptr)
 {
-  std::ifstream in;
-  internal::open_input_file(path, "metric file", in);
+  return internal::read_per_vertex_matrices(path, number_of_vertices, planar ? 3 : 6, "metric file", "tensor",
+    [&](const double* values, std::size_t line) { return internal::checked_tensor(values, planar, path, line); },
+    [&](const std::vector<std::string>& tokens, std::size_t line)
+    { return internal::parse_tensor_line(tokens, planar, path, line); },
+    line_numbers);
+}
 
-  // Lines are cut in place and parsed with std::from_chars; a line that is not plainly
-  // written (parse_plain_tensor_line()) goes through parse_tensor_line(), which has the
-  // messages, so that values and messages are those of a line-by-line reading.
-  const std::size_t expected = planar ? 3 : 6;
-  Metric_tensor_vector tensors;
-  std::vector<std::size_t> lines;
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if(!ec) // one tensor takes at least 2 bytes a value
-    tensors.reserve(static_cast<std::size_t>((std::min)(std::uintmax_t(number_of_vertices),
-                                                         size / (2 * expected) + 1)));
-  if(line_numbers != nullptr)
-    lines.reserve(tensors.capacity());
-  internal::Line_reader reader(in);
-  const char* first = nullptr;
-  const char* last = nullptr;
-  double values[6];
-  std::size_t line = 0;
-  while(reader.next(first, last))
-  {
-    ++line;
-    if(line == 1 && last - first >= 3 && std::memcmp(first, "\xEF\xBB\xBF", 3) == 0) // UTF-8 byte order mark
-      first += 3;
-    if(internal::is_blank_or_comment(first, last))
-      continue;
-    if(tensors.size() == number_of_vertices)
-    {
-      std::size_t remaining = 0;
-      while(reader.next(first, last))
-        if(!internal::is_blank_or_comment(first, last))
-          ++remaining;
-      internal::throw_count_mismatch(path, line, tensors.size() + 1 + remaining, number_of_vertices, true);
-    }
-    if(internal::parse_plain_tensor_line(first, last, expected, values))
-      tensors.push_back(internal::checked_tensor(values, planar, path, line));
-    else
-      tensors.push_back(internal::parse_tensor_line(internal::split_tokens(std::string(first, last)),
-                                                    planar, path, line));
-    if(line_numbers != nullptr)
-      lines.push_back(line);
-  }
-  if(reader.bad())
-    throw Bad_input_error(path, line, "read error in the metric file");
-  if(tensors.size() != number_of_vertices)
-    internal::throw_count_mismatch(path, line, tensors.size(), number_of_vertices, false);
-  if(line_numbers != nullptr)
-    *line_numbers = std::move(lines);
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+///
+/// Reads a per-vertex root file: one root \f$ \mathbf{Q} \f$ of the metric per vertex,
+/// \f$ \mathbf{M} = \mathbf{Q}^T\mathbf{Q} \f$, such as a root designed from a stretch
+/// and a rotation, \f$ \mathbf{Q} = \mathbf{S}\mathbf{R} \f$ (Sec.\ 2.1 of the paper),
+/// which need not be symmetric.  The file is that of `read_metric_file()` (one line per
+/// vertex in vertex order, the same separators, numbers, comments and empty lines) with
+/// other lines: the matrix row by row, `q00 q01 q10 q11` for planar domains (lifted to a
+/// 3x3 matrix null along z), `q00 q01 q02 q10 q11 q12 q20 q21 q22` for surfaces, where
+/// \f$ \mathbf{Q} \f$ should map the tangent plane to itself (only \f$ \mathbf{P}\mathbf{Q}\mathbf{P} \f$,
+/// \f$ \mathbf{P} \f$ the projector onto the tangent plane, is used).  A row of
+/// \f$ \mathbf{Q} \f$ is a direction of the embedding: \f$ \lVert \mathbf{Q}\mathbf{v} \rVert \f$ is the
+/// length of `v` in the metric.
+///
+/// Planar roots are checked here (\f$ \mathbf{Q}^T\mathbf{Q} \f$ positive definite in the
+/// plane, the test of a tensor line).  For surfaces, pass the metrics
+/// `root_metric_tensors()` of the result and `line_numbers` to `validate_metric_tensors()`.
+///
+/// \param path the root file
+/// \param number_of_vertices the number of vertices of the mesh
+/// \param planar `true` for a planar domain (4 values per line)
+/// \param line_numbers if not null, receives the 1-based line of each root
+/// \returns the roots in vertex order
+/// \throws Bad_input_error naming the file and line, for the reasons of `read_metric_file()`
+///         (with "root line" for "tensor line") and, planar, a root that is singular in the
+///         plane.
+inline Metric_tensor_vector read_metric_root_file(const std::string& path,
+                                                  std::size_t number_of_vertices,
+                                                  bool planar,
+                                                  std::vector<std::size_t>* line_numbers = nullptr)
+{
+  return internal::read_per_vertex_matrices(path, number_of_vertices, planar ? 4 : 9, "root file", "root",
+    [&](const double* values, std::size_t line) { return internal::checked_root(values, planar, path, line); },
+    [&](const std::vector<std::string>& tokens, std::size_t line)
+    { return internal::parse_root_line(tokens, planar, path, line); },
+    line_numbers);
+}
+
+/// \ingroup PkgAnisotropicParticleRemeshingRef
+/// \returns the metrics \f$ \mathbf{Q}_i^T\mathbf{Q}_i \f$ of the roots `roots`, in their order
+inline Metric_tensor_vector root_metric_tensors(const Metric_tensor_vector& roots)
+{
+  Metric_tensor_vector tensors(roots.size());
+  for(std::size_t i = 0; i < roots.size(); ++i)
+    tensors[i] = roots[i].transpose() * roots[i];
   return tensors;
 }
 
