@@ -21,6 +21,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
 #include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Embedding_6d_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/IO/Per_vertex_root_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_input_mesh.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
 #include <CGAL/Anisotropic_particle_remeshing/Uniform_metric_field.h>
@@ -274,6 +275,13 @@ int run(const CLI::Options& opt)
     auto tensors = APR::read_metric_file_for_mesh(spec.argument, input,
                                                   opt.input.empty() ? nullptr : &origin, planar);
     timed(APR::Per_vertex_metric_field<Mesh>(input, std::move(tensors)));
+    break;
+  }
+  case CLI::Metric_spec::ROOT:   // a designed root Q = S R in the force instead of sqrt(M)
+  {
+    const auto roots = APR::read_metric_root_file_for_mesh(spec.argument, input,
+                                                           opt.input.empty() ? nullptr : &origin, planar);
+    timed(APR::Per_vertex_root_metric_field<Mesh>(input, roots));
     break;
   }
   case CLI::Metric_spec::CURVATURE:

@@ -177,6 +177,13 @@ printf 'OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 3 4\n' > b
 # metric files
 repeat 9 "1 0 0 1 0 1" > identity9_3d.txt
 repeat 9 "100 0 1" > x100.txt                       # planar diag(100, 1)
+# root files (--metric root:): the roots Q of M = Q^T Q, row by row (planar: q00 q01 q10 q11)
+repeat 9 "10 0 0 1" > x100.root                      # Q = diag(10, 1): M = diag(100, 1)
+{ echo "# Q = O diag(10, 1), O the rotation by 90 degrees"; repeat 9 "0 1 -10 0"; } > x100_rotated.root
+{ repeat 4 "1 0 0 1"; echo "1 0 1"; repeat 4 "1 0 0 1"; } > root_three.root      # line 5
+{ repeat 5 "1 0 0 1"; echo "1 2 2 4"; repeat 3 "1 0 0 1"; } > root_singular.root # line 6: rank 1
+{ repeat 2 "1 0 0 1"; echo "1 0 x 1"; repeat 6 "1 0 0 1"; } > root_nan.root      # line 3
+repeat 2 "1 0 0 1" > root_short.root
 { echo "# diag(100, 1) again, with comments, blank lines, tabs, CRLF and other notations"; echo;
   for i in 1 2 3 4; do printf '1e2\t0 1.0\r\n'; done; echo "   # indented comment"; echo "";
   for i in 1 2 3 4 5; do echo "  +100.0   0e0  10e-1 "; done; } > x100_styled.txt
@@ -198,7 +205,7 @@ awk 'BEGIN { pi = atan2(0, -1); for(j = 0; j < 13; ++j) for(i = 0; i < 24; ++i) 
        printf "%.17g %.17g 0 %.17g 0 4\n", 1 - c * c, -c * s, 1 - s * s } }' > cyl_rank2.txt
 mkdir folder.txt
 # pristine copies, to check at the end that no run changed an input
-mkdir pristine && cp square.off cylinder.off quads.off x100.txt cyl_rank2.txt pristine/
+mkdir pristine && cp square.off cylinder.off quads.off x100.txt x100.root cyl_rank2.txt pristine/
 
 # ------------------------------------------------------------------------------------
 # --help
@@ -209,6 +216,7 @@ for w in "Usage: anisotropic_remesh \[INPUT\] \[options\]" "-o \[ --output \]" "
          "--iterations" "--seed" "--threads" "--report" "--svg" "--view" "--histogram" "--quiet" "isotropic" \
          "Metrics \(--metric\):" "^  isotropic +the Euclidean metric" "^  uniform:m00,m01,m02,m11,m12,m22" \
          "planar: uniform:m00,m01,m11" "^  file:PATH +one tensor per input vertex" \
+         "^  root:PATH +one root Q of M = Q\^T Q per input vertex" \
          "^  curvature\[:max_stretch=R\] +Eq. 30" "^  density +isotropic" "^  6d:S +" "Examples:" \
          "Exit codes: 0 success, 2 bad command line, 3 bad input" "4 no valid mesh produced"; do
   check "--help mentions '$w'" grep -Eq -- "$w" stdout.txt
@@ -243,6 +251,7 @@ fails 2 "max_stretch must be a positive number, got 'abc'"      square.off --met
 fails 2 "max_stretch must be at least 1, got '0.5'"             square.off --metric curvature:max_stretch=0.5 "${O[@]}"
 fails 2 "expected 'curvature:max_stretch=R', got 'curvature:5'" square.off --metric curvature:5 "${O[@]}"
 fails 2 "--metric file: needs a path"                           square.off --metric file: "${O[@]}"
+fails 2 "--metric root: needs a path"                           square.off --metric root: "${O[@]}"
 fails 2 "--metric 6d:S must be a positive number, got 'x'"      square.off --metric 6d:x "${O[@]}"
 fails 2 "--metric 'uniform:1,2': expected 6 .*got 2"            square.off --metric uniform:1,2 "${O[@]}"
 fails 2 "--metric 'uniform:': expected 6"                       square.off --metric uniform: "${O[@]}"
@@ -424,6 +433,19 @@ fails 3 "cyl_tangent\.txt:21: tensor of vertex 20 is not positive definite in th
         cylinder.off --metric file:cyl_tangent.txt "${O[@]}"
 fails 3 "identity9_3d\.txt:9: the file has 9 tensor lines but the mesh has 40962 vertices" \
         --metric file:identity9_3d.txt -o out.off --histogram hist.svg --quiet
+
+# root files (planar: 4 values per line, surface: 9)
+fails 3 "missing\.root: cannot open the root file: no such file" square.off --metric root:missing.root "${O[@]}"
+fails 3 "root_three\.root:5: the line has 3 values, expected 4 \(q00 q01 q10 q11, the root row by row, planar domain\)" \
+        square.off --metric root:root_three.root "${O[@]}"
+fails 3 "x100\.txt:1: the line has 3 values, expected 4" square.off --metric root:x100.txt "${O[@]}"
+fails 3 "root_singular\.root:6: root is singular in the plane \(eigenvalues of its metric Q\^T Q: 0 and 25;" \
+        square.off --metric root:root_singular.root "${O[@]}"
+fails 3 "root_nan\.root:3: value is not a finite number: 'x' \(value 3 of 4\)" square.off --metric root:root_nan.root "${O[@]}"
+fails 3 "root_short\.root:2: the file has 2 root lines but the mesh has 9 vertices \(one root line per vertex is expected\); the file ends here" \
+        square.off --metric root:root_short.root "${O[@]}"
+fails 3 "x100\.root:1: the line has 4 values, expected 9 \(q00 q01 q02 q10 q11 q12 q20 q21 q22, the root row by row, surface\)" \
+        cylinder.off --metric root:x100.root "${O[@]}"
 
 # metric specifications that do not suit the input
 fails 3 "metric specification 'uniform:1,0,-1': tensor is not positive definite in the plane" \
@@ -1144,7 +1166,7 @@ EOF
 # ------------------------------------------------------------------------------------
 # --metric: each kind changes the mesh as documented
 
-for m in isotropic uniform:100,0,1 uniform:1,0,100 file:x100.txt file:x100_styled.txt; do
+for m in isotropic uniform:100,0,1 uniform:1,0,100 file:x100.txt file:x100_styled.txt root:x100.root root:x100_rotated.root; do
   tag="$(echo "$m" | tr ':,.' '___')"
   remesh square.off --metric "$m" -n 100 --iterations 30 -o "sq_$tag.off" --report "sq_$tag.json" --quiet \
     || bad "--metric $m on the square failed: exit $?"
@@ -1164,6 +1186,22 @@ assert ratio['uniform_100_0_1'] < 0.25, ratio     # 10 times shorter along x
 assert ratio['uniform_1_0_100'] > 4, ratio        # 10 times shorter along y
 assert abs(ratio['file_x100_txt'] / ratio['uniform_100_0_1'] - 1) < 0.01, ratio
 assert c.report('sq_file_x100_txt.json')['parameters']['metric'] == 'file:x100.txt'
+EOF
+pycheck "--metric root: a constant root Q = O diag(10, 1) stretches the triangles as its metric diag(100, 1)" <<'EOF'
+import check as c
+ratio = {}
+for tag in ('file_x100_txt', 'root_x100_root', 'root_x100_rotated_root'):
+    V, F = c.read_off('sq_%s.off' % tag)
+    assert len(V) == 100, tag
+    ratio[tag] = c.extent_ratio(V, F, 0, (1,))
+# a constant rotation O of the root changes neither the energy nor the steps: the mesh of M
+for tag in ('root_x100_root', 'root_x100_rotated_root'):
+    assert abs(ratio[tag] / ratio['file_x100_txt'] - 1) < 0.01, ratio
+r = c.report('sq_root_x100_rotated_root.json')
+assert r['parameters']['metric'] == 'root:x100_rotated.root', r['parameters']['metric']
+# measured in M = Q^T Q: the quality of the tensor file's run
+q, qf = r['quality'], c.report('sq_file_x100_txt.json')['quality']
+assert abs(q['G_avg'] - qf['G_avg']) < 0.01, (q['G_avg'], qf['G_avg'])
 EOF
 for m in isotropic curvature curvature:max_stretch=1 curvature:max_stretch=3 density file:cyl_z100.txt file:cyl_rank2.txt; do
   tag="$(echo "$m" | tr ':=.' '___')"
@@ -1461,7 +1499,7 @@ for M in S:   # full rank: positive definite (the normal direction gets the larg
     assert M[0][0] > 0 and M[0][0] * M[1][1] - M[0][1] ** 2 > 0 and det > 1e-3 * (sum(M[i][i] for i in range(3)) / 3) ** 3, M
 EOF
 
-for f in square.off cylinder.off quads.off x100.txt cyl_rank2.txt x100.sol; do
+for f in square.off cylinder.off quads.off x100.txt x100.root cyl_rank2.txt x100.sol; do
   check "the input $f was never modified" cmp -s "$f" "pristine/$f"
 done
 

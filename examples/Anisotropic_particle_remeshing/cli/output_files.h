@@ -79,13 +79,13 @@ inline void check_writable(const std::string& option, const std::string& target)
 }
 
 // Checks every output path of `opt` (check_writable()) and that none is the input mesh
-// or the metric file, so that no input is ever overwritten.
+// or the metric (or root) file, so that no input is ever overwritten.
 inline void check_output_paths(const Options& opt)
 {
   namespace fs = std::filesystem;
   std::vector<std::string> inputs;
   if(!opt.input.empty()) inputs.push_back(opt.input);
-  if(opt.metric.kind == Metric_spec::FILE) inputs.push_back(opt.metric.argument);
+  if(opt.metric.kind == Metric_spec::FILE || opt.metric.kind == Metric_spec::ROOT) inputs.push_back(opt.metric.argument);
   const std::pair<const char*, std::string> outputs[] = {
     {"the output mesh", opt.output}, {"the report", opt.report}, {"the SVG picture", opt.svg},
     {"the histogram", opt.histogram}, {"the output metric", opt.output_metric}};

@@ -27,10 +27,10 @@ namespace cli {
 
 struct Metric_spec
 {
-  enum Kind { ISOTROPIC, UNIFORM, FILE, CURVATURE, DENSITY, SIX_D };
+  enum Kind { ISOTROPIC, UNIFORM, FILE, ROOT, CURVATURE, DENSITY, SIX_D };
   Kind kind = CURVATURE;
   std::string text = "curvature";  // as given
-  std::string argument;            // the part after "uniform:", "file:"
+  std::string argument;            // the part after "uniform:", "file:", "root:"
   std::size_t uniform_values = 0;  // uniform: how many values were given (3 or 6)
   double max_stretch = 10.0;       // curvature[:max_stretch=R]
   double six_d_scale = 0.0;        // 6d:S
@@ -174,10 +174,15 @@ inline Metric_spec parse_metric_spec(const std::string& s)
     m.kind = Metric_spec::FILE; m.argument = s.substr(5);
     if(m.argument.empty()) throw Usage_error("--metric file: needs a path, as in 'file:metric.txt'");
   }
+  else if(starts("root:"))
+  {
+    m.kind = Metric_spec::ROOT; m.argument = s.substr(5);
+    if(m.argument.empty()) throw Usage_error("--metric root: needs a path, as in 'root:metric_root.txt'");
+  }
   else if(starts("6d:")) { m.kind = Metric_spec::SIX_D; m.six_d_scale = parse_positive(s.substr(3), "--metric 6d:S"); }
   else
     throw Usage_error("unknown --metric '" + s + "' (expected isotropic, uniform:..., file:PATH, "
-                      "curvature[:max_stretch=R], density or 6d:S)");
+                      "root:PATH, curvature[:max_stretch=R], density or 6d:S)");
   return m;
 }
 
@@ -205,6 +210,10 @@ inline const char* usage_examples()
          "                             m00 m01 m02 m11 m12 m22 (planar: m00 m01 m11);\n"
          "                             PATH.sol: a Medit solution (MMG's metric input),\n"
          "                             SolAtVertices of type 3 (tensor) or 1 (size h: I/h^2)\n"
+         "  root:PATH                  one root Q of M = Q^T Q per input vertex, row by row:\n"
+         "                             q00 q01 q02 q10 q11 q12 q20 q21 q22 (planar: q00 q01\n"
+         "                             q10 q11), e.g. a designed Q = S R (Sec. 2.1); the force\n"
+         "                             uses Q instead of Q' = sqrt(M) (Figs. 7, 8)\n"
          "  curvature[:max_stretch=R]  Eq. 30 from the principal curvatures, stretch\n"
          "                             clamped to R (default 10)\n"
          "  density                    isotropic, graded by the curvature (Eq. 3)\n"
