@@ -2,11 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s)     : Anisotropic_particle_remeshing contributors
 //
-// Reading and validating user input: metric files, the uniform metric specification,
+// Reading and validating user input: metric files, root files (Q = S R), the uniform
+// metric specification,
 // mesh files (with their repairs) and the requested vertex count.  Every error path is
 // checked for the file name, the line number (where there is one) and a key phrase.
 // The input files are written by the tests into a temporary directory.
 
+#include <CGAL/Anisotropic_particle_remeshing/IO/Per_vertex_root_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_input_mesh.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
 
@@ -20,6 +22,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -718,6 +722,132 @@ TEST_F(Input, MetricFileFollowsTheRepairedMesh)
   const std::string e = error_of([&] { APR::read_metric_file_for_mesh(bad, tm, &origin, false); });
   EXPECT_CONTAINS(e, bad + ":4:");
   EXPECT_CONTAINS(e, "tangent plane");
+}
+
+
+// ---- root files (--metric root:PATH): a designed root Q = S R per vertex -------------
+
+TEST_F(Input, RootFileReadsTheDesignedRootRowByRow)
+{
+  // planar: q00 q01 q10 q11; Q1 = S R with S = diag(3, 1) and R the rotation
+  // [0.6 0.8; -0.8 0.6], not symmetric
+  const std::string path = write("plate.root", "# q00 q01 q10 q11\n2 0 0 1\n\n1.8\t2.4 -0.8 6e-1\r\n+1 0 0 1\n");
+  std::vector<std::size_t> lines;
+  const APR::Metric_tensor_vector q = APR::read_metric_root_file(path, 3, true, &lines);
+  ASSERT_EQ(q.size(), 3u);
+  EXPECT_EQ(lines, (std::vector<std::size_t>{2, 4, 5}));
+  Eigen::Matrix3d q1 = Eigen::Matrix3d::Zero();
+  q1(0,0) = 1.8; q1(0,1) = 2.4; q1(1,0) = -0.8; q1(1,1) = 0.6;
+  EXPECT_EQ(q[1], q1);                       // the file's values, row by row, lifted null along z
+  EXPECT_EQ(q[0](0,0), 2.0);
+  EXPECT_EQ(q[2], Eigen::Matrix3d(Eigen::Vector3d(1, 1, 0).asDiagonal()));
+  // its metric M = Q^T Q = R^T diag(9, 1) R
+  const APR::Metric_tensor_vector m = APR::root_metric_tensors(q);
+  EXPECT_NEAR(m[1](0,0), 3.88, 1e-14);
+  EXPECT_NEAR(m[1](0,1), 3.84, 1e-14);
+  EXPECT_NEAR(m[1](1,1), 6.12, 1e-14);
+  EXPECT_EQ(m[0](0,0), 4.0);
+  // surfaces: 9 values, row by row
+  const std::string s = write("s.root", "1 2 3 4 5 6 7 8 10\n");
+  const APR::Metric_tensor_vector q3 = APR::read_metric_root_file(s, 1, false);
+  EXPECT_EQ(q3[0](0,2), 3.0);
+  EXPECT_EQ(q3[0](2,0), 7.0);
+  EXPECT_EQ(q3[0](2,2), 10.0);
+}
+
+TEST_F(Input, BadRootFileNamesTheLine)
+{
+  // a tensor line (3 values) in a planar root file
+  const std::string three = write("three.root", "1 0 0 1\n# c\n1 0 1\n");
+  std::string e = error_of([&] { APR::read_metric_root_file(three, 2, true); });
+  EXPECT_CONTAINS(e, three + ":3:");
+  EXPECT_CONTAINS(e, "3 values, expected 4 (q00 q01 q10 q11, the root row by row, planar domain)");
+  // a surface tensor file given as a root file
+  const std::string six = write("six.root", "1 0 0 1 0 1\n");
+  EXPECT_CONTAINS(error_of([&] { APR::read_metric_root_file(six, 1, false); }),
+                  six + ":1: the line has 6 values, expected 9");
+  // not a number
+  const std::string nan = write("nan.root", "1 0 0 1\n1 0 nan 1\n");
+  e = error_of([&] { APR::read_metric_root_file(nan, 2, true); });
+  EXPECT_CONTAINS(e, nan + ":2:");
+  EXPECT_CONTAINS(e, "value is not a finite number: 'nan' (value 3 of 4)");
+  // singular: rows (1, 2) and (2, 4), Q^T Q has eigenvalues 0 and 25
+  const std::string singular = write("singular.root", "1 0 0 1\n1 0 0 1\n1 2 2 4\n");
+  e = error_of([&] { APR::read_metric_root_file(singular, 3, true); });
+  EXPECT_CONTAINS(e, singular + ":3:");
+  EXPECT_CONTAINS(e, "root is singular in the plane");
+  EXPECT_CONTAINS(e, " and 25;");
+  // counts: the noun is "root line"
+  const std::string few = write("few.root", "1 0 0 1\n");
+  e = error_of([&] { APR::read_metric_root_file(few, 2, true); });
+  EXPECT_CONTAINS(e, few + ":1:");
+  EXPECT_CONTAINS(e, "the file has 1 root line but the mesh has 2 vertices (one root line per vertex is expected)");
+  e = error_of([&] { APR::read_metric_root_file(singular, 2, true); });
+  EXPECT_CONTAINS(e, singular + ":3:");
+  EXPECT_CONTAINS(e, "first extra root line");
+  EXPECT_CONTAINS(error_of([&] { APR::read_metric_root_file((m_dir / "none.root").string(), 2, true); }),
+                  "cannot open the root file: no such file");
+  // for a mesh: a surface root whose metric is null in the tangent plane of its vertex
+  const std::string mesh = write("tet.off", tetrahedron_off);
+  Mesh tm;
+  std::vector<std::string> w;
+  APR::Input_vertex_origin origin;
+  APR::read_input_mesh(mesh, tm, w, &origin);
+  const std::string id = "1 0 0 0 1 0 0 0 1\n";
+  const std::string bad = write("tet.root", id + id + "# vertex 2 is the point (0, 1, 0)\n0 0 0 0 0 0 0 0 0.5\n" + id);
+  e = error_of([&] { APR::read_metric_root_file_for_mesh(bad, tm, &origin, false); });
+  EXPECT_CONTAINS(e, bad + ":4:");
+  EXPECT_CONTAINS(e, "tangent plane");
+  const std::string good = write("tet_good.root", id + id + id + id);
+  EXPECT_EQ(APR::read_metric_root_file_for_mesh(good, tm, &origin, false).size(), 4u);
+}
+
+TEST_F(Input, RootFieldIsARootOfTheInterpolatedMetric)
+{
+  // one planar triangle; at its corners the roots S R of three rotations 120 degrees apart
+  // (S = I, then diag(2, 1) twice): the interpolated roots vanish at the centroid for
+  // S = I, yet the field's root there is a root of the interpolated metric
+  Mesh tm;
+  const auto v0 = tm.add_vertex(Point(0, 0, 0)), v1 = tm.add_vertex(Point(1, 0, 0)), v2 = tm.add_vertex(Point(0, 1, 0));
+  const auto f = tm.add_face(v0, v1, v2);
+  auto rotation = [](double degrees)
+  {
+    const double a = degrees * CGAL_PI / 180.0;
+    Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
+    r(0,0) = std::cos(a); r(0,1) = std::sin(a); r(1,0) = -std::sin(a); r(1,1) = std::cos(a);
+    return r;
+  };
+  const Eigen::Matrix3d S = Eigen::Vector3d(2, 1, 0).asDiagonal();
+  for(const bool stretched : {false, true})
+  {
+    APR::Metric_tensor_vector roots = {rotation(0), rotation(120), rotation(240)};
+    if(stretched) { roots[1] = S * roots[1]; roots[2] = S * roots[2]; }
+    const APR::Per_vertex_root_metric_field<Mesh> field(tm, roots);
+    typedef std::pair<Mesh::Face_index, std::array<double, 3> > Location;
+    // the corners in the order of the barycentric coordinates
+    const auto h = halfedge(f, tm);
+    const std::size_t c[3] = {std::size_t(source(h, tm)), std::size_t(target(h, tm)),
+                              std::size_t(target(next(h, tm), tm))};
+    for(int k = 0; k < 3; ++k)
+    {
+      std::array<double, 3> b{{0.0, 0.0, 0.0}};
+      b[k] = 1.0;
+      EXPECT_LT((field.root(Location(f, b), Point(0, 0, 0)) - roots[c[k]]).norm(), 1e-12) << k; // the vertex's own root
+    }
+    for(const std::array<double, 3>& b : {std::array<double, 3>{{1.0 / 3, 1.0 / 3, 1.0 / 3}},
+                                          std::array<double, 3>{{0.5, 0.25, 0.25}},
+                                          std::array<double, 3>{{0.1, 0.2, 0.7}}})
+    {
+      const Eigen::Matrix3d Q = field.root(Location(f, b), Point(0, 0, 0));
+      const Eigen::Matrix3d M = field(Location(f, b), Point(0, 0, 0));
+      const Eigen::Matrix3d interpolated = b[0] * roots[c[0]] + b[1] * roots[c[1]] + b[2] * roots[c[2]];
+      EXPECT_LT((Q.transpose() * Q - M).norm(), 1e-12 * M.norm()) << stretched;
+      EXPECT_LT(Q.row(2).norm() + Q.col(2).norm(), 1e-12);
+      EXPECT_GT(std::abs(Q.topLeftCorner<2, 2>().determinant()), 0.99); // not singular: det M >= 1
+      if(!stretched && b[0] == 1.0 / 3)
+        EXPECT_LT(interpolated.norm(), 1e-12); // where interpolating Q itself would give 0
+    }
+  }
 }
 
 } // namespace
