@@ -15,7 +15,11 @@ KIND:
                             five square holes, and plate_combined.tensor: the combined field
                             of Fig. 7 (left: isotropic density rho I, rho from 1 to 100;
                             right: the circular field of Stretch 1 to 10 around (1.5, 0.5);
-                            blended linearly over 0.9 <= x <= 1.1)
+                            blended linearly over 0.9 <= x <= 1.1), and plate_combined.root: the
+                            same field as a designed root Q = S R per vertex (Sec. 2.1; R the
+                            polar frame around (1.5, 0.5) everywhere, S = diag(s_radial,
+                            s_tangent) with Q^T Q the tensor of plate_combined.tensor), for
+                            --metric root:PATH (Fig. 8: Q against Q' = sqrt(M))
   ellipsoid OUT_DIR A LEVEL NAME
                             NAME.off: the ellipsoid (A, 1, 1) as the image of the level-LEVEL
                             icosphere (10 4^LEVEL + 2 vertices, as make_ellipsoid() of
@@ -31,6 +35,8 @@ KIND:
                             the identity tensor at every vertex (Euclidean quality of a
                             peer's output with benchmark_tools measure)
 Tensor files are FORMATS.md section 1: m00 m01 m11 (planar) or m00 m01 m02 m11 m12 m22.
+Root files (--metric root:PATH, read_metric_root_file()) have one root Q of M = Q^T Q a
+line, row by row: q00 q01 q10 q11 (planar).
 """
 import math
 import os
@@ -70,12 +76,33 @@ def combined(x, y):
     return ((1.0 - w) * rho + w * m00, w * m01, (1.0 - w) * rho + w * m11)
 
 
+def combined_root(x, y):
+    """The root Q = S R of combined(x, y), designed as in Sec. 2.1: R the rotation whose rows
+    are the radial and the tangent direction around (1.5, 0.5) (the frame of the circular
+    field, singular at its centre, where R = I), S = diag(sqrt(a), sqrt(b)) with a and b the
+    eigenvalues of the blend along those directions, so that Q^T Q = combined(x, y):
+    a = (1 - w) rho + w Stretch^2, b = (1 - w) rho + w.  Returns q00, q01, q10, q11."""
+    d = min(1.0, math.hypot(x - 0.5, y - 0.5) / 0.5)
+    rho = 100.0 ** (1.0 - d)
+    w = min(1.0, max(0.0, (x - 0.9) / 0.2))
+    dx, dy = x - 1.5, y - 0.5
+    r = math.hypot(dx, dy)
+    stretch = 1.0 + 9.0 * r / math.sqrt(0.5)   # as circular(x - 1, y)
+    c, s = (dx / r, dy / r) if r > 0.0 else (1.0, 0.0)
+    sa = math.sqrt((1.0 - w) * rho + w * stretch * stretch)
+    sb = math.sqrt((1.0 - w) * rho + w)
+    return (sa * c, sa * s, -sb * s, sb * c)
+
+
 def plate(out):
     def keep(i, j):
         return not any(i0 <= i < i1 and j0 <= j < j1 for i0, i1, j0, j1 in PLATE_HOLES)
     v, t = rect_grid(200, 100, 2.0, 1.0, keep)
     write_off(os.path.join(out, "plate.off"), v, t)
     write_tensors(os.path.join(out, "plate_combined.tensor"), v, combined)
+    with open(os.path.join(out, "plate_combined.root"), "w") as f:
+        f.write("# Fig. 7's combined field as a designed root Q = S R, one vertex a line: q00 q01 q10 q11\n")
+        f.writelines("%.17g %.17g %.17g %.17g\n" % combined_root(x, y) for x, y in v)
 
 
 def icosphere(level):

@@ -6,15 +6,18 @@
 Reads OUT_DIR/meta.json, runs.tsv (one line per run of the program: id, experiment,
 label, exit code, wall seconds, command), the program's JSON reports ID.json,
 paper_numbers.tsv (the paper's numbers, typed in reproduce_paper.sh), and when present
-peers.tsv, measures.tsv, peers_found.tsv, acvd_probe.txt and fig8.txt.  Every figure of
-the report but the paper's comes from these files.
---doxygen FILE: also the report's tables, from "All runs" to "Fig. 4", and "Fig. 16", as a Doxygen fragment
+peers.tsv, measures.tsv, peers_found.tsv, acvd_probe.txt and fig8.txt, and for Fig. 8 the
+outputs fig7.off and fig8_q.off with the metric at their vertices (ID_metric.tensor).  Every
+figure of the report but the paper's comes from these files.
+--doxygen FILE: also the report's tables, from "All runs" to "Fig. 8", and "Fig. 16", as a Doxygen fragment
 (\\subsection headers; the manual's page Reproducing_the_paper.txt is made with it).
 --check (the reduced run): exit 1 unless every experiment ran (exit 0, a valid mesh, all
-the Sec. 4.5 measures in its report), the report has its sections and the Fig. 4
+the Sec. 4.5 measures in its report; Fig. 8's two runs, Q' and Q = S R, among them), the
+report has its sections (Fig. 8's measures by part of the plate too) and the Fig. 4
 ordering holds (Eq. 21 gives the lowest G_area standard deviation of the three forces).
 """
 import json
+import math
 import os
 import sys
 
@@ -28,10 +31,11 @@ EXPERIMENTS = [   # experiment key, title, run ids, what the paper asks (setting
     ("fig5", "Fig. 5: uniform diag(1000^2, 1)", ["fig5"], "unit square, M = diag(1000^2, 1), 2,000 particles"),
     ("fig6", "Fig. 6: Stretch(x) in [1, 100]", ["fig6"],
      "unit square, M = diag(Stretch(x)^2, 1), Stretch(x) = 1 + 99 x, 3,000 particles"),
-    ("fig7", "Fig. 7 / 8: planar domain with holes, combined field", ["fig7"],
+    ("fig7", "Fig. 7 / 8: planar domain with holes, combined field", ["fig7", "fig8_q"],
      "a plate [0, 2] x [0, 1] with five square holes (the paper's \"Mesh Font\" outline is not available): "
      "isotropic density rho I, rho in [1, 100], on the left, the circular field (Stretch 1 to 10) on the right, "
-     "20,000 particles; Q' = sqrt(M) (the program takes a tensor field, not a designed root Q = S R)"),
+     "20,000 particles; Q' = sqrt(M) (`fig7`, `--metric file:` with the tensors M) and the designed root "
+     "Q = S R (`fig8_q`, `--metric root:` with the roots, Q^T Q = M)"),
     ("fig2", "Fig. 2: ellipsoid (10, 1, 1), stretch [1, 10]", ["fig2_aniso", "fig2_iso"],
      "ellipsoid (10, 1, 1) as a level-5 icosphere (10,242 vertices, Table 3), exact Eq. 30 metric, "
      "1,000 vertices; and the isotropic metric"),
@@ -168,6 +172,55 @@ def ellipsoid_distances(rid, a):
             if abs(c[0]) < 0.999 * a:
                 best[2] = max(best[2], dist)
     return best
+
+
+def region_quality(rid, regions):
+    """Sec. 4.5 measures of the faces of run rid's planar output (ID.off) in each region, a
+    predicate of the face's centroid (x, y), in the metric at the output vertices
+    (ID_metric.tensor, written by --output-metric; M_T the mean of the three, as the program
+    measures).  G_area is the face's mapped area over the mean of the region's faces."""
+    off, tens = os.path.join(OUT, rid + ".off"), os.path.join(OUT, rid + "_metric.tensor")
+    if not (runs.get(rid, {}).get("json") and os.path.exists(off) and os.path.exists(tens)):
+        return None
+    tokens = open(off).read().split()
+    nv, nf = int(tokens[1]), int(tokens[2])
+    xy = [(float(tokens[4 + 3 * i]), float(tokens[5 + 3 * i])) for i in range(nv)]
+    metric = [tuple(float(t) for t in line.split()) for line in open(tens)
+              if line.strip() and not line.lstrip().startswith("#")]
+    if len(metric) != nv or any(len(m) != 3 for m in metric):
+        return None
+    faces = {name: [] for name, _ in regions}   # (G, mapped area, min angle in degrees)
+    k = 4 + 3 * nv
+    for _ in range(nf):
+        v = [int(t) for t in tokens[k + 1:k + 4]]
+        k += 1 + int(tokens[k])
+        a, b, c = (sum(metric[i][d] for i in v) / 3.0 for d in range(3))
+        la = math.sqrt(a)   # the Cholesky factor of [a b; b c]: |L x| the length in M_T
+        lb, lc = b / la, math.sqrt(max(c - b * b / a, 0.0))
+        p = [(la * xy[i][0] + lb * xy[i][1], lc * xy[i][1]) for i in v]
+        e = [math.hypot(p[(t + 1) % 3][0] - p[t][0], p[(t + 1) % 3][1] - p[t][1]) for t in range(3)]
+        area = 0.5 * abs((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]))
+        g = 2.0 * math.sqrt(3.0) * area / (0.5 * sum(e) * max(e)) if max(e) > 0 else 0.0
+        angles = []
+        for t in range(3):   # the angle opposite edge t
+            x, y, z = e[t], e[(t + 1) % 3], e[(t + 2) % 3]
+            angles.append(math.degrees(math.acos(max(-1.0, min(1.0, (y * y + z * z - x * x) / (2 * y * z))))))
+        cx, cy = sum(xy[i][0] for i in v) / 3.0, sum(xy[i][1] for i in v) / 3.0
+        for name, inside in regions:
+            if inside(cx, cy):
+                faces[name].append((g, area, min(angles)))
+    out = {}
+    for name, f in faces.items():
+        if not f:
+            continue
+        n = float(len(f))
+        mean_area = sum(t[1] for t in f) / n
+        ga = [t[1] / mean_area for t in f]
+        out[name] = {"faces": len(f), "G_min": min(t[0] for t in f), "G_avg": sum(t[0] for t in f) / n,
+                     "theta_min": min(t[2] for t in f), "theta_avg": sum(t[2] for t in f) / n,
+                     "pct_below_30": 100.0 * sum(1 for t in f if t[2] < 30.0) / n,
+                     "G_area_std": math.sqrt(sum((g - 1.0) ** 2 for g in ga) / n)}
+    return out
 
 
 def parse_measure(line):
@@ -341,19 +394,60 @@ w("")
 # ---- Fig. 8
 w("## Fig. 8: Q = S R against Q' = sqrt(M)")
 w("")
+w("The paper (Sec. 5.1 on Figs. 7 and 8; Sec. 2.1): with the designed root Q = S R or with Q' = sqrt(M) in the "
+  "force of Eq. 21, \"their mesh qualities are very close to each other\" in the two zoomed parts (the isotropic "
+  "one and the circular one); and where M is isotropic, Q computed from M is neither unique nor smooth, so there "
+  "Q' should be used. The paper gives no figure for either. Ours: Fig. 7's plate and field, the same M in both "
+  "runs (`fig7`: the tensors, `--metric file:`; `fig8_q`: the roots Q = S R, R the polar frame around the "
+  "circular field's centre everywhere, `--metric root:`, whose metric is Q^T Q = M), measured in that M.")
+w("")
+f8_rows = [("fig7", "Q' = sqrt(M)"), ("fig8_q", "Q = S R")]
+f8_regions = [("whole plate", lambda x, y: True), ("isotropic part, x < 0.9", lambda x, y: x < 0.9),
+              ("circular part, x > 1.1", lambda x, y: x > 1.1)]
+f8_ran = all(runs.get(rid, {}).get("json") for rid, _ in f8_rows)
+if f8_ran:
+    w("| root | vertices | iterations | G_min | G_avg | theta_min | theta_avg | % < 30 | G_area std | remeshing s |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    for rid, name in f8_rows:
+        j = runs[rid]["json"]
+        q = j["quality"]
+        w("| %s (`%s`) | %d | %d | %.3f | %.3f | %.2f | %.2f | %.3f | %.3f | %.2f |" % (
+            name, rid, j["output"]["vertices"], j["optimization"]["iterations"], q["G_min"], q["G_avg"],
+            q["theta_min_deg"], q["theta_avg_deg"], q["percent_min_angle_below_30"], q["G_area_std"],
+            j["timing"]["remeshing"]))
+    w("")
+    reg = {rid: region_quality(rid, f8_regions) for rid, _ in f8_rows}
+    if all(reg.values()):
+        w("By part of the plate (the faces whose centroid is in it; G_area over the part's mean area; computed by "
+          "this script from `ID.off` and the metric at the output vertices `ID_metric.tensor`, the program's "
+          "measure, as the whole-plate line checks):")
+        w("")
+        w("| part | root | faces | G_min | G_avg | theta_min | theta_avg | % < 30 | G_area std |")
+        w("|---|---|---|---|---|---|---|---|---|")
+        for name, _ in f8_regions:
+            for rid, root in f8_rows:
+                d = reg[rid].get(name)
+                if d:
+                    w("| %s | %s | %d | %.3f | %.3f | %.2f | %.2f | %.3f | %.3f |" % (
+                        name, root, d["faces"], d["G_min"], d["G_avg"], d["theta_min"], d["theta_avg"],
+                        d["pct_below_30"], d["G_area_std"]))
+        w("")
+    qa, qb = runs["fig8_q"]["json"]["quality"], runs["fig7"]["json"]["quality"]
+    w("Q = S R minus Q': G_avg %+.4f, theta_min %+.2f, theta_avg %+.2f degrees, %% < 30 %+.3f, G_area std %+.4f." % (
+        qa["G_avg"] - qb["G_avg"], qa["theta_min_deg"] - qb["theta_min_deg"], qa["theta_avg_deg"] - qb["theta_avg_deg"],
+        qa["percent_min_angle_below_30"] - qb["percent_min_angle_below_30"], qa["G_area_std"] - qb["G_area_std"]))
+    w("")
+else:
+    w("Not measured in this run: `fig7` or `fig8_q` failed (see All runs).")
+    w("")
 f8 = os.path.join(OUT, "fig8.txt")
 if os.path.exists(f8) and open(f8).read().strip():
-    w("The program takes a metric tensor field and uses Q' = sqrt(M); a designed root Q = S R is only "
-      "available through the API (`MetricField::root()`). The unit test "
-      "`Optimizer.DesignedRootAndSquareRootGiveCloseQuality` (test_apr_core of the build) compares both on "
-      "an annulus 0.3 <= r <= 1 with a circular field (S = diag(4, 12), 1,500 particles, 80 iterations), "
-      "not on Fig. 7's domain; its printout in this run:")
+    w("The unit test `Optimizer.DesignedRootAndSquareRootGiveCloseQuality` (test_apr_core of the build) compares "
+      "both through the API on an annulus 0.3 <= r <= 1 with a circular field (S = diag(4, 12), 1,500 "
+      "particles, 80 iterations); its printout in this run:")
     w("")
     w("    " + open(f8).read().strip())
-else:
-    w("Not measured in this run: the program uses Q' = sqrt(M) only, and the unit test binary "
-      "(test_apr_core) that compares Q = S R with Q' was not found in the build.")
-w("")
+    w("")
 
 # ---- peers
 w("## Peers on the same inputs")
@@ -752,7 +846,7 @@ else:
 
 w("## Not reproduced")
 w("")
-w("- Fig. 7's \"Mesh Font\" domain: a plate with five square holes instead; Fig. 8 only through the unit test above.")
+w("- Fig. 7's \"Mesh Font\" domain: a plate with five square holes instead (Fig. 8 on that plate).")
 w("- Table 1's Hand, Club and Car, Sec. 5.3's F1 and Fig. 17's Fertility (Boissonnat et al.): their inputs "
   "and metrics are not available.")
 w("- The paper's Human Head (53,696 triangles) and Mechanism (714,508): CGAL's head.off (2,918) and a "
@@ -772,7 +866,7 @@ if "--doxygen" in sys.argv[2:]:
     for line in lines:
         if line.startswith("## "):
             inside = (line.startswith("## All runs") or line.startswith("## Fig. 16")
-                      or (inside and not line.startswith("## Fig. 8") and not line.startswith("## Not reproduced")))
+                      or (inside and not line.startswith("## Peers") and not line.startswith("## Not reproduced")))
             if inside:
                 count += 1
                 frag.append("\\subsection aprPaperRun%d %s" % (count, line[3:]))
@@ -805,11 +899,13 @@ if CHECK:
             if not isinstance(j["timing"].get("remeshing"), (int, float)):
                 problems.append("%s: timing.remeshing missing" % rid)
     for section in ("## All runs", "## Ours beside the paper's numbers", "## Table 1", "## Table 3",
-                    "## Fig. 4: the ordering", "## Experiments"):
+                    "## Fig. 4: the ordering", "## Fig. 8: Q = S R", "## Experiments"):
         if section not in report:
             problems.append("report: no section '%s'" % section)
     if "| table2" not in report and "| cyclide (" not in report:
         problems.append("report: no Table 2 comparison row")
+    if f8_ran and "| isotropic part, x < 0.9 | Q = S R |" not in report:
+        problems.append("Fig. 8: no measures by part of the plate (ID.off and ID_metric.tensor of fig7 and fig8_q)")
     if not fig4_ok:
         problems.append("Fig. 4: Eq. 21 does not give the lowest G_area std (%s)" % stds)
     if fig16_ran is False:

@@ -247,7 +247,12 @@ for f in eq21 eq24 eq25; do
 done
 run fig5 fig5 "diag(1000^2, 1)" "$SQUARE" --metric "file:$FIG5" -n "$N5"
 run fig6 fig6 "Stretch(x) in [1, 100]" "$SQUARE" --metric "file:$FIG6" -n "$N6"
-run fig7 fig7 "plate with 5 holes, combined field, Q' = sqrt(M)" "$IN/plate.off" --metric "file:$IN/plate_combined.tensor" -n "$N7"
+run fig7 fig7 "plate with 5 holes, combined field, Q' = sqrt(M)" "$IN/plate.off" --metric "file:$IN/plate_combined.tensor" -n "$N7" \
+  --output-metric "$OUT/fig7_metric.tensor"
+# Fig. 8: the same metric given by its designed root Q = S R (plate_combined.root, Q^T Q the
+# tensors above), which the force then uses instead of Q' = sqrt(M)
+run fig8_q fig7 "plate with 5 holes, combined field, Q = S R" "$IN/plate.off" --metric "root:$IN/plate_combined.root" -n "$N7" \
+  --output-metric "$OUT/fig8_q_metric.tensor"
 CORE_TESTS="$BUILD/test/Anisotropic_particle_remeshing/test_apr_core"
 if [ -x "$CORE_TESTS" ]; then
   "$CORE_TESTS" --gtest_filter=Optimizer.DesignedRootAndSquareRootGiveCloseQuality 2>&1 | grep "designed root" > "$OUT/fig8.txt" || true
