@@ -446,6 +446,15 @@ fails 3 "root_short\.root:2: the file has 2 root lines but the mesh has 9 vertic
         square.off --metric root:root_short.root "${O[@]}"
 fails 3 "x100\.root:1: the line has 4 values, expected 9 \(q00 q01 q02 q10 q11 q12 q20 q21 q22, the root row by row, surface\)" \
         cylinder.off --metric root:x100.root "${O[@]}"
+# surfaces: Q must map the tangent plane to itself (rows t and 10 z map t onto the normal
+# at vertex 0); turned within the plane, Q = 10 z t^T + t z^T (t to 10 z, z to t), it runs
+awk -v nu=24 -v nv=13 'BEGIN { pi = atan2(0, -1); for(j = 0; j < nv; ++j) for(i = 0; i < nu; ++i) {
+  c = cos(2 * pi * i / nu); s = sin(2 * pi * i / nu);
+  printf "%.17g %.17g 0 0 0 10 0 0 0\n", -s, c > "cyl_out.root";
+  printf "0 0 %.17g 0 0 %.17g %.17g %.17g 0\n", -s, c, -10 * s, 10 * c > "cyl_in.root" } }'
+fails 3 "cyl_out\.root:1: tensor of vertex 0 is not positive definite in the tangent plane .*Q must map the tangent plane to itself\)$" \
+        cylinder.off --metric root:cyl_out.root "${O[@]}"
+succeeds cylinder.off --metric root:cyl_in.root -n 200 --iterations 20 -o out.off --quiet
 
 # metric specifications that do not suit the input
 fails 3 "metric specification 'uniform:1,0,-1': tensor is not positive definite in the plane" \

@@ -800,6 +800,18 @@ TEST_F(Input, BadRootFileNamesTheLine)
   EXPECT_CONTAINS(e, "tangent plane");
   const std::string good = write("tet_good.root", id + id + id + id);
   EXPECT_EQ(APR::read_metric_root_file_for_mesh(good, tm, &origin, false).size(), 4u);
+  // the unit square as a surface (normal z): a root that maps y onto the normal has a
+  // metric Q^T Q = diag(1, 1, 0) fine in the plane, but the remesher uses P Q, singular
+  const std::string square = write("square.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n");
+  Mesh sq;
+  APR::read_input_mesh(square, sq, w, &origin);
+  const std::string out = write("out.root", id + id + "1 0 0 0 0 0 0 1 0\n" + id);
+  e = error_of([&] { APR::read_metric_root_file_for_mesh(out, sq, &origin, false); });
+  EXPECT_CONTAINS(e, out + ":3: tensor of vertex 2 is not positive definite in the tangent plane");
+  EXPECT_CONTAINS(e, "Q must map the tangent plane to itself)");
+  // the same root turned within the plane (y to x, x to -y) is accepted
+  const std::string in = write("in.root", id + id + "0 1 0 -1 0 0 0 0 1\n" + id);
+  EXPECT_EQ(APR::read_metric_root_file_for_mesh(in, sq, &origin, false)[2](1,0), -1.0);
 }
 
 TEST_F(Input, RootFieldIsARootOfTheInterpolatedMetric)

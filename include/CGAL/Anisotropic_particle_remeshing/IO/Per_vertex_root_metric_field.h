@@ -8,6 +8,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_input_mesh.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
 #include <CGAL/Anisotropic_particle_remeshing/Per_vertex_metric_field.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -109,8 +110,11 @@ private:
 /// Reads a root file (`read_metric_root_file()`) written for the vertices of the mesh
 /// file that `tm` was read from by `read_input_mesh()`, brings it to mesh vertex order
 /// with `origin` (null: the file order is the mesh order), as `read_metric_file_for_mesh()`
-/// does for a metric file, and validates the metrics \f$ \mathbf{Q}_i^T\mathbf{Q}_i \f$ with
-/// `validate_metric_tensors()`.
+/// does for a metric file, and validates the metrics the remesher uses with
+/// `validate_metric_tensors()`: \f$ (\mathbf{P}\mathbf{Q}_i)^T\mathbf{P}\mathbf{Q}_i \f$, with
+/// \f$ \mathbf{P} \f$ the projector onto the tangent plane of vertex \f$ i \f$ (its normal from
+/// `Polygon_mesh_processing::compute_vertex_normal()`), must be positive definite in that
+/// plane: a root that maps the tangent plane onto the normal is refused with its line.
 /// \param path the root file
 /// \param tm the mesh read by `read_input_mesh()`
 /// \param origin as filled by `read_input_mesh()`, or null
@@ -139,7 +143,36 @@ Metric_tensor_vector read_metric_root_file_for_mesh(const std::string& path,
     roots = to_mesh_vertex_order(roots, *origin);
     lines = to_mesh_vertex_order(lines, *origin);
   }
-  validate_metric_tensors(tm, root_metric_tensors(roots), path, lines);
+  // the metric the remesher uses at each vertex, (P Q)^T (P Q) = Q^T P Q with P = I - n n^T
+  // the projector onto the tangent plane (a vertex without a normal: Q^T Q)
+  Metric_tensor_vector used(roots.size());
+  const auto vimap = CGAL::get_initialized_vertex_index_map(tm);
+  for(auto v : vertices(tm))
+  {
+    const std::size_t i = static_cast<std::size_t>(get(vimap, v));
+    const auto normal = Polygon_mesh_processing::compute_vertex_normal(v, tm);
+    Eigen::Vector3d n(CGAL::to_double(normal.x()), CGAL::to_double(normal.y()), CGAL::to_double(normal.z()));
+    Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
+    if(n.allFinite() && n.norm() > 0.5)
+    {
+      n.normalize();
+      P -= n * n.transpose();
+    }
+    used[i] = roots[i].transpose() * P * roots[i];
+  }
+  try
+  {
+    validate_metric_tensors(tm, used, path, lines);
+  }
+  catch(const Bad_input_error& e)
+  {
+    const std::string what = e.what(), suffix = " (the metric (P Q)^T (P Q) of the root, P the projector "
+                                                "onto the tangent plane: Q must map the tangent plane to itself)";
+    const std::string prefix = e.file() + ":" + std::to_string(e.line()) + ": ";
+    if(e.line() > 0 && what.compare(0, prefix.size(), prefix) == 0)
+      throw Bad_input_error(e.file(), e.line(), what.substr(prefix.size()) + suffix);
+    throw Bad_input_error(what + suffix);
+  }
   return roots;
 }
 
