@@ -406,16 +406,24 @@ f8_regions = [("whole plate", lambda x, y: True), ("isotropic part, x < 0.9", la
               ("circular part, x > 1.1", lambda x, y: x > 1.1)]
 f8_ran = all(runs.get(rid, {}).get("json") for rid, _ in f8_rows)
 if f8_ran:
-    w("| root | vertices | iterations | G_min | G_avg | theta_min | theta_avg | % < 30 | G_area std | remeshing s |")
-    w("|---|---|---|---|---|---|---|---|---|---|")
+    w("| root | vertices | iterations | G_min | G_avg | theta_min | theta_min away from acute corners | theta_avg | % < 30 | G_area std | remeshing s |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|")
     for rid, name in f8_rows:
         j = runs[rid]["json"]
         q = j["quality"]
-        w("| %s (`%s`) | %d | %d | %.3f | %.3f | %.2f | %.2f | %.3f | %.3f | %.2f |" % (
+        w("| %s (`%s`) | %d | %d | %.3f | %.3f | %.2f | %s | %.2f | %.3f | %.3f | %.2f |" % (
             name, rid, j["output"]["vertices"], j["optimization"]["iterations"], q["G_min"], q["G_avg"],
-            q["theta_min_deg"], q["theta_avg_deg"], q["percent_min_angle_below_30"], q["G_area_std"],
-            j["timing"]["remeshing"]))
+            q["theta_min_deg"], fmt(q.get("theta_min_away_from_acute_corners_deg"), 2), q["theta_avg_deg"],
+            q["percent_min_angle_below_30"], q["G_area_std"], j["timing"]["remeshing"]))
     w("")
+    ac = runs["fig7"]["json"].get("features", {}).get("acute_corners", {})
+    forced = all(runs[rid]["json"]["quality"]["theta_min_deg"]
+                 < runs[rid]["json"]["quality"].get("theta_min_away_from_acute_corners_deg", -1.0) for rid, _ in f8_rows)
+    if ac.get("sectors_below_40_deg") and forced:
+        w("In both runs theta_min is in the triangles of the %d corner sectors of the holes that are narrower "
+          "than 40 degrees in the metric (the narrowest %.2f degrees); the next column leaves those triangles out." %
+          (ac["sectors_below_40_deg"], ac["min_sector_angle_deg"]))
+        w("")
     reg = {rid: region_quality(rid, f8_regions) for rid, _ in f8_rows}
     if all(reg.values()):
         w("By part of the plate (the faces whose centroid is in it; G_area over the part's mean area; computed by "
