@@ -5,10 +5,8 @@
 #ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_PER_VERTEX_ROOT_METRIC_FIELD_H
 #define CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_PER_VERTEX_ROOT_METRIC_FIELD_H
 
-#include <CGAL/Anisotropic_particle_remeshing/IO/read_input_mesh.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
 #include <CGAL/Anisotropic_particle_remeshing/Per_vertex_metric_field.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -28,7 +26,7 @@ namespace Anisotropic_particle_remeshing {
 /// A metric given by one root \f$ \mathbf{Q}_i \f$ per vertex of the input mesh,
 /// \f$ \mathbf{M}_i = \mathbf{Q}_i^T\mathbf{Q}_i \f$, for instance a root designed from a
 /// stretch and a rotation, \f$ \mathbf{Q} = \mathbf{S}\mathbf{R} \f$ (Sec.\ 2.1 of the paper),
-/// as `read_metric_root_file()` reads them.  The remesher then uses \f$ \mathbf{Q} \f$ in the
+/// as `read_metric_root_file()` and `read_metric_root_file_for_mesh()` read them.  The remesher then uses \f$ \mathbf{Q} \f$ in the
 /// force (Eq.\ 21) instead of \f$ \mathbf{Q}' = \sqrt{\mathbf{M}} \f$.
 ///
 /// Inside a face:
@@ -104,77 +102,6 @@ private:
   Per_vertex_metric_field<TriangleMesh> m_metric; // the M_i = Q_i^T Q_i
   Per_vertex_metric_field<TriangleMesh> m_roots;  // the Q_i, interpolated the same way
 };
-
-/// \ingroup PkgAnisotropicParticleRemeshingRef
-///
-/// Reads a root file (`read_metric_root_file()`) written for the vertices of the mesh
-/// file that `tm` was read from by `read_input_mesh()`, brings it to mesh vertex order
-/// with `origin` (null: the file order is the mesh order), as `read_metric_file_for_mesh()`
-/// does for a metric file, and validates the metrics the remesher uses with
-/// `validate_metric_tensors()`: \f$ (\mathbf{P}\mathbf{Q}_i)^T\mathbf{P}\mathbf{Q}_i \f$, with
-/// \f$ \mathbf{P} \f$ the projector onto the tangent plane of vertex \f$ i \f$ (its normal from
-/// `Polygon_mesh_processing::compute_vertex_normal()`), must be positive definite in that
-/// plane: a root that maps the tangent plane onto the normal is refused with its line.
-/// \param path the root file
-/// \param tm the mesh read by `read_input_mesh()`
-/// \param origin as filled by `read_input_mesh()`, or null
-/// \param planar whether `tm` is a planar domain (4 values per line)
-/// \return one root per mesh vertex, in the order of the vertex indices
-/// \throws Bad_input_error naming the root file and the line of the problem
-template <typename TriangleMesh>
-Metric_tensor_vector read_metric_root_file_for_mesh(const std::string& path,
-                                                    const TriangleMesh& tm,
-                                                    const Input_vertex_origin* origin,
-                                                    bool planar)
-{
-  const std::size_t n = origin != nullptr ? origin->number_of_file_vertices
-                                          : static_cast<std::size_t>(num_vertices(tm));
-  std::vector<std::size_t> lines;
-  Metric_tensor_vector roots = read_metric_root_file(path, n, planar, &lines);
-  bool identity = true; // file order = mesh order: nothing to reorder
-  if(origin != nullptr)
-  {
-    identity = origin->file_vertex.size() == n;
-    for(std::size_t i = 0; identity && i < n; ++i)
-      identity = origin->file_vertex[i] == i;
-  }
-  if(!identity)
-  {
-    roots = to_mesh_vertex_order(roots, *origin);
-    lines = to_mesh_vertex_order(lines, *origin);
-  }
-  // the metric the remesher uses at each vertex, (P Q)^T (P Q) = Q^T P Q with P = I - n n^T
-  // the projector onto the tangent plane (a vertex without a normal: Q^T Q)
-  Metric_tensor_vector used(roots.size());
-  const auto vimap = CGAL::get_initialized_vertex_index_map(tm);
-  for(auto v : vertices(tm))
-  {
-    const std::size_t i = static_cast<std::size_t>(get(vimap, v));
-    const auto normal = Polygon_mesh_processing::compute_vertex_normal(v, tm);
-    Eigen::Vector3d n(CGAL::to_double(normal.x()), CGAL::to_double(normal.y()), CGAL::to_double(normal.z()));
-    Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
-    if(n.allFinite() && n.norm() > 0.5)
-    {
-      n.normalize();
-      P -= n * n.transpose();
-    }
-    used[i] = roots[i].transpose() * P * roots[i];
-  }
-  try
-  {
-    validate_metric_tensors(tm, used, path, lines);
-  }
-  catch(const Bad_input_error& e)
-  {
-    const std::string what = e.what(), suffix = " (the metric (P Q)^T (P Q) of the root, P the projector "
-                                                "onto the tangent plane: Q must map the tangent plane to itself)";
-    const std::string prefix = e.file() + ":" + std::to_string(e.line()) + ": ";
-    if(e.line() > 0 && what.compare(0, prefix.size(), prefix) == 0)
-      throw Bad_input_error(e.file(), e.line(), what.substr(prefix.size()) + suffix);
-    throw Bad_input_error(what + suffix);
-  }
-  return roots;
-}
 
 } // namespace Anisotropic_particle_remeshing
 } // namespace CGAL

@@ -502,8 +502,8 @@ inline Metric_tensor_vector read_metric_file(const std::string& path,
 /// length of `v` in the metric.
 ///
 /// Planar roots are checked here (\f$ \mathbf{Q}^T\mathbf{Q} \f$ positive definite in the
-/// plane, the test of a tensor line).  For surfaces, pass the metrics
-/// `root_metric_tensors()` of the result and `line_numbers` to `validate_metric_tensors()`.
+/// plane, the test of a tensor line).  Surface roots need the vertex normals:
+/// `read_metric_root_file_for_mesh()` (`IO/read_metric_root_file.h`) reads and checks them.
 ///
 /// \param path the root file
 /// \param number_of_vertices the number of vertices of the mesh
