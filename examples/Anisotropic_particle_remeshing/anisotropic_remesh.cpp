@@ -21,7 +21,7 @@
 #include <CGAL/Anisotropic_particle_remeshing/Analytic_surfaces.h>
 #include <CGAL/Anisotropic_particle_remeshing/Curvature_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/Embedding_6d_metric_field.h>
-#include <CGAL/Anisotropic_particle_remeshing/IO/Per_vertex_root_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Per_vertex_root_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_root_file.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_input_mesh.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>

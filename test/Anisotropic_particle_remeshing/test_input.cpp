@@ -8,7 +8,7 @@
 // checked for the file name, the line number (where there is one) and a key phrase.
 // The input files are written by the tests into a temporary directory.
 
-#include <CGAL/Anisotropic_particle_remeshing/IO/Per_vertex_root_metric_field.h>
+#include <CGAL/Anisotropic_particle_remeshing/Per_vertex_root_metric_field.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_root_file.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_input_mesh.h>
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>

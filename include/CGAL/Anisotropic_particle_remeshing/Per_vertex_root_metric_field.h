@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s)     : Anisotropic_particle_remeshing contributors
 
-#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_PER_VERTEX_ROOT_METRIC_FIELD_H
-#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_PER_VERTEX_ROOT_METRIC_FIELD_H
+#ifndef CGAL_ANISOTROPIC_PARTICLE_REMESHING_PER_VERTEX_ROOT_METRIC_FIELD_H
+#define CGAL_ANISOTROPIC_PARTICLE_REMESHING_PER_VERTEX_ROOT_METRIC_FIELD_H
 
 #include <CGAL/Anisotropic_particle_remeshing/IO/read_metric_file.h>
 #include <CGAL/Anisotropic_particle_remeshing/Per_vertex_metric_field.h>
@@ -106,4 +106,4 @@ private:
 } // namespace Anisotropic_particle_remeshing
 } // namespace CGAL
 
-#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_IO_PER_VERTEX_ROOT_METRIC_FIELD_H
+#endif // CGAL_ANISOTROPIC_PARTICLE_REMESHING_PER_VERTEX_ROOT_METRIC_FIELD_H
