@@ -63,6 +63,9 @@ struct Extraction_statistics
   /// triangles were frozen a few times, the flips are kept alone, or, if they broke a
   /// check as well, the raw dual is kept
   bool post_pass_reverted = false;
+  /// input faces merged before the refinement, where the surface is flat and they are far
+  /// finer than a cell across the cells (`Dual_options::flat_merge_width`)
+  std::size_t merged_input_faces = 0;
   /// faces of the labelled refinement of the input
   std::size_t refined_faces = 0;
   /// rounds of local refinement of cells with too few refined faces

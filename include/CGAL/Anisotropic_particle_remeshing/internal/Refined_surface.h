@@ -401,6 +401,230 @@ public:
     return s;
   }
 
+  // -------------------------------------------------- merging flat input faces
+  /// Merges, where the surface is flat, the input faces that are far finer than a cell
+  /// across the cells (a coarser level 0, so that the refinement follows the number of
+  /// cells rather than the size of the input: the unit square as a 160 x 160 grid under
+  /// diag(1000^2, 1) has faces 110 times thinner than a cell).  Half-edge collapses of
+  /// the input vertices whose star is flat (all its faces coplanar, unit normals within
+  /// 1 - 1e-13), along an edge of metric length at most `width max_edge`, when every face
+  /// they make keeps its orientation and is at most `width max_edge` across in the metric
+  /// (twice its metric area over its longest metric edge); a vertex on the border or on a
+  /// feature curve only moves along it, to a neighbour in a straight line with its two
+  /// border or curve edges, and corners never move.  The geometry is unchanged (the merged
+  /// faces cover the same plane), and every point where the metric is evaluated later is
+  /// located in the input face under it (`face_under()`).  Rounds of collapses, where a
+  /// vertex next to one collapsed waits for the next round (the merged faces double in
+  /// width per round), sequential: the same for any number of threads.  Call it after
+  /// `set_features()` and before `set_sites()`; returns how many input vertices it removed
+  /// (0: nothing changed, the copy of the input is untouched)
+  std::size_t merge_flat_faces(double max_edge, double width)
+  {
+    if(m_split_done || !m_face_site.empty() || !m_merged.empty()) return 0;
+    const double wmax = width * max_edge;
+    if(!(wmax > 0.0) || !std::isfinite(wmax)) return 0;
+    const int nf = int(m_tv.size()), nv = int(m_points.size());
+    const double flat = 1.0 - 1e-13;
+    std::vector<Vector3> fn(nf);
+    for(int f = 0; f < nf; ++f) fn[f] = unit_normal(m_tv[f]);
+    // a face thin enough, coplanar with its neighbours, or nothing to do
+    bool any = false;
+    for(int f = 0; f < nf && !any; ++f)
+    {
+      if(!(metric_width(m_tv[f], fn[f]) <= wmax)) continue;
+      bool ok = fn[f].squaredNorm() > 0.0;
+      for(int k = 0; k < 3 && ok; ++k)
+        if(m_tn[f][k] >= 0 && !(fn[f].dot(fn[m_tn[f][k] / 3]) >= flat)) ok = false;
+      any = ok;
+    }
+    if(!any) return 0;
+    std::vector<Triple> F(m_tv), E(std::size_t(nf), Triple{{-1, -1, -1}});
+    if(m_fs != nullptr) E = m_te;
+    std::vector<char> alive(nf, 1), modified(nf, 0);
+    std::vector<std::vector<int> > vf(nv);
+    for(int f = 0; f < nf; ++f) for(int k = 0; k < 3; ++k) vf[F[f][k]].push_back(f);
+    std::vector<int> into(nv, -1), lock(nv, -1);
+    struct Nb { int w, count, curve; };
+    std::vector<Nb> nbs, nbv;
+    auto corner_of = [&](int f, int x) { return F[f][0] == x ? 0 : (F[f][1] == x ? 1 : (F[f][2] == x ? 2 : -1)); };
+    // the neighbours of x with, per edge, its faces in the star (1: a border edge) and curve
+    auto gather = [&](int x, std::vector<Nb>& out) {
+      out.clear();
+      auto add = [&](int w, int curve) {
+        for(Nb& n : out) if(n.w == w) { ++n.count; n.curve = std::max(n.curve, curve); return; }
+        out.push_back(Nb{w, 1, curve});
+      };
+      for(int f : vf[x])
+      {
+        const int k = corner_of(f, x);
+        add(F[f][(k + 1) % 3], E[f][k]);
+        add(F[f][(k + 2) % 3], E[f][(k + 2) % 3]);
+      }
+    };
+    auto constrained = [](const Nb& n) { return n.count == 1 || n.curve >= 0; };
+    auto entry = [](const std::vector<Nb>& l, int w) -> const Nb* {
+      for(const Nb& n : l) if(n.w == w) return &n;
+      return nullptr; };
+    std::vector<int> opposite;
+    // the collapse of u into v (nbs: the neighbours of u) keeps the surface a manifold
+    // (the link condition), no border or curve edge disappears, and the faces that stay
+    // keep their orientation and are thin enough
+    auto valid = [&](int u, int v, const Vector3& n0) {
+      gather(v, nbv);
+      opposite.clear();
+      for(int f : vf[u])
+      {
+        const int kv = corner_of(f, v);
+        if(kv < 0) continue;
+        const int ku = corner_of(f, u);
+        opposite.push_back(F[f][3 - ku - kv]);
+      }
+      for(const Nb& a : nbs)
+        if(a.w != v && entry(nbv, a.w) != nullptr
+           && std::find(opposite.begin(), opposite.end(), a.w) == opposite.end()) return false;
+      for(int w : opposite)
+      {
+        const Nb* a = entry(nbs, w);
+        const Nb* b = entry(nbv, w);
+        if(a == nullptr || b == nullptr || constrained(*a) || constrained(*b)) return false;
+      }
+      for(int f : vf[u])
+      {
+        if(corner_of(f, v) >= 0) continue;
+        Triple g = F[f];
+        g[corner_of(f, u)] = v;
+        const Vector3 &p = m_points[g[0]], &q = m_points[g[1]], &r = m_points[g[2]];
+        if(!((q - p).cross(r - p).dot(n0) > 1e-9 * (q - p).norm() * (r - p).norm())) return false;
+        if(!(metric_width(g, n0) <= wmax)) return false;
+      }
+      return true;
+    };
+    std::size_t removed = 0;
+    std::vector<int> candidates;
+    for(int round = 0; round < 64; ++round)
+    {
+      std::size_t in_round = 0;
+      for(int u = 0; u < nv; ++u)
+      {
+        if(into[u] >= 0 || lock[u] == round || vf[u].empty()) continue;
+        if(m_fs != nullptr && m_vanchor[u] >= 0) continue;
+        const Vector3& n0 = fn[vf[u][0]];
+        bool ok = n0.squaredNorm() > 0.0;
+        for(int f : vf[u]) if(!(fn[f].dot(n0) >= flat)) { ok = false; break; }
+        if(!ok) continue;
+        gather(u, nbs);
+        candidates.clear();
+        int nc = 0, c1 = -1, c2 = -1;
+        for(int i = 0; i < int(nbs.size()); ++i)
+          if(constrained(nbs[i])) { ++nc; (c1 < 0 ? c1 : c2) = i; }
+        if(nc == 0)
+        {
+          if(m_fs != nullptr && m_vcurve[u] >= 0) continue;
+          for(const Nb& n : nbs) candidates.push_back(n.w);
+        }
+        else if(nc == 2)
+        {
+          const Nb &a = nbs[c1], &b = nbs[c2];
+          if(a.curve != b.curve || (a.count == 1) != (b.count == 1)) continue;
+          const Vector3 da = m_points[a.w] - m_points[u], db = m_points[b.w] - m_points[u];
+          if(!(da.cross(db).norm() <= 1e-12 * da.norm() * db.norm()) || !(da.dot(db) < 0.0)) continue;
+          candidates.push_back(a.w);
+          candidates.push_back(b.w);
+        }
+        else continue;
+        std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
+          const double la = edge_length2(u, a), lb = edge_length2(u, b);
+          return la < lb || (la == lb && a < b); });
+        int target = -1;
+        for(int v : candidates)
+        {
+          if(!(edge_length2(u, v) <= wmax * wmax)) break;
+          if(valid(u, v, n0)) { target = v; break; }
+        }
+        if(target < 0) continue;
+        const int v = target;
+        const std::vector<int> star = vf[u];
+        for(int f : star)
+        {
+          const int kv = corner_of(f, v);
+          if(kv >= 0)
+          {
+            alive[f] = 0;
+            for(int x : F[f])
+              if(x != u) vf[x].erase(std::remove(vf[x].begin(), vf[x].end(), f), vf[x].end());
+            continue;
+          }
+          F[f][corner_of(f, u)] = v;
+          modified[f] = 1;
+          fn[f] = unit_normal(F[f]);
+          vf[v].push_back(f);
+        }
+        vf[u].clear();
+        into[u] = v;
+        for(const Nb& n : nbs) lock[n.w] = round;
+        ++removed;
+        ++in_round;
+      }
+      if(in_round == 0) break;
+    }
+    if(removed == 0) return 0;
+    m_level0_size = 0;
+    for(int f = 0; f < nf; ++f) if(alive[f]) ++m_level0_size;
+    // the new level 0: the faces left, in their order, and their adjacency
+    m_in_tv.swap(m_tv);
+    m_in_tn.swap(m_tn);
+    std::vector<int> index(nf, -1);
+    int n = 0;
+    for(int f = 0; f < nf; ++f) if(alive[f]) index[f] = n++;
+    m_tv.assign(std::size_t(n), Triple{{-1, -1, -1}});
+    m_tn.assign(std::size_t(n), Triple{{-1, -1, -1}});
+    m_parent.assign(std::size_t(n), -1);
+    m_merged.assign(std::size_t(n), 0);
+    m_unsplit.assign(std::size_t(n), 1);
+    if(m_fs != nullptr) m_te.assign(std::size_t(n), Triple{{-1, -1, -1}});
+    for(int f = 0; f < nf; ++f)
+    {
+      const int t = index[f];
+      if(t < 0) continue;
+      m_tv[t] = F[f];
+      if(m_fs != nullptr) m_te[t] = E[f];
+      m_merged[t] = modified[f];
+      m_unsplit[t] = modified[f] ? 0 : 1;
+      m_parent[t] = modified[f] ? input_face_at(centroid_of(t), f) : f;
+    }
+    std::vector<std::pair<std::uint64_t, int> > half(3 * std::size_t(n));
+    for(int t = 0; t < n; ++t)
+      for(int k = 0; k < 3; ++k)
+      {
+        const int a = m_tv[t][k], b = m_tv[t][(k + 1) % 3];
+        half[3 * std::size_t(t) + k] = std::make_pair((std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b)), 3 * t + k);
+      }
+    std::sort(half.begin(), half.end());
+    for(std::size_t i = 0; i + 1 < half.size(); )
+      if(half[i].first == half[i + 1].first)
+      {
+        CGAL_assertion(i + 2 >= half.size() || half[i + 2].first != half[i].first);
+        link(half[i].second / 3, half[i].second % 3, half[i + 1].second);
+        i += 2;
+      }
+      else ++i;
+    // per input face: its level-0 triangle, or one around the vertex its first corner went to
+    m_level0_of.assign(std::size_t(nf), 0);
+    for(int f = 0; f < nf; ++f)
+    {
+      if(index[f] >= 0) { m_level0_of[f] = index[f]; continue; }
+      for(int x : m_in_tv[f])
+      {
+        while(into[x] >= 0) x = into[x];
+        if(!vf[x].empty()) { m_level0_of[f] = index[vf[x][0]]; break; }
+      }
+    }
+    return removed;
+  }
+
+  /// the input faces merged by `merge_flat_faces()`: the input's faces less the level 0's
+  std::size_t merged_faces() const { return m_in_tv.empty() ? 0 : m_in_tv.size() - m_level0_size; }
+
   // ------------------------------------------------------------ refinement
   /// squared metric length of the edge (a, b), with the mean of the two vertex metrics;
   /// symmetric bit for bit, so that both sides of an edge agree (LEPP terminates).  With
@@ -469,13 +693,13 @@ public:
   /// the unrefined copy (right after `build()`): splits then keep track of the particles
   void set_sites(const std::vector<Point_3>& sites, const std::vector<Location>& locations)
   {
-    CGAL_precondition(m_tv.size() == m_surface.number_of_faces());
+    CGAL_precondition(!m_split_done);
     m_face_site.assign(m_tv.size(), -1);
     m_site_next.clear();
     m_site.clear(); m_site_normal.clear(); m_site_metric.clear(); m_site_face.clear(); m_site_location.clear();
     m_site_phi.clear();
     for(std::size_t s = 0; s < sites.size(); ++s)
-      add_site(to_eigen(sites[s]), locations[s], int(m_surface.face_index(locations[s].first)));
+      add_site(to_eigen(sites[s]), locations[s], level0_triangle(to_eigen(sites[s]), int(m_surface.face_index(locations[s].first))));
     if(m_fs != nullptr) init_feature_sites();
   }
 
@@ -695,6 +919,79 @@ protected:
     }
   }
 
+  // ------------------------------------------------- merged level 0 helpers
+  Vector3 unit_normal(const Triple& v) const
+  {
+    const Vector3 c = (m_points[v[1]] - m_points[v[0]]).cross(m_points[v[2]] - m_points[v[0]]);
+    const double l = c.norm();
+    return l > 0.0 ? Vector3(c / l) : Vector3(Vector3::Zero());
+  }
+
+  // the metric area of the triangle of vertices v (normal n), as `metric_area(t)`
+  double triangle_metric_area(const Triple& v, const Vector3& n) const
+  {
+    if constexpr(with_embedding)
+      return 0.5 * twice_area_6d(m_vphi[v[1]] - m_vphi[v[0]], m_vphi[v[2]] - m_vphi[v[0]]);
+    const Matrix3 M = (m_vmetric[v[0]] + m_vmetric[v[1]] + m_vmetric[v[2]]) / 3.0;
+    const double area = 0.5 * (m_points[v[1]] - m_points[v[0]]).cross(m_points[v[2]] - m_points[v[0]]).norm();
+    return std::sqrt(std::max(0.0, plane_determinant(M, n))) * area;
+  }
+
+  // how wide the triangle is in the metric: twice its metric area over its longest edge
+  double metric_width(const Triple& v, const Vector3& n) const
+  {
+    const double l2 = std::max({edge_length2(v[0], v[1]), edge_length2(v[1], v[2]), edge_length2(v[2], v[0])});
+    if(!(l2 > 0.0)) return std::numeric_limits<double>::infinity();
+    return 2.0 * triangle_metric_area(v, n) / std::sqrt(l2);
+  }
+
+  bool is_merged(int t) const { return !m_merged.empty() && m_merged[t] != 0; }
+
+  // the triangle of (tv, tn) under p (a point of the plane of t), by a walk from t across
+  // the edge of the most negative barycentric coordinate; the best one met if the walk
+  // leaves the mesh or does not end
+  int walk(const std::vector<Triple>& tv, const std::vector<Triple>& tn, const Vector3& p, int t) const
+  {
+    int best = t;
+    double best_b = -std::numeric_limits<double>::infinity();
+    for(int step = 0; step < 4096; ++step)
+    {
+      const Vector3& a = m_points[tv[t][0]];
+      const Vector3 e0 = m_points[tv[t][1]] - a, e1 = m_points[tv[t][2]] - a, d = p - a;
+      const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = d.dot(e0), d21 = d.dot(e1);
+      const double den = d00 * d11 - d01 * d01;
+      if(!(den > 0.0)) return best_b > -std::numeric_limits<double>::infinity() ? best : t;
+      double b[3];
+      b[1] = (d11 * d20 - d01 * d21) / den;
+      b[2] = (d00 * d21 - d01 * d20) / den;
+      b[0] = 1.0 - b[1] - b[2];
+      int k = 0;
+      for(int i = 1; i < 3; ++i) if(b[i] < b[k]) k = i;
+      if(b[k] > best_b) { best_b = b[k]; best = t; }
+      if(b[k] >= -1e-12) return t;
+      const int nb = tn[t][(k + 1) % 3];   // the edge opposite corner k
+      if(nb < 0) return best;
+      t = nb / 3;
+    }
+    return best;
+  }
+
+  // the input face under p, a point of the plane of input face f near it
+  int input_face_at(const Vector3& p, int f) const { return walk(m_in_tv, m_in_tn, p, f); }
+
+  // the input face under p, a point of triangle t
+  int face_under(const Vector3& p, int t) const
+  { return is_merged(t) ? input_face_at(p, m_parent[t]) : m_parent[t]; }
+
+  // the level-0 triangle under p, a point of input face f
+  int level0_triangle(const Vector3& p, int f) const
+  {
+    if(m_level0_of.empty()) return f;
+    const int t = m_level0_of[f];
+    if(!m_merged[t] && m_parent[t] == f) return t;
+    return walk(m_tv, m_tn, p, t);
+  }
+
   // --------------------------------------------------------------- splitting
   // A strict total order on edges: metric length, then the older edge (smaller vertex
   // indices) first, so that an edge created by a split never wins a tie (else, where
@@ -772,9 +1069,11 @@ protected:
     if(packed >= 0) m_tn[packed / 3][packed % 3] = 3 * t + k;
   }
 
-  int new_vertex(int a, int b, int parent_face, int curve = -1)
+  // the midpoint of edge (a, b) of triangle t, as a new vertex
+  int new_vertex(int a, int b, int t, int curve = -1)
   {
     const Vector3 p = 0.5 * (m_points[a] + m_points[b]);
+    const int parent_face = face_under(p, t);
     m_points.push_back(p);
     if(m_fs != nullptr)
     {
@@ -799,6 +1098,7 @@ protected:
     if(!m_face_site.empty()) m_face_site.push_back(-1);
     if(m_data_ready) m_fdata.push_back(Face_data());
     if(m_labels_ready) { m_label.push_back(-1); m_dist.push_back(std::numeric_limits<double>::infinity()); }
+    if(!m_merged.empty()) m_merged.push_back(0);
     return int(m_tv.size()) - 1;
   }
 
@@ -809,8 +1109,9 @@ protected:
     const int a = m_tv[t][k], b = m_tv[t][(k + 1) % 3], c = m_tv[t][(k + 2) % 3];
     const int n1 = m_tn[t][(k + 1) % 3], n2 = m_tn[t][(k + 2) % 3];
     const int cid = m_fs != nullptr ? m_te[t][k] : -1;
-    const int m = new_vertex(a, b, m_parent[t], cid);
+    const int m = new_vertex(a, b, t, cid);
     const int t2 = new_triangle(m_parent[t]);
+    if(!m_merged.empty()) m_merged[t2] = m_merged[t];
     if(m_fs != nullptr)
     {
       const Triple e = m_te[t];
@@ -827,6 +1128,7 @@ protected:
       const int d = m_tv[u][(ku + 2) % 3];
       const int m1 = m_tn[u][(ku + 1) % 3], m2 = m_tn[u][(ku + 2) % 3];
       const int u2 = new_triangle(m_parent[u]);
+      if(!m_merged.empty()) m_merged[u2] = m_merged[u];
       if(m_fs != nullptr)
       {
         const Triple e = m_te[u];
@@ -882,11 +1184,12 @@ protected:
     if(m_fs != nullptr) { m_vcurve.reserve(nv); m_vanchor.reserve(nv); m_vs.reserve(nv); }
   }
 
-  // the point of edge (a, b) at fraction `lambda` from a, as a new vertex (on curve
-  // `curve`, or -1)
-  int new_vertex_at(int a, int b, double lambda, int parent_face, int curve)
+  // the point of edge (a, b) of triangle t at fraction `lambda` from a, as a new vertex
+  // (on curve `curve`, or -1)
+  int new_vertex_at(int a, int b, double lambda, int t, int curve)
   {
     const Vector3 p = (1.0 - lambda) * m_points[a] + lambda * m_points[b];
+    const int parent_face = face_under(p, t);
     m_points.push_back(p);
     if(m_fs != nullptr)
     {
@@ -1027,7 +1330,7 @@ protected:
         m_points.push_back(g);
         if(m_fs != nullptr) { m_vcurve.push_back(-1); m_vanchor.push_back(-1); m_vs.push_back(0.0); }
         typename Location::second_type third = {{1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0}};
-        const Location loc(m_surface.face(std::size_t(t)), third);
+        const Location loc = is_merged(t) ? locate(g, face_under(g, t)) : Location(m_surface.face(std::size_t(m_parent[t])), third);
         if constexpr(with_embedding) m_vphi.push_back(m_metric.embedding(loc, to_point(g)));
         else m_vmetric.push_back(Matrix3(m_metric(loc, to_point(g))));
         const int gi = int(m_points.size()) - 1;
@@ -1043,7 +1346,11 @@ protected:
       for(int s = m_face_site.empty() ? -1 : m_face_site[t]; s >= 0; s = m_site_next[s]) sites.push_back(s);
       if(!m_face_site.empty()) m_face_site[t] = -1;
       index.assign(tris.size(), t);
-      for(std::size_t i = 1; i < tris.size(); ++i) index[i] = new_triangle(t);
+      for(std::size_t i = 1; i < tris.size(); ++i)
+      {
+        index[i] = new_triangle(m_parent[t]);
+        if(!m_merged.empty()) m_merged[index[i]] = m_merged[t];
+      }
       for(int k = 0; k < 3; ++k) { seg_at[3 * t + k] = int(seg.size()); seg.resize(seg.size() + std::size_t(n[k]), -1); }
       inner.clear();
       for(std::size_t i = 0; i < tris.size(); ++i)
@@ -1070,6 +1377,11 @@ protected:
       }
       if(std::size_t(t) < m_unsplit.size()) m_unsplit[t] = 0;
       for(int x : index) m_touched.push_back(x);
+      if(is_merged(t))   // each piece of a merged face: the input face under its centroid
+      {
+        const int f0 = m_parent[t];
+        for(int x : index) m_parent[x] = input_face_at(centroid_of(x), f0);
+      }
       // each site goes to the new triangle it is the most inside of
       const Vector3& nt = face_normal(t);
       for(int s : sites)
@@ -1119,6 +1431,12 @@ protected:
   void after_split(int t, int t2)
   {
     m_split_done = true;
+    if(is_merged(t))   // the input faces under the centroids of the two halves
+    {
+      const int f0 = m_parent[t];
+      m_parent[t] = input_face_at(centroid_of(t), f0);
+      m_parent[t2] = input_face_at(centroid_of(t2), f0);
+    }
     if(std::size_t(t) < m_unsplit.size()) m_unsplit[t] = 0;
     m_touched.push_back(t);
     m_touched.push_back(t2);
@@ -1457,6 +1775,14 @@ protected:
   std::vector<Face_data> m_fdata;
   std::vector<Vector6> m_site_phi;         // phi of the sites (explicit embedding only)
   std::vector<char> m_unsplit;             // input faces never split (centroid at (1/3, 1/3, 1/3))
+  // after `merge_flat_faces()` (else empty): per triangle, whether it covers merged input
+  // faces (its parent is then the input face under its centroid, and the metric at a
+  // point of it is taken in the input face under that point); the input's faces and
+  // adjacency; per input face, the level-0 triangle it became or one next to where it was
+  std::vector<char> m_merged;
+  std::vector<Triple> m_in_tv, m_in_tn;
+  std::vector<int> m_level0_of;
+  std::size_t m_level0_size = 0;
   bool m_data_ready = false;
   bool m_degenerate = false;               // a bisection did not end (degenerate geometry)
   bool m_split_done = false;               // a triangle was split or sliced

@@ -65,6 +65,11 @@ struct Dual_options
   /// and until no small face spans a cell: its longest metric edge is at most this
   /// fraction of sqrt(|Omega bar| / n) (0.62 is the radius of a regular hexagonal cell)
   double max_edge_per_cell_size = 0.6;
+  /// where the surface is flat, input faces thinner than this fraction of the longest
+  /// refined edge (`max_edge_per_cell_size` cell sizes) in the metric are merged before
+  /// the refinement (`Refined_surface::merge_flat_faces()`), so that its size follows the
+  /// number of cells, not the input's; 0 disables it
+  double flat_merge_width = 0.25;
   /// regions with fewer refined faces than this have their faces bisected (at most
   /// `max_refinement_rounds` times), for particles denser than the metric asks for
   /// (with 6, coarse regions caused 40 insertions on a 180 x 180 cyclide; with 15, none)
@@ -556,9 +561,14 @@ Dual_statistics restricted_voronoi_dual(const SurfaceTraits& surface, const Metr
   Refinement lr(surface, metric);
   if(!lr.build(st.failure)) return st;
   lr.set_features(features);
-  lr.set_sites(sites, locations);
   const double cell = lr.metric_area() / double(sites.size());
   if(!(cell > 0.0) || !std::isfinite(cell)) { st.failure = "the metric area of the surface is not positive"; return st; }
+  if(options.flat_merge_width > 0.0)
+  {
+    lr.merge_flat_faces(options.max_edge_per_cell_size * std::sqrt(cell), options.flat_merge_width);
+    st.merged_input_faces = lr.merged_faces();
+  }
+  lr.set_sites(sites, locations);
   if(!lr.refine_to(cell / std::max(1.0, options.samples_per_cell), options.max_edge_per_cell_size * std::sqrt(cell),
                    options.max_refined_faces))
   {
