@@ -284,6 +284,39 @@ bool flipped_on_own_sheet(const Dual_mesh& m, const SurfaceTraits& surface, cons
 /// and `other_sheets` (another sheet of the surface may be near: `near_facing_away()`),
 /// the global closest point decides too if it is strictly closer than theirs.  Near a
 /// self-intersection the triangle's own sheet decides (`flipped_on_own_sheet()`).
+/// A location to walk to `g` from, for vertex `v` of `m`: its own, or when `g` is farther
+/// than 16 heights of the input face under `v` (the smallest height: twice the area over
+/// the longest edge), the end of a chain of walks to points of the segment from `v` to `g`
+/// at most that far apart, so that every walk crosses few faces.  A walk of
+/// `SurfaceTraits::project(q, hint)` gives up after 64 faces and asks the AABB tree, with
+/// a bound as large as the distance from the hint: for the long, thin output triangles of
+/// a strong stretch over a fine input (the unit square as a 160 x 160 grid under
+/// diag(1000^2, 1), triangles 0.7 long over faces 0.006 high), most of the dual's and the
+/// post-pass's time.  Nearer points (the output triangles of a smooth input, a few input
+/// faces across) keep their own location: the same walk as before
+template <class SurfaceTraits>
+typename SurfaceTraits::Location walk_hint(const Dual_mesh& m, const SurfaceTraits& surface,
+                                           const std::vector<typename SurfaceTraits::Location>& locations,
+                                           int v, const Vector3& g)
+{
+  typename SurfaceTraits::Location hint = locations[v];
+  const Vector3& p = m.points[v];
+  const auto c = surface.face_points(surface.face_index(hint.first));
+  const Vector3 c0 = SurfaceTraits::to_eigen(c[0]), c1 = SurfaceTraits::to_eigen(c[1]), c2 = SurfaceTraits::to_eigen(c[2]);
+  const double longest = std::sqrt(std::max({(c1 - c0).squaredNorm(), (c2 - c1).squaredNorm(), (c0 - c2).squaredNorm()}));
+  const double height = longest > 0.0 ? (c1 - c0).cross(c2 - c0).norm() / longest : 0.0;
+  const double d = (g - p).norm();
+  if(!(height > 0.0) || !(d > 16.0 * height)) return hint;
+  const int n = int(std::min(64.0, std::ceil(d / (16.0 * height))));
+  typedef typename SurfaceTraits::Point_3 P;
+  for(int i = 1; i < n; ++i)
+  {
+    const Vector3 x = p + (double(i) / double(n)) * (g - p);
+    hint = surface.project(P(x.x(), x.y(), x.z()), hint).second;
+  }
+  return hint;
+}
+
 template <class SurfaceTraits>
 int input_agreement(const Dual_mesh& m, const SurfaceTraits& surface,
                     const std::vector<typename SurfaceTraits::Location>& locations, int ia, int ib, int ic,
@@ -300,7 +333,7 @@ int input_agreement(const Dual_mesh& m, const SurfaceTraits& surface,
   double walked = std::numeric_limits<double>::infinity();   // the closest of the walks' points
   for(int v : {ia, ib, ic})
   {
-    const auto pl = surface.project(q, locations[v]);
+    const auto pl = surface.project(q, walk_hint(m, surface, locations, v, g));
     const double dl = (g - Vector3(pl.first.x(), pl.first.y(), pl.first.z())).squaredNorm();
     sure = n.dot(surface.normal(pl.second)) > 0.0 && dl <= 0.0025 * l2;
     if(!sure) break;
