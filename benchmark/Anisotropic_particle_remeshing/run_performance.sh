@@ -4,8 +4,12 @@
 # (case 8 runs the program, BUILD_DIR/examples/Anisotropic_particle_remeshing/anisotropic_remesh;
 # APR_CASES="8" runs only the listed cases; case 9, 1,000,000 particles on 4,147,200
 # triangles, about 6 minutes and 2.3 GB, runs only when listed: APR_CASES=9; case 8 ends
-# with the s = 1000 square as 160 x 160 / 40 / 10 grids: the extraction time follows the
-# input's resolution across the cells, not the stretch)
+# with the s = 1000 square as 160 x 160 / 40 / 10 grids: the flat input faces far finer
+# than a cell across the cells are merged before the refinement, so the extraction time
+# follows the number of cells, not the input's resolution nor the stretch; with
+# APR_BASELINE=OTHER_PROGRAM, case 8 then times OTHER_PROGRAM and this build's program in
+# turn, A B A B, 5 pairs (APR_PAIRS), at s = 1000, and prints the median ratio of
+# timing.extraction)
 set -euo pipefail
 build="${1:-build}"
 bin="$build/benchmark/Anisotropic_particle_remeshing/optimizer_benchmark"
@@ -106,6 +110,27 @@ print("grid %-7s %-13s extraction %6.3f s (refinement %.3f, labelling %.3f, dual
 EOF
     done
   done
+  if [ -n "${APR_BASELINE:-}" ]; then
+    echo "# 8 (A/B). timing.extraction of $APR_BASELINE (A) and $prog (B) in turn, s = 1000, 160 x 160 grid, ${APR_PAIRS:-5} pairs"
+    for f in --no-features --features; do
+      ta=""; tb=""
+      for i in $(seq "${APR_PAIRS:-5}"); do
+        for p in "$APR_BASELINE" "$prog"; do
+          "$p" "$dir/square.off" -n 2000 --metric "file:$dir/square_s1000.tensor" -o "$dir/out.off" --report "$dir/r.json" --quiet "$f" \
+            || { echo "A/B $p $f: exit $?"; continue; }
+          x="$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["timing"]["extraction"])' "$dir/r.json")"
+          if [ "$p" = "$prog" ]; then tb="$tb $x"; else ta="$ta $x"; fi
+        done
+      done
+      python3 - "$f" "$ta" "$tb" <<'EOF'
+import statistics, sys
+f, a, b = sys.argv[1], [float(x) for x in sys.argv[2].split()], [float(x) for x in sys.argv[3].split()]
+print("A/B %-13s A %s | B %s | median A %.3f s, B %.3f s, median ratio A/B %.2f"
+      % (f, " ".join("%.3f" % x for x in a), " ".join("%.3f" % x for x in b), statistics.median(a),
+         statistics.median(b), statistics.median([x / y for x, y in zip(a, b)])))
+EOF
+    done
+  fi
   rm -rf "$dir"
 fi
 if want 9; then
