@@ -427,11 +427,13 @@ public:
     const double flat = 1.0 - 1e-13;
     std::vector<Vector3> fn(nf);
     for(int f = 0; f < nf; ++f) fn[f] = unit_normal(m_tv[f]);
-    // a face thin enough, coplanar with its neighbours, or nothing to do
+    // a face thinner than half the bound, coplanar with its neighbours, or nothing to do: a
+    // collapse about doubles the width of the faces it merges (the 160 x 160 square at
+    // s = 10, faces 0.6 of the bound wide, spent 0.03 s finding no valid collapse)
     bool any = false;
     for(int f = 0; f < nf && !any; ++f)
     {
-      if(!(metric_width(m_tv[f], fn[f]) <= wmax)) continue;
+      if(!(metric_width(m_tv[f], fn[f]) <= 0.5 * wmax)) continue;
       bool ok = fn[f].squaredNorm() > 0.0;
       for(int k = 0; k < 3 && ok; ++k)
         if(m_tn[f][k] >= 0 && !(fn[f].dot(fn[m_tn[f][k] / 3]) >= flat)) ok = false;
