@@ -578,6 +578,130 @@ TEST(Dual, NeedleFacesAreCutIntoStrips)
   EXPECT_EQ(s.points.size(), n + st.inserted_particles);
 }
 
+// The square [-1, 1]^2 as a 16 x 256 grid under diag(100^2, 1): its faces are 12.5 long and
+// 0.0078 high in the metric, where a cell is about 0.65 across (h = 0.39): 50 times finer
+// across the cells than needed.  Refined_surface::merge_flat_faces() merges them into a
+// coarser level 0 of the same square (same area, every triangle positively oriented, a
+// consistent adjacency), and after the refinement every refined triangle's parent is the
+// input face under its centroid (where its metric is taken) and every site is in its own
+// triangle.  The dual is valid with and without the merge, of the same quality in the
+// metric, from far fewer refined faces, and the same for one thread and several
+template <class Refinement>
+void expect_consistent_refinement(const Refinement& lr, const Traits& traits, double area)
+{
+  const std::size_t nt = lr.number_of_triangles();
+  double sum = 0.0;
+  for(std::size_t t = 0; t < nt; ++t)
+  {
+    const auto& v = lr.triangle(int(t));
+    const Vector3 n = (lr.vertex(v[1]) - lr.vertex(v[0])).cross(lr.vertex(v[2]) - lr.vertex(v[0]));
+    ASSERT_GT(n.z(), 0.0) << "triangle " << t;
+    sum += 0.5 * n.z();
+    for(int k = 0; k < 3; ++k)
+    {
+      const int nb = lr.neighbor(int(t), k);
+      if(nb < 0) continue;
+      ASSERT_EQ(lr.neighbor(nb / 3, nb % 3), int(3 * t + k));
+      const auto& w = lr.triangle(nb / 3);
+      ASSERT_EQ(w[nb % 3], v[(k + 1) % 3]);
+      ASSERT_EQ(w[(nb % 3 + 1) % 3], v[k]);
+    }
+    // the parent holds the centroid
+    const auto c = traits.face_points(std::size_t(lr.parent(int(t))));
+    const Vector3 g = (lr.vertex(v[0]) + lr.vertex(v[1]) + lr.vertex(v[2])) / 3.0;
+    const Vector3 a = eig(c[0]), e0 = eig(c[1]) - a, e1 = eig(c[2]) - a, d = g - a;
+    const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = d.dot(e0), d21 = d.dot(e1);
+    const double den = d00 * d11 - d01 * d01;
+    const double b1 = (d11 * d20 - d01 * d21) / den, b2 = (d00 * d21 - d01 * d20) / den;
+    ASSERT_GE(std::min({b1, b2, 1.0 - b1 - b2}), -1e-9) << "triangle " << t << " parent " << lr.parent(int(t));
+  }
+  EXPECT_NEAR(sum, area, 1e-9);
+  for(std::size_t i = 0; i < lr.number_of_sites(); ++i)
+  {
+    const auto& v = lr.triangle(lr.site_face(int(i)));
+    const Vector3 p = lr.site(int(i));
+    for(int k = 0; k < 3; ++k)
+      ASSERT_GE((lr.vertex(v[(k + 1) % 3]) - lr.vertex(v[k])).cross(p - lr.vertex(v[k])).z(), -1e-12) << "site " << i;
+  }
+}
+
+double mean_metric_quality(const Mesh& out, const Matrix3& M)
+{
+  double sum = 0;
+  for(auto f : faces(out))
+  {
+    auto h = halfedge(f, out);
+    sum += APR::internal::metric_quality(eig(out.point(source(h, out))), eig(out.point(target(h, out))),
+                                         eig(out.point(target(next(h, out), out))), M);
+  }
+  return sum / double(num_faces(out));
+}
+
+TEST(Dual, FlatFineFacesAreMergedBeforeTheRefinement)
+{
+  const double S = 100.0;
+  const Mesh in = make_param_grid(16, 256, false, false, [](double u, double v) { return Point(2 * u - 1, 2 * v - 1, 0); });
+  const Traits traits(in);
+  const APR::Uniform_metric_field metric(APR::internal::lift_planar_tensor(S * S, 0.0, 1.0));
+  const Sites s0 = project_sites(traits, stretched_lattice(S, 0.7, [](double x, double y) {
+    return std::abs(x) < 0.99 && std::abs(y) < 0.99; }));
+  {
+    APR::internal::Labelled_refinement<Traits, APR::Uniform_metric_field, CGAL::Sequential_tag> lr(traits, metric);
+    std::string failure;
+    ASSERT_TRUE(lr.build(failure)) << failure;
+    const double cell = lr.metric_area() / double(s0.points.size()), h = 0.6 * std::sqrt(cell);
+    const std::size_t removed = lr.merge_flat_faces(h, 0.25);
+    std::cout << "[dual] merged square S=100: " << s0.points.size() << " sites, " << removed << " input vertices removed, "
+              << num_faces(in) << " -> " << lr.number_of_triangles() << " faces (" << lr.merged_faces() << " merged)" << std::endl;
+    EXPECT_GT(removed, num_vertices(in) / 2);
+    EXPECT_LT(lr.number_of_triangles(), num_faces(in) / 4);
+    EXPECT_EQ(lr.merged_faces(), num_faces(in) - lr.number_of_triangles());
+    lr.set_sites(s0.points, s0.locations);
+    expect_consistent_refinement(lr, traits, 4.0);
+    ASSERT_TRUE(lr.refine_to(cell / 20, h, 10000000));
+    ASSERT_TRUE(lr.separate_sites(10000000, failure)) << failure;
+    expect_consistent_refinement(lr, traits, 4.0);
+  }
+  const Matrix3 Mq = APR::internal::lift_planar_tensor(S * S, 0, 1) + Matrix3(Eigen::Vector3d(0, 0, S * S).asDiagonal());
+  APR::internal::Dual_options off;
+  off.flat_merge_width = 0.0;
+  Sites s1 = s0, s2 = s0;
+  Mesh o1, o2;
+  const auto st1 = run_dual(traits, metric, s1, o1, off);
+  const auto st2 = run_dual(traits, metric, s2, o2);
+  report("square S=100, not merged", st1, s1.points.size());
+  report("square S=100, merged", st2, s2.points.size());
+  ASSERT_TRUE(st1.valid) << st1.failure;
+  ASSERT_TRUE(st2.valid) << st2.failure;
+  expect_valid_dual(in, traits, o1, s1.points.size());
+  expect_valid_dual(in, traits, o2, s2.points.size());
+  EXPECT_EQ(st1.merged_input_faces, 0u);
+  EXPECT_GT(st2.merged_input_faces, num_faces(in) / 2);
+  EXPECT_LT(2 * st2.refined_faces, st1.refined_faces);
+  const double g1 = mean_metric_quality(o1, Mq), g2 = mean_metric_quality(o2, Mq);
+  std::cout << "[dual] merged square S=100: G_avg " << g1 << " -> " << g2 << ", refined faces " << st1.refined_faces
+            << " -> " << st2.refined_faces << std::endl;
+  EXPECT_GT(g2, 0.85);
+  EXPECT_GT(g2, g1 - 0.01);
+#ifdef CGAL_LINKED_WITH_TBB
+  Sites s3 = s0;
+  Mesh o3;
+  const auto st3 = APR::internal::restricted_voronoi_dual<Traits, APR::Uniform_metric_field, Mesh, CGAL::Sequential_tag>(
+    traits, metric, s3.points, s3.locations, o3);
+  ASSERT_TRUE(st3.valid) << st3.failure;
+  ASSERT_EQ(s3.points.size(), s2.points.size());
+  for(std::size_t i = 0; i < s2.points.size(); ++i) EXPECT_EQ(s2.points[i], s3.points[i]);
+  ASSERT_EQ(num_faces(o3), num_faces(o2));
+  auto f3 = faces(o3).begin();
+  for(auto f2 : faces(o2))
+  {
+    auto h2 = halfedge(f2, o2), h3 = halfedge(*f3++, o3);
+    EXPECT_EQ(int(source(h2, o2)), int(source(h3, o3)));
+    EXPECT_EQ(int(target(h2, o2)), int(target(h3, o3)));
+  }
+#endif
+}
+
 TEST(Dual, PlanarAnnulusStretched)
 {
   const double S = 4.0;
