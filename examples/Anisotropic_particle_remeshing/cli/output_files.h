@@ -197,7 +197,7 @@ struct Report
                   {"relaxed_surface_particles", s.relaxed_surface_particles},
                   {"junctions_of_degree_4_or_more", s.junctions_of_degree_4_or_more},
                   {"flips", s.flips}, {"smoothing_moves", s.smoothing_moves},
-                  {"refined_faces", s.refined_faces}};
+                  {"merged_input_faces", s.merged_input_faces}, {"refined_faces", s.refined_faces}};
     if(!s.valid) extraction["failure"] = s.failure;
   }
 
