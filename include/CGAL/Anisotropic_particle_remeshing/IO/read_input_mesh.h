@@ -107,6 +107,22 @@ std::vector<T, Allocator> to_mesh_vertex_order(const std::vector<T, Allocator>& 
   return result;
 }
 
+namespace internal {
+// brings values read from a file, one per file vertex with the file `lines` they were on, to
+// the vertex order of the mesh that read_input_mesh() made of it (`origin`; null: the same order)
+template <typename Values>
+void file_values_to_mesh_order(Values& values, std::vector<std::size_t>& lines, const Input_vertex_origin* origin)
+{
+  if(origin == nullptr) return;
+  bool identity = origin->file_vertex.size() == values.size();   // file order = mesh order
+  for(std::size_t i = 0; identity && i < values.size(); ++i)
+    identity = origin->file_vertex[i] == i;
+  if(identity) return;
+  values = to_mesh_vertex_order(values, *origin);
+  lines = to_mesh_vertex_order(lines, *origin);
+}
+} // namespace internal
+
 /// \ingroup PkgAnisotropicParticleRemeshingRef
 ///
 /// Reads a mesh file the way user input should be read: any format
@@ -180,18 +196,7 @@ Metric_tensor_vector read_metric_file_for_mesh(const std::string& path,
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   Metric_tensor_vector tensors = ext == ".sol" ? read_medit_sol(path, n, planar, &lines)
                                                : read_metric_file(path, n, planar, &lines);
-  bool identity = true; // file order = mesh order: nothing to reorder
-  if(origin != nullptr)
-  {
-    identity = origin->file_vertex.size() == n;
-    for(std::size_t i = 0; identity && i < n; ++i)
-      identity = origin->file_vertex[i] == i;
-  }
-  if(!identity)
-  {
-    tensors = to_mesh_vertex_order(tensors, *origin);
-    lines = to_mesh_vertex_order(lines, *origin);
-  }
+  internal::file_values_to_mesh_order(tensors, lines, origin);
   validate_metric_tensors(tm, tensors, path, lines);
   return tensors;
 }

@@ -47,18 +47,7 @@ Metric_tensor_vector read_metric_root_file_for_mesh(const std::string& path,
                                           : static_cast<std::size_t>(num_vertices(tm));
   std::vector<std::size_t> lines;
   Metric_tensor_vector roots = read_metric_root_file(path, n, planar, &lines);
-  bool identity = true; // file order = mesh order: nothing to reorder
-  if(origin != nullptr)
-  {
-    identity = origin->file_vertex.size() == n;
-    for(std::size_t i = 0; identity && i < n; ++i)
-      identity = origin->file_vertex[i] == i;
-  }
-  if(!identity)
-  {
-    roots = to_mesh_vertex_order(roots, *origin);
-    lines = to_mesh_vertex_order(lines, *origin);
-  }
+  internal::file_values_to_mesh_order(roots, lines, origin);
   // the metric the remesher uses at each vertex, (P Q)^T (P Q) = Q^T P Q with P = I - n n^T
   // the projector onto the tangent plane (a vertex without a normal: Q^T Q)
   Metric_tensor_vector used(roots.size());
